@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{a4093145-5437-81c3-82cb-ca1c299749df}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{592dbcb1-6ed7-80c0-be4c-5081efa348f7}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -32,6 +32,9 @@
     </Unit>
     <Unit name="Pa.s">
       <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -109,8 +112,8 @@
       <Real unit="1" min="0" max="1" start="0.9"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="initial_speed" valueReference="15" description="Input (sun s1) speed at the start; the train starts from the static solution at this speed." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="5e-324" start="314.1592653589793"/>
+    <ScalarVariable name="initial_speed" valueReference="15" description="Input (sun s1) speed at the start, counter-clockwise positive (ahead); 0 starts from rest, a negative value runs astern. The train starts from the static solution at this speed and the start torques." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="314.1592653589793"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="speed_mode" valueReference="16" description="0 = prescribed: the rigid-body speed is held at initial_speed; 1 = free: the torques drive the train, J*dOmega/dt = i*T_D - T_L." causality="parameter" variability="fixed" initial="exact">
@@ -121,332 +124,495 @@
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="input_speed" valueReference="18" description="Speed of the input sun s1: i*Omega + d(theta_s1)/dt (rigid-body rotation plus elastic part)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="input_inertia" valueReference="18" description="Shaft-line inertia on the input shaft (engine, flywheel, coupling), attached rigidly to the sun s1: it joins the rigid-body rotation (free speed mode) and the sun&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="output_speed" valueReference="19" description="Speed of the output carrier H: Omega + d(theta_H)/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="output_inertia" valueReference="19" description="Shaft-line inertia on the output shaft (propeller with entrained water, shafting), attached rigidly to the carrier H: it joins the rigid-body rotation and the carrier&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="input_angle" valueReference="20" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="ratio" valueReference="20" description="Overall speed ratio i = omega_in/omega_out = 1 + u1*(1 + u2) (Willis, no slip)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="output_angle" valueReference="21" description="Rotation of the output carrier H since the start: Phi + theta_H." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="train_inertia_input" valueReference="21" description="The gear train&apos;s own rotational inertia referred to the input shaft, J/i^2 (every member turning with the kinematic speed ratio; input_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="output_torque" valueReference="22" description="Torque delivered into the carrier H by the differential planet pins, r_c*sum(F_eta), plus the f2-H sleeve, kappa*(theta_f2 - theta_H) + c*(omega_f2 - omega_H); pin forces K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="train_inertia_output" valueReference="22" description="The gear train&apos;s own rotational inertia referred to the output shaft, J (output_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="input_power" valueReference="23" description="Power delivered by the input torque: input_torque*input_speed." causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="input_speed" valueReference="23" description="Speed of the input sun s1: i*Omega + d(theta_s1)/dt (rigid-body rotation plus elastic part)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="output_power" valueReference="24" description="Power delivered into the carrier: output_torque*output_speed." causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="output_speed" valueReference="24" description="Speed of the output carrier H: Omega + d(theta_H)/dt." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="load_sharing_differential" valueReference="25" description="Load sharing of the differential stage (3 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="input_speed_mean" valueReference="25" description="Mean speed of the input sun s1 over the last communication step: its angle increment divided by the step size (before the first step: input_speed). Feed this back to an engine model: it carries no aliased mesh-frequency vibration." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="load_sharing_encased" valueReference="26" description="Load sharing of the encased stage (5 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="output_speed_mean" valueReference="26" description="Mean speed of the output carrier H over the last communication step: its angle increment divided by the step size (before the first step: output_speed). Feed this back to a propeller model." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="27" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="input_angle" valueReference="27" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="28" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="output_angle" valueReference="28" description="Rotation of the output carrier H since the start: Phi + theta_H." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="29" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="output_torque" valueReference="29" description="Torque delivered into the carrier H by the differential planet pins, r_c*sum(F_eta), plus the f2-H sleeve, kappa*(theta_f2 - theta_H) + c*(omega_f2 - omega_H); pin forces K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="30" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="input_power" valueReference="30" description="Power delivered by the input torque: input_torque*input_speed." causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="mesh_force_differential_external_1" valueReference="31" description="Transverse line-of-action force of mesh differential_external_1, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="output_power" valueReference="31" description="Power delivered into the carrier: output_torque*output_speed." causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="32" description="Transverse line-of-action force of mesh differential_internal_1, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="static_mesh_force_differential" valueReference="32" description="Static transverse mesh force of the differential stage at the current input torque, T/(N*r_b) with 3 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="mesh_force_differential_external_2" valueReference="33" description="Transverse line-of-action force of mesh differential_external_2, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="static_mesh_force_encased" valueReference="33" description="Static transverse mesh force of the encased stage at the current input torque, T/(N*r_b) with 5 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="34" description="Transverse line-of-action force of mesh differential_internal_2, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="contact_loss" valueReference="34" description="1 if during the last communication step some mesh force had the opposite sign of its stage&apos;s static force (the tooth pair left its loaded flank: with backlash the teeth would separate; this zero-backlash linear model lets the other flank carry it), else 0." causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="mesh_force_differential_external_3" valueReference="35" description="Transverse line-of-action force of mesh differential_external_3, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="load_sharing_differential" valueReference="35" description="Load sharing of the differential stage (3 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="36" description="Transverse line-of-action force of mesh differential_internal_3, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="load_sharing_encased" valueReference="36" description="Load sharing of the encased stage (5 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="mesh_force_encased_external_1" valueReference="37" description="Transverse line-of-action force of mesh encased_external_1, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="37" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="38" description="Transverse line-of-action force of mesh encased_internal_1, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="38" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="mesh_force_encased_external_2" valueReference="39" description="Transverse line-of-action force of mesh encased_external_2, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="39" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="40" description="Transverse line-of-action force of mesh encased_internal_2, both helices." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="40" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="mesh_force_encased_external_3" valueReference="41" description="Transverse line-of-action force of mesh encased_external_3, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_1" valueReference="41" description="Transverse line-of-action force of mesh differential_external_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="42" description="Transverse line-of-action force of mesh encased_internal_3, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="42" description="Transverse line-of-action force of mesh differential_internal_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="mesh_force_encased_external_4" valueReference="43" description="Transverse line-of-action force of mesh encased_external_4, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_2" valueReference="43" description="Transverse line-of-action force of mesh differential_external_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="44" description="Transverse line-of-action force of mesh encased_internal_4, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="44" description="Transverse line-of-action force of mesh differential_internal_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="mesh_force_encased_external_5" valueReference="45" description="Transverse line-of-action force of mesh encased_external_5, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_3" valueReference="45" description="Transverse line-of-action force of mesh differential_external_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="46" description="Transverse line-of-action force of mesh encased_internal_5, both helices." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="46" description="Transverse line-of-action force of mesh differential_internal_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="dte_differential_external_1" valueReference="47" description="Dynamic transmission error of mesh differential_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_1" valueReference="47" description="Transverse line-of-action force of mesh encased_external_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="dte_differential_internal_1" valueReference="48" description="Dynamic transmission error of mesh differential_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="48" description="Transverse line-of-action force of mesh encased_internal_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="dte_differential_external_2" valueReference="49" description="Dynamic transmission error of mesh differential_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_2" valueReference="49" description="Transverse line-of-action force of mesh encased_external_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="dte_differential_internal_2" valueReference="50" description="Dynamic transmission error of mesh differential_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="50" description="Transverse line-of-action force of mesh encased_internal_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="dte_differential_external_3" valueReference="51" description="Dynamic transmission error of mesh differential_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_3" valueReference="51" description="Transverse line-of-action force of mesh encased_external_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="dte_differential_internal_3" valueReference="52" description="Dynamic transmission error of mesh differential_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="52" description="Transverse line-of-action force of mesh encased_internal_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="dte_encased_external_1" valueReference="53" description="Dynamic transmission error of mesh encased_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_4" valueReference="53" description="Transverse line-of-action force of mesh encased_external_4, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="dte_encased_internal_1" valueReference="54" description="Dynamic transmission error of mesh encased_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="54" description="Transverse line-of-action force of mesh encased_internal_4, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="dte_encased_external_2" valueReference="55" description="Dynamic transmission error of mesh encased_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_5" valueReference="55" description="Transverse line-of-action force of mesh encased_external_5, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="dte_encased_internal_2" valueReference="56" description="Dynamic transmission error of mesh encased_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="56" description="Transverse line-of-action force of mesh encased_internal_5, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="dte_encased_external_3" valueReference="57" description="Dynamic transmission error of mesh encased_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_1" valueReference="57" description="Dynamic transmission error of mesh differential_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="dte_encased_internal_3" valueReference="58" description="Dynamic transmission error of mesh encased_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_1" valueReference="58" description="Dynamic transmission error of mesh differential_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="dte_encased_external_4" valueReference="59" description="Dynamic transmission error of mesh encased_external_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_2" valueReference="59" description="Dynamic transmission error of mesh differential_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="dte_encased_internal_4" valueReference="60" description="Dynamic transmission error of mesh encased_internal_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_2" valueReference="60" description="Dynamic transmission error of mesh differential_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="dte_encased_external_5" valueReference="61" description="Dynamic transmission error of mesh encased_external_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_3" valueReference="61" description="Dynamic transmission error of mesh differential_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="dte_encased_internal_5" valueReference="62" description="Dynamic transmission error of mesh encased_internal_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_3" valueReference="62" description="Dynamic transmission error of mesh differential_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="bearing_force_differential_1_radial" valueReference="63" description="Force of planet differential_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_1" valueReference="63" description="Dynamic transmission error of mesh encased_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="bearing_force_differential_1_tangential" valueReference="64" description="Force of planet differential_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_1" valueReference="64" description="Dynamic transmission error of mesh encased_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="bearing_force_differential_2_radial" valueReference="65" description="Force of planet differential_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_2" valueReference="65" description="Dynamic transmission error of mesh encased_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="bearing_force_differential_2_tangential" valueReference="66" description="Force of planet differential_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_2" valueReference="66" description="Dynamic transmission error of mesh encased_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="bearing_force_differential_3_radial" valueReference="67" description="Force of planet differential_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_3" valueReference="67" description="Dynamic transmission error of mesh encased_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="bearing_force_differential_3_tangential" valueReference="68" description="Force of planet differential_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_3" valueReference="68" description="Dynamic transmission error of mesh encased_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="bearing_force_encased_1_radial" valueReference="69" description="Force of planet encased_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_4" valueReference="69" description="Dynamic transmission error of mesh encased_external_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="bearing_force_encased_1_tangential" valueReference="70" description="Force of planet encased_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_4" valueReference="70" description="Dynamic transmission error of mesh encased_internal_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="bearing_force_encased_2_radial" valueReference="71" description="Force of planet encased_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_5" valueReference="71" description="Dynamic transmission error of mesh encased_external_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="bearing_force_encased_2_tangential" valueReference="72" description="Force of planet encased_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_5" valueReference="72" description="Dynamic transmission error of mesh encased_internal_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="bearing_force_encased_3_radial" valueReference="73" description="Force of planet encased_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_1_radial" valueReference="73" description="Force of planet differential_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="bearing_force_encased_3_tangential" valueReference="74" description="Force of planet encased_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_1_tangential" valueReference="74" description="Force of planet differential_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="bearing_force_encased_4_radial" valueReference="75" description="Force of planet encased_4 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_2_radial" valueReference="75" description="Force of planet differential_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="bearing_force_encased_4_tangential" valueReference="76" description="Force of planet encased_4 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_2_tangential" valueReference="76" description="Force of planet differential_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="bearing_force_encased_5_radial" valueReference="77" description="Force of planet encased_5 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_3_radial" valueReference="77" description="Force of planet differential_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="bearing_force_encased_5_tangential" valueReference="78" description="Force of planet encased_5 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_3_tangential" valueReference="78" description="Force of planet differential_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_1" valueReference="79" description="RMS of the force of mesh differential_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_1_radial" valueReference="79" description="Force of planet encased_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_1" valueReference="80" description="RMS of the force of mesh differential_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_1_tangential" valueReference="80" description="Force of planet encased_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_2" valueReference="81" description="RMS of the force of mesh differential_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_2_radial" valueReference="81" description="Force of planet encased_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_2" valueReference="82" description="RMS of the force of mesh differential_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_2_tangential" valueReference="82" description="Force of planet encased_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_3" valueReference="83" description="RMS of the force of mesh differential_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_3_radial" valueReference="83" description="Force of planet encased_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_3" valueReference="84" description="RMS of the force of mesh differential_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_3_tangential" valueReference="84" description="Force of planet encased_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_1" valueReference="85" description="RMS of the force of mesh encased_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_4_radial" valueReference="85" description="Force of planet encased_4 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_1" valueReference="86" description="RMS of the force of mesh encased_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_4_tangential" valueReference="86" description="Force of planet encased_4 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_2" valueReference="87" description="RMS of the force of mesh encased_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_5_radial" valueReference="87" description="Force of planet encased_5 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_2" valueReference="88" description="RMS of the force of mesh encased_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_5_tangential" valueReference="88" description="Force of planet encased_5 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_3" valueReference="89" description="RMS of the force of mesh encased_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_1" valueReference="89" description="RMS of the force of mesh differential_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_3" valueReference="90" description="RMS of the force of mesh encased_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_1" valueReference="90" description="RMS of the force of mesh differential_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_4" valueReference="91" description="RMS of the force of mesh encased_external_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_2" valueReference="91" description="RMS of the force of mesh differential_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_4" valueReference="92" description="RMS of the force of mesh encased_internal_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_2" valueReference="92" description="RMS of the force of mesh differential_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_5" valueReference="93" description="RMS of the force of mesh encased_external_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_3" valueReference="93" description="RMS of the force of mesh differential_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_5" valueReference="94" description="RMS of the force of mesh encased_internal_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_3" valueReference="94" description="RMS of the force of mesh differential_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="mesh_force_rms_encased_external_1" valueReference="95" description="RMS of the force of mesh encased_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="mesh_force_rms_encased_internal_1" valueReference="96" description="RMS of the force of mesh encased_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="mesh_force_rms_encased_external_2" valueReference="97" description="RMS of the force of mesh encased_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="mesh_force_rms_encased_internal_2" valueReference="98" description="RMS of the force of mesh encased_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="mesh_force_rms_encased_external_3" valueReference="99" description="RMS of the force of mesh encased_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="mesh_force_rms_encased_internal_3" valueReference="100" description="RMS of the force of mesh encased_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="mesh_force_rms_encased_external_4" valueReference="101" description="RMS of the force of mesh encased_external_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="mesh_force_rms_encased_internal_4" valueReference="102" description="RMS of the force of mesh encased_internal_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="mesh_force_rms_encased_external_5" valueReference="103" description="RMS of the force of mesh encased_external_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="mesh_force_rms_encased_internal_5" valueReference="104" description="RMS of the force of mesh encased_internal_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="mesh_force_max_differential_external_1" valueReference="105" description="Largest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="mesh_force_min_differential_external_1" valueReference="106" description="Smallest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="mesh_force_max_differential_internal_1" valueReference="107" description="Largest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="mesh_force_min_differential_internal_1" valueReference="108" description="Smallest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="mesh_force_max_differential_external_2" valueReference="109" description="Largest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="mesh_force_min_differential_external_2" valueReference="110" description="Smallest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="mesh_force_max_differential_internal_2" valueReference="111" description="Largest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="mesh_force_min_differential_internal_2" valueReference="112" description="Smallest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="mesh_force_max_differential_external_3" valueReference="113" description="Largest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="mesh_force_min_differential_external_3" valueReference="114" description="Smallest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="mesh_force_max_differential_internal_3" valueReference="115" description="Largest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="mesh_force_min_differential_internal_3" valueReference="116" description="Smallest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="mesh_force_max_encased_external_1" valueReference="117" description="Largest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="mesh_force_min_encased_external_1" valueReference="118" description="Smallest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_1" valueReference="119" description="Largest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_1" valueReference="120" description="Smallest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="mesh_force_max_encased_external_2" valueReference="121" description="Largest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="mesh_force_min_encased_external_2" valueReference="122" description="Smallest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_2" valueReference="123" description="Largest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_2" valueReference="124" description="Smallest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="mesh_force_max_encased_external_3" valueReference="125" description="Largest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="mesh_force_min_encased_external_3" valueReference="126" description="Smallest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_3" valueReference="127" description="Largest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_3" valueReference="128" description="Smallest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="mesh_force_max_encased_external_4" valueReference="129" description="Largest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="mesh_force_min_encased_external_4" valueReference="130" description="Smallest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_4" valueReference="131" description="Largest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_4" valueReference="132" description="Smallest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="mesh_force_max_encased_external_5" valueReference="133" description="Largest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="mesh_force_min_encased_external_5" valueReference="134" description="Smallest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_5" valueReference="135" description="Largest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_5" valueReference="136" description="Smallest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies="" dependenciesKind=""/>
-      <Unknown index="20" dependencies="" dependenciesKind=""/>
-      <Unknown index="21" dependencies="" dependenciesKind=""/>
-      <Unknown index="22" dependencies="" dependenciesKind=""/>
-      <Unknown index="23" dependencies="" dependenciesKind=""/>
-      <Unknown index="24" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="24" dependencies="" dependenciesKind=""/>
       <Unknown index="25" dependencies="" dependenciesKind=""/>
       <Unknown index="26" dependencies="" dependenciesKind=""/>
       <Unknown index="27" dependencies="" dependenciesKind=""/>
       <Unknown index="28" dependencies="" dependenciesKind=""/>
       <Unknown index="29" dependencies="" dependenciesKind=""/>
       <Unknown index="30" dependencies="" dependenciesKind=""/>
-      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="32" dependencies="" dependenciesKind=""/>
-      <Unknown index="33" dependencies="" dependenciesKind=""/>
-      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="35" dependencies="" dependenciesKind=""/>
       <Unknown index="36" dependencies="" dependenciesKind=""/>
       <Unknown index="37" dependencies="" dependenciesKind=""/>
@@ -508,85 +674,167 @@
       <Unknown index="93" dependencies="" dependenciesKind=""/>
       <Unknown index="94" dependencies="" dependenciesKind=""/>
       <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
+      <Unknown index="130" dependencies="" dependenciesKind=""/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="" dependenciesKind=""/>
-      <Unknown index="29" dependencies="" dependenciesKind=""/>
-      <Unknown index="30" dependencies="" dependenciesKind=""/>
-      <Unknown index="31" dependencies="" dependenciesKind=""/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="" dependenciesKind=""/>
-      <Unknown index="81" dependencies="" dependenciesKind=""/>
-      <Unknown index="82" dependencies="" dependenciesKind=""/>
-      <Unknown index="83" dependencies="" dependenciesKind=""/>
-      <Unknown index="84" dependencies="" dependenciesKind=""/>
-      <Unknown index="85" dependencies="" dependenciesKind=""/>
-      <Unknown index="86" dependencies="" dependenciesKind=""/>
-      <Unknown index="87" dependencies="" dependenciesKind=""/>
-      <Unknown index="88" dependencies="" dependenciesKind=""/>
-      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="90" dependencies="" dependenciesKind=""/>
       <Unknown index="91" dependencies="" dependenciesKind=""/>
       <Unknown index="92" dependencies="" dependenciesKind=""/>
       <Unknown index="93" dependencies="" dependenciesKind=""/>
       <Unknown index="94" dependencies="" dependenciesKind=""/>
       <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

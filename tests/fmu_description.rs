@@ -133,9 +133,21 @@ fn check_rules(xml: &str) -> Fmi2ModelDescription {
         .iter()
         .map(|u| u.index as usize)
         .collect();
+    let mut expected: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.causality,
+                XmlCausality::Output | XmlCausality::CalculatedParameter
+            )
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    expected.sort();
     assert_eq!(
-        initial, outputs,
-        "<InitialUnknowns> = the outputs (all initial=calculated)"
+        initial, expected,
+        "<InitialUnknowns> = the outputs (all initial=calculated) and the calculated parameters"
     );
     for u in &md.model_structure.initial_unknowns.unknowns {
         for d in &u.dependencies {
@@ -159,14 +171,19 @@ fn check_rules(xml: &str) -> Fmi2ModelDescription {
         let unit = &chunk[..chunk.find('"').unwrap()];
         assert!(defined.contains(unit));
     }
-    // Start values: inputs and parameters have one, calculated outputs none.
+    // Start values: inputs and parameters have one; calculated outputs and calculated
+    // parameters (initial = calculated) none (FMI 2.0 §2.2.7).
     for v in vars {
         let start = match &v.elem {
             ScalarVariableElement::Real(r) => r.start.is_some(),
             ScalarVariableElement::Integer(i) => i.start.is_some(),
             other => panic!("{}: unexpected type {other:?}", v.name),
         };
-        assert_eq!(start, v.causality != XmlCausality::Output, "{}", v.name);
+        let calculated = matches!(
+            v.causality,
+            XmlCausality::Output | XmlCausality::CalculatedParameter
+        );
+        assert_eq!(start, !calculated, "{}", v.name);
     }
     md
 }
@@ -216,6 +233,7 @@ fn model_description_follows_the_fmi_rules() {
             Causality::Input => XmlCausality::Input,
             Causality::Output => XmlCausality::Output,
             Causality::Parameter => XmlCausality::Parameter,
+            Causality::CalculatedParameter => XmlCausality::CalculatedParameter,
         };
         assert_eq!(x.causality, causality, "{}", t.name);
         if let (ScalarVariableElement::Real(r), Some(s)) = (&x.elem, t.start) {
@@ -245,6 +263,8 @@ fn model_description_follows_the_fmi_rules() {
         "initial_speed",
         "speed_mode",
         "statistics_start_time",
+        "input_inertia",
+        "output_inertia",
     ] {
         let v = d.table.by_name(name).unwrap_or_else(|| panic!("{name}"));
         assert_eq!(v.causality, Causality::Parameter);
@@ -472,7 +492,8 @@ fn output_dependencies_are_the_direct_feedthrough() {
             .split('"')
             .next()
             .unwrap();
-        if names[index - 1] == "input_power" {
+        // Computed from the input torque itself: input_power = T_D·ω_in, F_s = T_D/(N r_b).
+        if names[index - 1] == "input_power" || names[index - 1].starts_with("static_mesh_force_") {
             assert_eq!(deps, input_torque.to_string());
         } else {
             assert_eq!(deps, "", "{}", names[index - 1]);

@@ -133,7 +133,10 @@ fn output_names() -> Vec<String> {
         .model_variables
         .variables
         .iter()
-        .filter(|v| v.causality == fmi::fmi2::schema::Causality::Output)
+        .filter(|v| {
+            v.causality == fmi::fmi2::schema::Causality::Output
+                && matches!(v.elem, fmi::fmi2::schema::ScalarVariableElement::Real(_))
+        })
         .map(|v| v.name.clone())
         .collect()
 }
@@ -189,6 +192,10 @@ struct Reference {
     acc: Accumulator,
     previous: f64,
     start: f64,
+    /// Per-step extremes of every mesh force and the step-mean (input, output) speeds.
+    max: Vec<f64>,
+    min: Vec<f64>,
+    mean_speeds: Option<[f64; 2]>,
 }
 
 impl Reference {
@@ -206,24 +213,48 @@ impl Reference {
         };
         let sim = Simulator::new(gb, &config, settings, &op).unwrap();
         let acc = Accumulator::new(sim.system());
+        let forces = sim.mesh_forces().to_vec();
         Reference {
             sim,
             acc,
             previous: 0.0,
             start: stats_start,
+            max: forces.clone(),
+            min: forces,
+            mean_speeds: None,
         }
     }
 
+    fn angles(&self) -> [f64; 2] {
+        let sys = self.sim.system();
+        let (l, d) = (&sys.layout, self.sim.displacement());
+        let phi = self.sim.carrier_angle();
+        [
+            sys.ratios.overall * phi + d[l.sun1 + THETA],
+            phi + d[l.carrier + THETA],
+        ]
+    }
+
     fn step(&mut self, h: f64) {
+        let before = self.angles();
         let (acc, previous, start) = (&mut self.acc, &mut self.previous, self.start);
+        let m = self.max.len();
+        let (mut max, mut min) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
         self.sim
             .advance(h, |v| {
                 if v.time >= start {
                     acc.add(v.mesh_forces, v.time - *previous);
                 }
                 *previous = v.time;
+                for (j, f) in v.mesh_forces.iter().enumerate() {
+                    max[j] = max[j].max(*f);
+                    min[j] = min[j].min(*f);
+                }
             })
             .unwrap();
+        let after = self.angles();
+        self.mean_speeds = Some([(after[0] - before[0]) / h, (after[1] - before[1]) / h]);
+        (self.max, self.min) = (max, min);
     }
 
     /// The FMU's outputs by name, from the simulator state.
@@ -238,6 +269,17 @@ impl Reference {
         let output_speed = sim.carrier_speed() + v[l.carrier + THETA];
         o.insert("input_speed".into(), input_speed);
         o.insert("output_speed".into(), output_speed);
+        let mean = self.mean_speeds.unwrap_or([input_speed, output_speed]);
+        o.insert("input_speed_mean".into(), mean[0]);
+        o.insert("output_speed_mean".into(), mean[1]);
+        let (fs1, fs2) = edgt::model::kinematics::static_mesh_forces(
+            sim.gearbox(),
+            &sys.geometry[0],
+            &sys.geometry[1],
+            input_torque,
+        );
+        o.insert("static_mesh_force_differential".into(), fs1);
+        o.insert("static_mesh_force_encased".into(), fs2);
         o.insert(
             "input_angle".into(),
             ratio * sim.carrier_angle() + d[l.sun1 + THETA],
@@ -265,6 +307,8 @@ impl Reference {
         o.insert("output_power".into(), torque * output_speed);
         for (j, m) in sys.meshes.iter().enumerate() {
             o.insert(format!("mesh_force_{}", m.name), sim.mesh_forces()[j]);
+            o.insert(format!("mesh_force_max_{}", m.name), self.max[j]);
+            o.insert(format!("mesh_force_min_{}", m.name), self.min[j]);
             o.insert(
                 format!("dte_{}", m.name),
                 sim.mesh_deflections()[j] / m.cos_base_helix,
@@ -478,7 +522,9 @@ fn bad_values_are_refused_with_the_variable_and_range() {
         0.5
     )));
     assert!(is_error(set(&mut inst, "rho_inf", 1.5)));
-    assert!(is_error(set(&mut inst, "initial_speed", 0.0)));
+    assert!(is_error(set(&mut inst, "initial_speed", f64::NAN)));
+    assert!(is_error(set(&mut inst, "input_inertia", -1.0)));
+    assert!(last_message(name).contains("input_inertia"));
     assert!(is_error(set(&mut inst, "input_torque", f64::NAN)));
     let m = last_message(name);
     assert!(m.contains("input_torque") && m.contains("finite"), "{m}");

@@ -205,7 +205,7 @@ fn null_pointers_are_refused_without_crashing() {
             fmi2Status::fmi2Error
         );
         assert_eq!(fmi2DoStep(c.0, 0.0, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
-        // Unsupported functions: fmi2Error with a message; the instance goes on.
+        // Input derivatives: an empty list is fine, NULL arrays with entries are refused.
         assert_eq!(
             fmi2SetRealInputDerivatives(
                 c.0,
@@ -214,8 +214,14 @@ fn null_pointers_are_refused_without_crashing() {
                 std::ptr::null(),
                 std::ptr::null()
             ),
+            fmi2Status::fmi2OK
+        );
+        let vr = [0u32];
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c.0, vr.as_ptr(), 1, std::ptr::null(), std::ptr::null()),
             fmi2Status::fmi2Error
         );
+        // Unsupported functions: fmi2Error with a message; the instance goes on.
         assert_eq!(
             fmi2GetRealOutputDerivatives(
                 c.0,

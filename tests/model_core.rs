@@ -24,6 +24,7 @@ fn springs() -> ModelConfig {
         planet_support: PlanetSupport::Spring,
         carrier_support: CarrierSupport::Spring,
         gyroscopic: false,
+        ..ModelConfig::default()
     }
 }
 
@@ -434,7 +435,9 @@ mod structure {
         );
     }
 
-    /// Below the minimum journal speed the oil-film coefficients are held and a note says so.
+    /// Below the minimum journal speed the direct oil-film terms are held and a note says so;
+    /// the cross-coupling, which the rotation creates, falls linearly with the speed, so the
+    /// coefficients pass continuously through a standstill.
     #[test]
     fn low_speed_hold() {
         let gb = reference();
@@ -447,10 +450,18 @@ mod structure {
         }
         let op2 = OperatingPoint::from_power(&gb, 2.0, 1.0e3);
         let sys2 = assemble(&gb, &ModelConfig::default(), &op2).unwrap();
-        // Held coefficients: the same up to the load-direction rotation (trace and determinant).
+        // Rotation invariants (the load direction differs): the trace (direct terms) is held,
+        // the skew part (k_ηζ − k_ζη)/2 scales with the journal speed, here 2/5.
+        let skew = |k: &nalgebra::Matrix2<f64>| 0.5 * (k[(1, 0)] - k[(0, 1)]);
         for (a, b) in sys.planet_bearings.iter().zip(&sys2.planet_bearings) {
             assert!(rel(a.k.trace(), b.k.trace()) < 1e-12);
-            assert!(rel(a.k.determinant(), b.k.determinant()) < 1e-12);
+            assert!(rel(a.d.trace(), b.d.trace()) < 1e-12);
+            assert!(
+                rel(skew(&b.k), 0.4 * skew(&a.k)) < 1e-9,
+                "{} {}",
+                skew(&b.k),
+                skew(&a.k)
+            );
         }
         let fast = assemble(
             &gb,

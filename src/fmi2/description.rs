@@ -98,6 +98,7 @@ pub fn real(v: f64) -> String {
 fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
     }
@@ -222,7 +223,7 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
     let _ = writeln!(
         x,
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" \
-         canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" \
+         canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"true\" \
          maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" \
          canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" \
          canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
@@ -283,7 +284,7 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
 
     // Co-simulation dependencies are the direct feedthrough at a communication point: inputs
     // act on the state only through the next step, so only input_power (= input_torque ×
-    // input_speed) depends on an input there.
+    // input_speed) and the static mesh forces (∝ input_torque) depend on an input there.
     let input_torque: Vec<usize> = positions(vars, |v| v.name == "input_torque");
     // Initial values: the static solution at t = 0 from the inputs and the parameters that
     // shape it; the running statistics start at 0 and depend on nothing.
@@ -293,7 +294,7 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
     });
     x.push_str("  <ModelStructure>\n    <Outputs>\n");
     for i in positions(vars, Variable::is_output) {
-        let direct: &[usize] = if vars[i - 1].name == "input_power" {
+        let direct: &[usize] = if direct_feedthrough(&vars[i - 1]) {
             &input_torque
         } else {
             &[]
@@ -302,14 +303,22 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for i in positions(vars, |v| {
-        v.is_output() && v.initial == Some(Initial::Calculated)
+        v.initial == Some(Initial::Calculated)
+            && (v.is_output() || v.causality == Causality::CalculatedParameter)
     }) {
-        let statistic = vars[i - 1].variability == Variability::Discrete;
-        unknown(&mut x, i, if statistic { &[] } else { &initial_knowns });
+        // Statistics start at 0 and calculated parameters are constants of the gearbox file.
+        let constant = vars[i - 1].variability == Variability::Discrete
+            || vars[i - 1].causality == Causality::CalculatedParameter;
+        unknown(&mut x, i, if constant { &[] } else { &initial_knowns });
     }
     x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
     x.push_str("</fmiModelDescription>\n");
     x
+}
+
+/// Outputs computed from the current input torque itself, not only through the state.
+fn direct_feedthrough(v: &Variable) -> bool {
+    v.name == "input_power" || v.name.starts_with("static_mesh_force_")
 }
 
 /// 1-based positions (ModelStructure indices) of the variables that match.

@@ -381,16 +381,17 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::SetRealInputDerivatives, |i| {
-            i.unsupported(
-                Call::SetRealInputDerivatives,
-                "canInterpolateInputs = false",
+            i.set_real_input_derivatives(
+                slice_in(vr, nvr, "vr")?,
+                slice_in(order, nvr, "order")?,
+                slice_in(value, nvr, "value")?,
             )
         })
     }

@@ -469,6 +469,19 @@ impl Instance {
         }
     }
 
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Outcome {
+        self.trace(|| {
+            format!("fmi2SetRealInputDerivatives(vr={vrs:?}, order={orders:?}, value={values:?})")
+        });
+        self.slave.set_input_derivatives(vrs, orders, values)?;
+        Ok(Done::Ok)
+    }
+
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         self.trace(|| {
             format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")

@@ -3,7 +3,7 @@
 //! here knows the FMI state machine or C; `instance.rs` calls it after the call-sequence check.
 
 use super::description::Description;
-use super::variables::{Control, InputId, OutputId, RATED_POWER, Role, VarType, Variable};
+use super::variables::{Control, InputId, OutputId, Role, VarType, Variable, rated_input_torque};
 use crate::model::dofs::THETA;
 use crate::model::kinematics;
 use crate::model::{CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System};
@@ -14,6 +14,29 @@ use serde::{Deserialize, Serialize};
 
 /// Input torque below this fraction of the rated torque is left out of the running deviation.
 const DEVIATION_MIN_LOAD: f64 = 1e-3;
+
+/// What the last communication step produced besides the state: the step-mean speeds, the
+/// extreme mesh forces over its internal steps and whether a mesh left its loaded flank.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepRecord {
+    /// (input, output) angle increment / step size [rad/s]; None before the first step.
+    pub mean_speeds: Option<[f64; 2]>,
+    pub force_max: Vec<f64>,
+    pub force_min: Vec<f64>,
+    pub contact_loss: bool,
+}
+
+impl StepRecord {
+    /// Before any step: the extremes are the current forces.
+    fn at(forces: &[f64]) -> StepRecord {
+        StepRecord {
+            mean_speeds: None,
+            force_max: forces.to_vec(),
+            force_min: forces.to_vec(),
+            contact_loss: false,
+        }
+    }
+}
 
 /// Why a value or a step was refused.
 #[derive(Debug, Clone, PartialEq)]
@@ -106,6 +129,8 @@ impl LastGood {
 
 /// A borrowed integrator state the outputs are computed from.
 struct View<'a> {
+    /// Simulator time [s].
+    time: f64,
     carrier_speed: f64,
     carrier_angle: f64,
     d: &'a [f64],
@@ -114,16 +139,44 @@ struct View<'a> {
     deflections: &'a [f64],
 }
 
+impl View<'_> {
+    fn of(sim: &Simulator) -> View<'_> {
+        View {
+            time: sim.time(),
+            carrier_speed: sim.carrier_speed(),
+            carrier_angle: sim.carrier_angle(),
+            d: sim.displacement().as_slice(),
+            v: sim.velocity().as_slice(),
+            forces: sim.mesh_forces(),
+            deflections: sim.mesh_deflections(),
+        }
+    }
+
+    fn of_last_good(lg: &LastGood) -> View<'_> {
+        View {
+            time: lg.time,
+            carrier_speed: lg.carrier_speed,
+            carrier_angle: lg.carrier_angle,
+            d: lg.d.as_slice(),
+            v: lg.v.as_slice(),
+            forces: &lg.forces,
+            deflections: &lg.deflections,
+        }
+    }
+}
+
 /// A running simulation (after fmi2ExitInitializationMode, or provisional in
 /// initialization mode so that outputs can be read there).
 struct Run {
-    gearbox: Gearbox,
     sim: Simulator,
     /// FMU time = time_offset + simulator time.
     time_offset: f64,
     /// Stage index (0 differential, 1 encased) of every mesh.
     mesh_stage: Vec<usize>,
+    /// Static transverse mesh force per unit input torque, per stage [N/(N·m)].
+    static_force_per_torque: [f64; 2],
     last_good: LastGood,
+    step: StepRecord,
 }
 
 /// Positions in the table of the variables the model side reads.
@@ -137,6 +190,8 @@ struct Slots {
     initial_speed: usize,
     speed_mode: usize,
     statistics_start_time: usize,
+    input_inertia: usize,
+    output_inertia: usize,
     outputs: Vec<(usize, OutputId)>,
     gearbox_fields: Vec<(usize, &'static str)>,
 }
@@ -148,8 +203,11 @@ pub struct Snapshot {
     pub outputs_fresh: bool,
     pub start_time: f64,
     pub stop_time: Option<f64>,
-    /// Integrator state and time offset of a committed run (none before initialization).
-    pub run: Option<(State, f64)>,
+    /// Integrator state, time offset and last step record of a committed run (none before
+    /// initialization).
+    pub run: Option<(State, f64, StepRecord)>,
+    /// Input derivatives for the next step: d(input_torque)/dt, d(load_torque)/dt [N·m/s].
+    pub input_rates: [f64; 2],
     pub stats: Statistics,
     pub last_successful_time: f64,
 }
@@ -168,6 +226,8 @@ pub struct Slave {
     stop_time: Option<f64>,
     stats: Statistics,
     last_successful_time: f64,
+    /// Input derivatives set by fmi2SetRealInputDerivatives for the next step (cleared by it).
+    input_rates: [f64; 2],
 }
 
 /// A float as override text that TOML reads back as the same float (never as an integer).
@@ -193,6 +253,8 @@ impl Slave {
             initial_speed: find(Role::Control(Control::InitialSpeed)),
             speed_mode: find(Role::Control(Control::SpeedMode)),
             statistics_start_time: find(Role::Control(Control::StatisticsStartTime)),
+            input_inertia: find(Role::Control(Control::InputInertia)),
+            output_inertia: find(Role::Control(Control::OutputInertia)),
             outputs: t
                 .variables
                 .iter()
@@ -226,6 +288,7 @@ impl Slave {
             stop_time: None,
             stats,
             last_successful_time: 0.0,
+            input_rates: [0.0; 2],
         }
     }
 
@@ -312,6 +375,13 @@ impl Slave {
                         v.name
                     )));
                 }
+                Role::Calculated(..) => {
+                    return Err(SlaveError::Rejected(format!(
+                        "{} (value reference {vr}) is a calculated parameter (a constant of the gearbox \
+                         file) and cannot be set",
+                        v.name
+                    )));
+                }
                 Role::GearboxField(_) | Role::Control(_)
                     if !before_run && v.variability == super::variables::Variability::Fixed =>
                 {
@@ -345,6 +415,49 @@ impl Slave {
             }
             self.outputs_fresh = false;
         }
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives: first derivatives of the torque inputs for the next
+    /// communication step (the torque then changes linearly inside it); nothing is applied if
+    /// one entry is refused.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), SlaveError> {
+        let mut rates = self.input_rates;
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let (i, v) = self.variable(vr, VarType::Real)?;
+            let slot = if i == self.slots.input_torque {
+                0
+            } else if i == self.slots.load_torque {
+                1
+            } else {
+                return Err(SlaveError::Rejected(format!(
+                    "{} (value reference {vr}) is not an input: derivatives can be set for input_torque \
+                     and load_torque only",
+                    v.name
+                )));
+            };
+            if order != 1 {
+                return Err(SlaveError::Rejected(format!(
+                    "order = {order} for {} is outside the allowed range: 1 (this FMU interpolates inputs \
+                     to first order)",
+                    v.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(SlaveError::Rejected(format!(
+                    "the derivative of {} = {value} [N.m/s] is outside the allowed range: a finite value; \
+                     the value was not applied",
+                    v.name
+                )));
+            }
+            rates[slot] = value;
+        }
+        self.input_rates = rates;
         Ok(())
     }
 
@@ -397,6 +510,8 @@ impl Slave {
             },
             carrier_support: CarrierSupport::Journal,
             gyroscopic: gearbox.model.gyroscopic,
+            input_inertia: values[self.slots.input_inertia],
+            output_inertia: values[self.slots.output_inertia],
         };
         let settings = Settings {
             steps_per_period: values[self.slots.steps_per_period] as usize,
@@ -438,12 +553,16 @@ impl Slave {
             .map(|m| usize::from(m.stage != crate::model::StageId::Differential))
             .collect();
         let last_good = LastGood::of(&sim);
+        let (fs1, fs2) =
+            kinematics::static_mesh_forces(&gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);
+        let step = StepRecord::at(sim.mesh_forces());
         Ok(Run {
-            gearbox,
             sim,
             time_offset,
             mesh_stage,
+            static_force_per_torque: [fs1, fs2],
             last_good,
+            step,
         })
     }
 
@@ -472,6 +591,7 @@ impl Slave {
             self.run = Some(self.build_run()?);
         }
         self.provisional = false;
+        self.input_rates = [0.0; 2];
         self.stats = Statistics::new(
             self.desc.table.meshes.len(),
             self.values[self.slots.statistics_start_time],
@@ -506,6 +626,8 @@ impl Slave {
             self.values[self.slots.input_torque],
             self.values[self.slots.load_torque],
         );
+        // Input derivatives apply to this step only.
+        let [input_rate, load_rate] = std::mem::take(&mut self.input_rates);
         let run = self
             .run
             .as_mut()
@@ -514,47 +636,51 @@ impl Slave {
             run.time_offset += t - now;
         }
         run.sim
-            .set_torques(input_torque, load_torque)
+            .set_torque_ramps(input_torque, load_torque, input_rate, load_rate)
             .map_err(|e| SlaveError::Rejected(e.to_string()))?;
-        let sys = run.sim.system();
-        let (fs1, fs2) = kinematics::static_mesh_forces(
-            &run.gearbox,
-            &sys.geometry[0],
-            &sys.geometry[1],
-            input_torque,
-        );
         // Samples at (near) zero torque are left out of the running deviation: (F − F_s)/F_s has
         // no meaning there and would dominate the average (e.g. an engine ramping up from 0).
-        let rated = kinematics::static_mesh_forces(
-            &run.gearbox,
-            &sys.geometry[0],
-            &sys.geometry[1],
-            RATED_POWER / self.values[self.slots.initial_speed],
-        );
-        let fs = if fs1.abs() < DEVIATION_MIN_LOAD * rated.0.abs() {
-            [0.0, 0.0]
-        } else {
-            [fs1, fs2]
-        };
+        let min_deviation_torque = DEVIATION_MIN_LOAD * rated_input_torque();
+        let start_angles = shaft_angles(run.sim.system(), &View::of(&run.sim));
         let Run {
             sim,
             time_offset,
             mesh_stage,
+            static_force_per_torque: per_torque,
             last_good,
+            step,
             ..
         } = run;
         let offset = *time_offset;
         let stats = &mut self.stats;
-        let mut previous = sim.time();
+        let sim_start = sim.time();
+        let mut previous = sim_start;
         *last_good = LastGood::of(sim);
+        let mut record = StepRecord {
+            mean_speeds: None,
+            force_max: vec![f64::NEG_INFINITY; mesh_stage.len()],
+            force_min: vec![f64::INFINITY; mesh_stage.len()],
+            contact_loss: false,
+        };
         let result = sim.advance(h, |view| {
+            let fs = per_torque.map(|k| k * view.input_torque);
+            let deviation_fs = if view.input_torque.abs() < min_deviation_torque {
+                [0.0, 0.0]
+            } else {
+                fs
+            };
             stats.add(
                 offset + view.time,
                 view.time - previous,
                 view.mesh_forces,
                 mesh_stage,
-                fs,
+                deviation_fs,
             );
+            for (j, &f) in view.mesh_forces.iter().enumerate() {
+                record.force_max[j] = record.force_max[j].max(f);
+                record.force_min[j] = record.force_min[j].min(f);
+                record.contact_loss |= f * fs[mesh_stage[j]] < 0.0;
+            }
             previous = view.time;
             last_good.time = view.time;
             last_good.carrier_speed = view.carrier_speed;
@@ -564,6 +690,23 @@ impl Slave {
             last_good.forces.copy_from_slice(view.mesh_forces);
             last_good.deflections.copy_from_slice(view.mesh_deflections);
         });
+        let end_view = match result {
+            Ok(()) => View::of(sim),
+            Err(_) => View::of_last_good(last_good),
+        };
+        let elapsed = end_view.time - sim_start;
+        if elapsed > 0.0 {
+            let end_angles = shaft_angles(sim.system(), &end_view);
+            record.mean_speeds = Some([
+                (end_angles[0] - start_angles[0]) / elapsed,
+                (end_angles[1] - start_angles[1]) / elapsed,
+            ]);
+        }
+        if record.force_max.iter().any(|f| !f.is_finite()) {
+            record.force_max = end_view.forces.to_vec();
+            record.force_min = end_view.forces.to_vec();
+        }
+        *step = record;
         match result {
             Ok(()) => {
                 self.last_successful_time = self.time();
@@ -575,20 +718,9 @@ impl Slave {
                 self.last_successful_time = good;
                 self.compute_outputs(true);
                 Err(SlaveError::Diverged(format!(
-                    "the response diverged at t = {} s (a mesh deflection beyond 10 mm: parametric instability \
-                     or an unstable operating point); the last good internal step ended at t = {good} s and the \
-                     outputs hold its values",
-                    offset + time
-                )))
-            }
-            Err(SimError::SpeedOutOfRange { time, speed }) => {
-                let good = offset + last_good.time;
-                self.last_successful_time = good;
-                self.compute_outputs(true);
-                Err(SlaveError::Diverged(format!(
-                    "free speed mode: the carrier speed fell to {speed} rad/s at t = {} s (the load torque \
-                     exceeds ratio × input torque long enough to stop the train; the model assumes forward \
-                     rotation); the last good internal step ended at t = {good} s",
+                    "the response diverged at t = {} s (a mesh deflection beyond 10 mm or not finite: parametric \
+                     instability, an unstable operating point or inputs beyond the model's range); the last good \
+                     internal step ended at t = {good} s and the outputs hold its values",
                     offset + time
                 )))
             }
@@ -606,25 +738,10 @@ impl Slave {
             return;
         };
         let sys = run.sim.system();
-        let lg = &run.last_good;
         let view = if from_last_good {
-            View {
-                carrier_speed: lg.carrier_speed,
-                carrier_angle: lg.carrier_angle,
-                d: lg.d.as_slice(),
-                v: lg.v.as_slice(),
-                forces: &lg.forces,
-                deflections: &lg.deflections,
-            }
+            View::of_last_good(&run.last_good)
         } else {
-            View {
-                carrier_speed: run.sim.carrier_speed(),
-                carrier_angle: run.sim.carrier_angle(),
-                d: run.sim.displacement().as_slice(),
-                v: run.sim.velocity().as_slice(),
-                forces: run.sim.mesh_forces(),
-                deflections: run.sim.mesh_deflections(),
-            }
+            View::of(&run.sim)
         };
         let input_torque = self.values[self.slots.input_torque];
         let o = outputs(sys, &view, input_torque);
@@ -632,6 +749,10 @@ impl Slave {
             self.values[i] = match id {
                 OutputId::InputSpeed => o.input_speed,
                 OutputId::OutputSpeed => o.output_speed,
+                OutputId::InputSpeedMean => run.step.mean_speeds.map_or(o.input_speed, |m| m[0]),
+                OutputId::OutputSpeedMean => run.step.mean_speeds.map_or(o.output_speed, |m| m[1]),
+                OutputId::StaticMeshForce(k) => run.static_force_per_torque[k] * input_torque,
+                OutputId::ContactLoss => f64::from(u8::from(run.step.contact_loss)),
                 OutputId::InputAngle => o.input_angle,
                 OutputId::OutputAngle => o.output_angle,
                 OutputId::OutputTorque => o.output_torque,
@@ -644,6 +765,8 @@ impl Slave {
                 OutputId::BearingRadial(b) => bearing_force(sys, &view, b)[0],
                 OutputId::BearingTangential(b) => bearing_force(sys, &view, b)[1],
                 OutputId::MeshForceRms(j) => self.stats.rms(j),
+                OutputId::MeshForceMax(j) => run.step.force_max[j],
+                OutputId::MeshForceMin(j) => run.step.force_min[j],
             };
         }
         self.outputs_fresh = true;
@@ -656,9 +779,12 @@ impl Slave {
             start_time: self.start_time,
             stop_time: self.stop_time,
             run: match &self.run {
-                Some(r) if !self.provisional => Some((r.sim.state(), r.time_offset)),
+                Some(r) if !self.provisional => {
+                    Some((r.sim.state(), r.time_offset, r.step.clone()))
+                }
                 _ => None,
             },
+            input_rates: self.input_rates,
             stats: self.stats.clone(),
             last_successful_time: self.last_successful_time,
         }
@@ -684,13 +810,21 @@ impl Slave {
         }
         let run = match &s.run {
             None => None,
-            Some((state, offset)) => {
+            Some((state, offset, step)) => {
                 let (gearbox, config, settings) = self.configure(&s.values)?;
                 let sim = Simulator::from_state(&gearbox, &config, settings, state.clone())
                     .map_err(|e| {
                         SlaveError::Rejected(format!("the FMU state does not fit this model: {e}"))
                     })?;
-                Some(self.finish_run(gearbox, sim, *offset)?)
+                if step.force_max.len() != m || step.force_min.len() != m {
+                    return Err(SlaveError::Rejected(format!(
+                        "the FMU state has {} per-step mesh extremes, this model has {m} meshes",
+                        step.force_max.len()
+                    )));
+                }
+                let mut run = self.finish_run(gearbox, sim, *offset)?;
+                run.step = step.clone();
+                Some(run)
             }
         };
         self.values = s.values.clone();
@@ -701,6 +835,7 @@ impl Slave {
         self.provisional = false;
         self.stats = s.stats.clone();
         self.last_successful_time = s.last_successful_time;
+        self.input_rates = s.input_rates;
         Ok(())
     }
 }
@@ -713,6 +848,15 @@ struct Outputs {
     output_angle: f64,
     output_torque: f64,
     input_power: f64,
+}
+
+/// Rotation of the input sun and the output carrier since the start [rad].
+fn shaft_angles(sys: &System, view: &View) -> [f64; 2] {
+    let l = &sys.layout;
+    [
+        sys.ratios.overall * view.carrier_angle + view.d[l.sun1 + THETA],
+        view.carrier_angle + view.d[l.carrier + THETA],
+    ]
 }
 
 /// rms dynamic deviation of mesh group g (metrics.rs definition), 0 without samples:
@@ -770,11 +914,12 @@ fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
     let sleeve = sys.coupling("f2-H");
     let sleeve_torque = sleeve.stiffness * (view.d[sleeve.a] - view.d[sleeve.b])
         + sleeve.damping * (view.v[sleeve.a] - view.v[sleeve.b]);
+    let [input_angle, output_angle] = shaft_angles(sys, view);
     Outputs {
         input_speed,
         output_speed,
-        input_angle: ratio * view.carrier_angle + view.d[s1],
-        output_angle: view.carrier_angle + view.d[h],
+        input_angle,
+        output_angle,
         output_torque: pins + sleeve_torque,
         input_power: input_torque * input_speed,
     }

@@ -19,6 +19,11 @@ pub const RATED_POWER: f64 = 1.0e6;
 /// Start value of `initial_speed` [r/min].
 pub const DEFAULT_SPEED_RPM: f64 = 3000.0;
 
+/// Rated input torque [N·m]: `RATED_POWER` at `DEFAULT_SPEED_RPM`.
+pub fn rated_input_torque() -> f64 {
+    kinematics::input_torque(RATED_POWER, kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM))
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
     Real,
@@ -28,6 +33,8 @@ pub enum VarType {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
+    /// Fixed by the gearbox file; computed, not set.
+    CalculatedParameter,
     Input,
     Output,
 }
@@ -85,6 +92,17 @@ pub enum Control {
     /// 0 = prescribed, 1 = free.
     SpeedMode,
     StatisticsStartTime,
+    /// Shaft-line inertias attached to the input sun and the output carrier [kg·m²].
+    InputInertia,
+    OutputInertia,
+}
+
+/// Calculated parameters: constants of the gearbox file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CalculatedId {
+    Ratio,
+    TrainInertiaInput,
+    TrainInertiaOutput,
 }
 
 /// Outputs. Indices refer to `System::meshes`, `System::planet_bearings`, the stages
@@ -93,6 +111,13 @@ pub enum Control {
 pub enum OutputId {
     InputSpeed,
     OutputSpeed,
+    /// Angle increment over the last communication step divided by its length.
+    InputSpeedMean,
+    OutputSpeedMean,
+    /// Static transverse mesh force of a stage at the current input torque.
+    StaticMeshForce(usize),
+    /// 1 if a mesh force had the opposite sign of its stage's static force in the last step.
+    ContactLoss,
     InputAngle,
     OutputAngle,
     OutputTorque,
@@ -105,6 +130,9 @@ pub enum OutputId {
     BearingRadial(usize),
     BearingTangential(usize),
     MeshForceRms(usize),
+    /// Largest and smallest mesh force over the internal steps of the last communication step.
+    MeshForceMax(usize),
+    MeshForceMin(usize),
 }
 
 /// What a variable reads or writes: the getter/setter column of the table.
@@ -114,6 +142,8 @@ pub enum Role {
     /// A field of the gearbox file, applied with `params::apply_override` on this path.
     GearboxField(&'static str),
     Control(Control),
+    /// A constant of the gearbox file and its value.
+    Calculated(CalculatedId, f64),
     Output(OutputId),
 }
 
@@ -220,11 +250,14 @@ impl Table {
             .expect("every role used by the FMU is in the table")
     }
 
-    /// Start values of all variables (outputs: 0).
+    /// Start values of all variables (outputs: 0; calculated parameters: their value).
     pub fn start_values(&self) -> Vec<f64> {
         self.variables
             .iter()
-            .map(|v| v.start.unwrap_or(0.0))
+            .map(|v| match v.role {
+                Role::Calculated(_, value) => value,
+                _ => v.start.unwrap_or(0.0),
+            })
             .collect()
     }
 }
@@ -254,6 +287,7 @@ impl Row {
         let (causality, variability) = match role {
             Role::Input(_) => (Causality::Input, Variability::Continuous),
             Role::Output(_) => (Causality::Output, Variability::Continuous),
+            Role::Calculated(..) => (Causality::CalculatedParameter, Variability::Fixed),
             _ => (Causality::Parameter, Variability::Fixed),
         };
         Row {
@@ -314,7 +348,7 @@ impl Rows {
         let initial = match r.causality {
             Causality::Input => None,
             Causality::Parameter => Some(Initial::Exact),
-            Causality::Output => Some(Initial::Calculated),
+            Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
         };
         let value_reference = self.variables.len() as u32;
         self.variables.push(Variable {
@@ -522,10 +556,12 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             "initial_speed",
             "rad/s",
             Role::Control(Control::InitialSpeed),
-            "Input (sun s1) speed at the start; the train starts from the static solution at this speed.".into(),
+            "Input (sun s1) speed at the start, counter-clockwise positive (ahead); 0 starts from rest, a \
+             negative value runs astern. The train starts from the static solution at this speed and \
+             the start torques."
+                .into(),
         )
         .rpm()
-        .range(Ex(0.0), Un)
         .start(kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM)),
     );
     rows.push(
@@ -554,6 +590,58 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         .start(0.0)
         .not_initial(),
     );
+    for (name, id, text) in [
+        (
+            "input_inertia",
+            Control::InputInertia,
+            "Shaft-line inertia on the input shaft (engine, flywheel, coupling), attached rigidly to \
+             the sun s1: it joins the rigid-body rotation (free speed mode) and the sun's torsion.",
+        ),
+        (
+            "output_inertia",
+            Control::OutputInertia,
+            "Shaft-line inertia on the output shaft (propeller with entrained water, shafting), \
+             attached rigidly to the carrier H: it joins the rigid-body rotation and the carrier's torsion.",
+        ),
+    ] {
+        rows.push(
+            Row::real(name, "kg.m2", Role::Control(id), text.into())
+                .range(In(0.0), Un)
+                .start(0.0),
+        );
+    }
+
+    // Calculated parameters.
+    let train_inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
+    for (name, unit, id, value, text) in [
+        (
+            "ratio",
+            "1",
+            CalculatedId::Ratio,
+            ratio,
+            "Overall speed ratio i = omega_in/omega_out = 1 + u1*(1 + u2) (Willis, no slip).".to_string(),
+        ),
+        (
+            "train_inertia_input",
+            "kg.m2",
+            CalculatedId::TrainInertiaInput,
+            train_inertia / (ratio * ratio),
+            "The gear train's own rotational inertia referred to the input shaft, J/i^2 (every \
+             member turning with the kinematic speed ratio; input_inertia not included)."
+                .to_string(),
+        ),
+        (
+            "train_inertia_output",
+            "kg.m2",
+            CalculatedId::TrainInertiaOutput,
+            train_inertia,
+            "The gear train's own rotational inertia referred to the output shaft, J (output_inertia \
+             not included)."
+                .to_string(),
+        ),
+    ] {
+        rows.push(Row::real(name, unit, Role::Calculated(id, value), text).not_initial());
+    }
 
     // Scalar outputs.
     let out = |name: &str, unit, id, text: &str| {
@@ -574,6 +662,28 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             "rad/s",
             OutputId::OutputSpeed,
             "Speed of the output carrier H: Omega + d(theta_H)/dt.",
+        )
+        .rpm(),
+    );
+    rows.push(
+        out(
+            "input_speed_mean",
+            "rad/s",
+            OutputId::InputSpeedMean,
+            "Mean speed of the input sun s1 over the last communication step: its angle increment \
+             divided by the step size (before the first step: input_speed). Feed this back to an \
+             engine model: it carries no aliased mesh-frequency vibration.",
+        )
+        .rpm(),
+    );
+    rows.push(
+        out(
+            "output_speed_mean",
+            "rad/s",
+            OutputId::OutputSpeedMean,
+            "Mean speed of the output carrier H over the last communication step: its angle \
+             increment divided by the step size (before the first step: output_speed). Feed this back \
+             to a propeller model.",
         )
         .rpm(),
     );
@@ -608,6 +718,30 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         OutputId::OutputPower,
         "Power delivered into the carrier: output_torque*output_speed.",
     ));
+    for (k, stage) in [StageId::Differential, StageId::Encased].iter().enumerate() {
+        let planets = if k == 0 { n } else { m };
+        rows.push(out(
+            &format!("static_mesh_force_{}", stage.as_str()),
+            "N",
+            OutputId::StaticMeshForce(k),
+            &format!(
+                "Static transverse mesh force of the {} stage at the current input torque, \
+                 T/(N*r_b) with {planets} planets (negative when the torque is reversed).",
+                stage.as_str()
+            ),
+        ));
+    }
+    rows.push(
+        Row::integer(
+            "contact_loss",
+            Role::Output(OutputId::ContactLoss),
+            "1 if during the last communication step some mesh force had the opposite sign of its \
+             stage's static force (the tooth pair left its loaded flank: with backlash the teeth \
+             would separate; this zero-backlash linear model lets the other flank carry it), else 0."
+                .into(),
+        )
+        .variability(Variability::Discrete),
+    );
     for (k, stage) in [StageId::Differential, StageId::Encased].iter().enumerate() {
         let planets = if k == 0 { n } else { m };
         rows.push(out(
@@ -650,7 +784,11 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             &format!("mesh_force_{name}"),
             "N",
             OutputId::MeshForce(j),
-            &format!("Transverse line-of-action force of mesh {name}, both helices."),
+            &format!(
+                "Transverse line-of-action force of mesh {name}, both helices; positive on the drive \
+                 flank of forward operation. Negative: the coast flank carries the load (zero-backlash \
+                 linear model, the same mesh stiffness on both flanks)."
+            ),
         ));
     }
     for (j, name) in meshes.iter().enumerate() {
@@ -699,6 +837,26 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             .variability(Variability::Discrete),
         );
     }
+    for (j, name) in meshes.iter().enumerate() {
+        rows.push(out(
+            &format!("mesh_force_max_{name}"),
+            "N",
+            OutputId::MeshForceMax(j),
+            &format!(
+                "Largest force of mesh {name} over the internal steps of the last communication step \
+                 (before the first step: the current force)."
+            ),
+        ));
+        rows.push(out(
+            &format!("mesh_force_min_{name}"),
+            "N",
+            OutputId::MeshForceMin(j),
+            &format!(
+                "Smallest force of mesh {name} over the internal steps of the last communication step \
+                 (before the first step: the current force)."
+            ),
+        ));
+    }
     Ok(Table {
         variables: rows.variables,
         meshes,
@@ -721,6 +879,7 @@ pub const UNITS: &[UnitDefinition] = &[
     ("N/m", [1, 0, -2, 0], &[]),
     ("W", [1, 2, -3, 0], &[]),
     ("Pa.s", [1, -1, -1, 0], &[]),
+    ("kg.m2", [1, 2, 0, 0], &[]),
 ];
 
 #[cfg(test)]

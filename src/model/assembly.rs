@@ -35,12 +35,18 @@ pub enum CarrierSupport {
     Spring,
 }
 
-/// Modelling switches that are not gearbox data.
+/// Modelling switches and installation data that are not gearbox data.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelConfig {
     pub planet_support: PlanetSupport,
     pub carrier_support: CarrierSupport,
     pub gyroscopic: bool,
+    /// Shaft-line inertia on the input shaft (engine, flywheel, coupling) [kg·m²], attached
+    /// rigidly to the torsion of the sun s1.
+    pub input_inertia: f64,
+    /// Shaft-line inertia on the output shaft (propeller with entrained water, shafting)
+    /// [kg·m²], attached rigidly to the torsion of the carrier H.
+    pub output_inertia: f64,
 }
 
 impl Default for ModelConfig {
@@ -49,6 +55,8 @@ impl Default for ModelConfig {
             planet_support: PlanetSupport::Journal,
             carrier_support: CarrierSupport::Journal,
             gyroscopic: false,
+            input_inertia: 0.0,
+            output_inertia: 0.0,
         }
     }
 }
@@ -56,7 +64,8 @@ impl Default for ModelConfig {
 /// Operating point: input speed and the torques on the input sun and the output carrier.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OperatingPoint {
-    /// Input (sun s1) speed [rad/s], > 0 (counter-clockwise).
+    /// Input (sun s1) speed [rad/s], counter-clockwise positive (ahead); zero and negative
+    /// (astern) speeds are allowed.
     pub input_speed: f64,
     /// Torque on the sun s1 [N·m].
     pub input_torque: f64,
@@ -219,6 +228,12 @@ pub struct System {
     pub centripetal: DMatrix<f64>,
     /// Static generalized forces: input and load torques, centrifugal planet forces.
     pub force: DVector<f64>,
+    /// Centrifugal planet forces per unit carrier speed squared [N·s²]: the part of `force` that
+    /// is Ω²·`centrifugal` (the integrator rescales it as the speed changes).
+    pub centrifugal: DVector<f64>,
+    /// Mesh angle per carrier angle, differential and encased stage [rad/rad]: Z_s1(i − 1) and
+    /// Z_r2. A geometric constant: the mesh angles follow the rigid-body rotation either way.
+    pub mesh_angle_per_carrier_angle: [f64; 2],
     pub meshes: Vec<Mesh>,
     pub planet_bearings: Vec<PlanetBearing>,
     /// Torsional couplings between floating members and shafts.
@@ -243,7 +258,7 @@ pub enum AssemblyError {
         context: String,
         source: super::bearing::BearingError,
     },
-    #[error("input speed {0} rad/s is outside the allowed range: finite and > 0")]
+    #[error("input speed {0} rad/s is outside the allowed range: a finite value")]
     Speed(f64),
     #[error("{0}")]
     Invalid(String),
@@ -341,6 +356,14 @@ fn planet_bearing_coefficients(
     let omega = held_journal_speed(relative_spin.abs(), gb, label, notes);
     let eps = match params.mode {
         BearingMode::Paper => params.eccentricity,
+        BearingMode::SelfConsistent if load.norm() < MIN_SELF_CONSISTENT_LOAD => {
+            notes.push(format!(
+                "{label}: the static load {:.3e} N is below {MIN_SELF_CONSISTENT_LOAD} N; the self-consistent \
+                 eccentricity ratio is held at {MIN_SELF_CONSISTENT_ECCENTRICITY}",
+                load.norm()
+            ));
+            MIN_SELF_CONSISTENT_ECCENTRICITY
+        }
         BearingMode::SelfConsistent => {
             let eps = bearing
                 .eccentricity_for_load(load.norm(), omega, gb.model.max_eccentricity)
@@ -354,11 +377,12 @@ fn planet_bearing_coefficients(
             eps
         }
     };
-    let mut c = bearing.coefficients(eps, omega).map_err(err)?;
-    // The short-bearing forms assume rotation from u to v (CCW in the oriented frame).
-    if relative_spin < 0.0 {
-        c = c.mirrored();
-    }
+    // The short-bearing forms assume rotation from u to v (CCW in the oriented frame); the
+    // other sense mirrors them, continuously through a standstill.
+    let c = bearing
+        .coefficients(eps, omega)
+        .map_err(err)?
+        .with_rotation(rotation_factor(relative_spin, gb));
     // Without load (zero torque) no direction is preferred: keep the bearing frame.
     let direction = if load.norm() > 0.0 {
         load
@@ -367,6 +391,17 @@ fn planet_bearing_coefficients(
     };
     Ok((c.oriented(direction), eps, omega))
 }
+
+/// Sense of rotation for the oil-film coefficients: sign(ω) at and above the low-speed hold,
+/// ω/ω_min below it (continuous through zero; see `Coefficients::with_rotation`).
+fn rotation_factor(omega: f64, gb: &Gearbox) -> f64 {
+    (omega / gb.model.min_journal_speed).clamp(-1.0, 1.0)
+}
+
+/// Below this static load a self-consistent bearing has no meaningful equilibrium [N].
+const MIN_SELF_CONSISTENT_LOAD: f64 = 1e-6;
+/// Eccentricity ratio used for a self-consistent bearing below `MIN_SELF_CONSISTENT_LOAD`.
+const MIN_SELF_CONSISTENT_ECCENTRICITY: f64 = 1e-3;
 
 /// Journal speed with the low-speed hold (issue: coefficients vanish as ω → 0).
 fn held_journal_speed(omega: f64, gb: &Gearbox, label: &str, notes: &mut Vec<String>) -> f64 {
@@ -440,8 +475,18 @@ pub fn assemble(
     config: &ModelConfig,
     op: &OperatingPoint,
 ) -> Result<System, AssemblyError> {
-    if !(op.input_speed.is_finite() && op.input_speed > 0.0) {
+    if !op.input_speed.is_finite() {
         return Err(AssemblyError::Speed(op.input_speed));
+    }
+    for (name, v) in [
+        ("input inertia", config.input_inertia),
+        ("output inertia", config.output_inertia),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(AssemblyError::Invalid(format!(
+                "{name} = {v} kg·m² is outside the allowed range: finite and >= 0"
+            )));
+        }
     }
     for (name, v) in [
         ("input torque", op.input_torque),
@@ -473,6 +518,7 @@ pub fn assemble(
     let omega = speeds.carrier;
     let (fm1, fm2) = kinematics::mesh_frequencies(gb, op.input_speed);
     let (fs1, fs2) = kinematics::static_mesh_forces(gb, &g1, &g2, op.input_torque);
+    let bearing_loads = planet_bearing_loads(gb, &[g1, g2], op.input_torque, omega);
     let zs = gb.model.support_damping_ratio;
     let mut notes = Vec::new();
 
@@ -485,6 +531,7 @@ pub fn assemble(
         centripetal: DMatrix::zeros(n, n),
     };
     let mut force = DVector::zeros(n);
+    let mut centrifugal = DVector::zeros(n);
 
     // Bodies.
     bld.body(layout.sun1, d.sun.mass, d.sun.inertia);
@@ -534,6 +581,7 @@ pub fn assemble(
                     context: label.into(),
                     source,
                 })?
+                .with_rotation(rotation_factor(omega, gb))
                 .rotation_invariant();
             let d_iso = 0.5 * (coeffs.d[(0, 0)] + coeffs.d[(1, 1)]);
             let j = Matrix2::new(0.0, -1.0, 1.0, 0.0);
@@ -695,22 +743,20 @@ pub fn assemble(
             let mut b = DMatrix::zeros(2, n);
             b[(0, p + X)] = 1.0;
             b[(1, p + Y)] = 1.0;
-            let centrifugal = if stage_id == StageId::Differential {
+            let per_speed_squared = if stage_id == StageId::Differential {
                 let h = layout.carrier;
                 b[(0, h + X)] = -psi.cos();
                 b[(0, h + Y)] = -psi.sin();
                 b[(1, h + X)] = psi.sin();
                 b[(1, h + Y)] = -psi.cos();
                 b[(1, h + THETA)] = -geom.centre_distance;
-                st.planet.mass * geom.centre_distance * omega * omega
+                st.planet.mass * geom.centre_distance
             } else {
                 0.0
             };
-            force[p + X] += centrifugal;
-            let load = Vector2::new(
-                centrifugal,
-                frame.sense * 2.0 * fs * geom.pressure_angle.cos(),
-            );
+            let load = bearing_loads[usize::from(stage_id == StageId::Encased)];
+            force[p + X] += load.x;
+            centrifugal[p + X] += per_speed_squared;
             let label = format!("{} planet bearing {}", stage_id.as_str(), i + 1);
             let (k, dm, eps, w) = match config.planet_support {
                 PlanetSupport::Journal => {
@@ -762,6 +808,11 @@ pub fn assemble(
         }
     }
 
+    // Shaft-line inertias, after the coupling damping: they belong to the installation, not to
+    // the gearbox, and leave its damping unchanged.
+    bld.mass[(layout.sun1 + THETA, layout.sun1 + THETA)] += config.input_inertia;
+    bld.mass[(layout.carrier + THETA, layout.carrier + THETA)] += config.output_inertia;
+
     // Torques.
     force[layout.sun1 + THETA] += op.input_torque;
     force[layout.carrier + THETA] -= op.load_torque;
@@ -780,6 +831,11 @@ pub fn assemble(
         stiffness: bld.stiffness,
         centripetal: bld.centripetal,
         force,
+        centrifugal,
+        mesh_angle_per_carrier_angle: [
+            d.sun_teeth as f64 * (ratios.overall - 1.0),
+            e.ring_teeth as f64,
+        ],
         meshes,
         planet_bearings,
         couplings,
@@ -788,6 +844,27 @@ pub fn assemble(
         static_mesh_force: [fs1, fs2],
         notes,
     })
+}
+
+/// Static force a planet exerts on its pin, in planet (ζ radial, η tangential) coordinates [N],
+/// for the differential and the encased stage: the centrifugal force M_p·r_c·Ω² (differential
+/// planets only) and 2·F_s·cos α_t on the loaded flank (physics.md §8; its sign follows the
+/// input torque).
+pub fn planet_bearing_loads(
+    gb: &Gearbox,
+    geometry: &[StageGeometry; 2],
+    input_torque: f64,
+    carrier_speed: f64,
+) -> [Vector2<f64>; 2] {
+    let [g1, g2] = geometry;
+    let (fs1, fs2) = kinematics::static_mesh_forces(gb, g1, g2, input_torque);
+    [
+        Vector2::new(
+            gb.differential.planet.mass * g1.centre_distance * carrier_speed * carrier_speed,
+            2.0 * fs1 * g1.pressure_angle.cos(),
+        ),
+        Vector2::new(0.0, -2.0 * fs2 * g2.pressure_angle.cos()),
+    ]
 }
 
 /// Kinematic rigid-body motion for a unit carrier rotation (physics.md §1.1, §3.6): every

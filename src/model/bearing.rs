@@ -155,6 +155,21 @@ impl Coefficients {
         }
     }
 
+    /// Coefficients for a signed rotation factor `s` ∈ [−1, 1]: the mirror-even part (uu, vv)
+    /// is kept and the mirror-odd part (uv, vu), which the rotation creates, is multiplied by
+    /// `s`. s = 1 gives `self`, s = −1 gives [`Coefficients::mirrored`]; a journal speed below the
+    /// low-speed hold uses s = ω/ω_min, so that the coefficients pass continuously through a
+    /// standstill and a reversal (the cross-coupling vanishes with the speed, the direct terms
+    /// stay at their held value).
+    pub fn with_rotation(&self, s: f64) -> Coefficients {
+        let part =
+            |m: &Matrix2<f64>| Matrix2::new(m[(0, 0)], s * m[(0, 1)], s * m[(1, 0)], m[(1, 1)]);
+        Coefficients {
+            k: part(&self.k),
+            d: part(&self.d),
+        }
+    }
+
     /// Rotate from the (u, v) bearing frame into a body frame where the load (force the planet
     /// exerts on the pin) has direction `load` (need not be unit; must be non-zero):
     /// v̂ = +load/|load|, û = v̂ rotated by −90°, R = (û v̂) as columns, K_body = R·K·Rᵀ, same for D

@@ -51,8 +51,9 @@ pub enum StaticError {
     Singular,
 }
 
-/// Solves K̄ q = F subject to (M r)ᵀ q = 0.
-pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
+/// Solves K̄ q + M r λ = f subject to (M r)ᵀ q = 0: the elastic deflection under a generalized
+/// force f and the generalized torque the constraint takes (zero when f is balanced).
+fn constrained(sys: &System, f: &DVector<f64>) -> Result<(DVector<f64>, f64), StaticError> {
     let n = sys.dof();
     let mr = &sys.mass * &sys.rigid_body;
     let scale = sys.stiffness.diagonal().abs().max() / mr.abs().max();
@@ -63,13 +64,23 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
         a[(n, i)] = mr[i] * scale;
     }
     let mut rhs = DVector::zeros(n + 1);
-    rhs.rows_mut(0, n).copy_from(&sys.force);
+    rhs.rows_mut(0, n).copy_from(f);
     let x = a.lu().solve(&rhs).ok_or(StaticError::Singular)?;
     if x.iter().any(|v| !v.is_finite()) {
         return Err(StaticError::Singular);
     }
-    let q = x.rows(0, n).into_owned();
-    let constraint_torque = x[n] * scale * mr.norm();
+    Ok((x.rows(0, n).into_owned(), x[n] * scale * mr.norm()))
+}
+
+/// Elastic static deflection at mean stiffness under a generalized force f, M-orthogonal to the
+/// rigid-body rotation (the time integrator's re-assemblies carry its change over).
+pub fn elastic_deflection(sys: &System, f: &DVector<f64>) -> Result<DVector<f64>, StaticError> {
+    Ok(constrained(sys, f)?.0)
+}
+
+/// Solves K̄ q = F subject to (M r)ᵀ q = 0.
+pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
+    let (q, constraint_torque) = constrained(sys, &sys.force)?;
 
     let meshes: Vec<MeshForce> = sys
         .meshes

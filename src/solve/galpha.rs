@@ -176,6 +176,12 @@ impl GeneralizedAlpha {
         &self.deflections
     }
 
+    /// Sets the constant generalized force F for the following steps (the force at the end of
+    /// the next step; the force at its start is carried by the history term).
+    pub fn set_force(&mut self, force: &DVector<f64>) {
+        self.model.force.copy_from(force);
+    }
+
     /// Sets displacement and velocity at driving angle Φ and speed Ω; the acceleration follows
     /// from the equation of motion.
     pub fn set_state(&mut self, d: &DVector<f64>, v: &DVector<f64>, phi: f64, omega: f64) {
@@ -322,20 +328,17 @@ impl GeneralizedAlpha {
 
         project(&model.meshes, &self.d, &mut b.wd);
         project(&model.meshes, &self.v, &mut b.wv);
-        let mut worst = 0.0_f64;
+        let mut within = true;
         for (j, mesh) in model.meshes.iter().enumerate() {
             let delta = b.wd[j] + b.err[j];
             self.deflections[j] = delta;
-            worst = worst.max(delta.abs());
+            // Written so that a NaN deflection fails (f64::max would drop it).
+            within &= delta.abs() < limit;
             self.forces[j] = mesh.output_scale
                 * (mesh.k0 * (1.0 + b.stiff_rel[j]) * delta
                     + mesh.damping * (b.wv[j] + b.err_rate[j]));
         }
-        if worst < limit {
-            Ok(())
-        } else {
-            Err(Divergence)
-        }
+        if within { Ok(()) } else { Err(Divergence) }
     }
 
     /// D_j, e_j, e_j' of every mesh at driving angle φ and speed Ω: one sin/cos per stage,

@@ -183,13 +183,34 @@ pub struct Prepared {
 }
 
 pub fn prepare(a: &ModelArgs) -> Result<Prepared, Failure> {
+    finite_positive("speed", a.speed)?;
+    prepare_at(a, None)
+}
+
+/// Like `prepare`, at any finite speed (zero: from rest, negative: astern) and, if given, with
+/// explicit (input, load) torques instead of the constant-power ones.
+pub fn prepare_at(a: &ModelArgs, torques: Option<(f64, f64)>) -> Result<Prepared, Failure> {
     let gearbox = if a.config.as_os_str() == "gearboxes/reference.toml" && !a.config.exists() {
         Gearbox::from_toml_str(model::params::REFERENCE_TOML, &a.set)?
     } else {
         Gearbox::load(&a.config, &a.set)?
     };
-    finite_positive("speed", a.speed)?;
-    finite_positive("power", a.power)?;
+    if !a.speed.is_finite() {
+        return Err(fail(format!(
+            "--speed = {} is outside the allowed range: a finite value",
+            a.speed
+        )));
+    }
+    for (name, v) in [
+        ("input-inertia", a.input_inertia),
+        ("output-inertia", a.output_inertia),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(fail(format!(
+                "--{name} = {v} kg·m² is outside the allowed range: finite and >= 0"
+            )));
+        }
+    }
     let config = ModelConfig {
         planet_support: match a.bearing {
             SupportArg::Journal => PlanetSupport::Journal,
@@ -200,8 +221,27 @@ pub fn prepare(a: &ModelArgs) -> Result<Prepared, Failure> {
             SupportArg::Spring => CarrierSupport::Spring,
         },
         gyroscopic: a.gyroscopic || gearbox.model.gyroscopic,
+        input_inertia: a.input_inertia,
+        output_inertia: a.output_inertia,
     };
-    let op = OperatingPoint::from_power(&gearbox, a.speed, a.power * 1e3);
+    let op = match torques {
+        Some((input_torque, load_torque)) => OperatingPoint {
+            input_speed: model::kinematics::rpm_to_rad_s(a.speed),
+            input_torque,
+            load_torque,
+        },
+        None => {
+            finite_positive("power", a.power)?;
+            if a.speed == 0.0 {
+                return Err(fail(
+                    "--speed = 0 needs explicit torques (--input-torque, --load-torque or --schedule): \
+                     constant power has no torque at rest"
+                        .to_string(),
+                ));
+            }
+            OperatingPoint::from_power(&gearbox, a.speed, a.power * 1e3)
+        }
+    };
     let system = model::assemble(&gearbox, &config, &op)?;
     Ok(Prepared {
         gearbox,

@@ -118,6 +118,22 @@ pub struct ModelArgs {
     /// Include the Coriolis and centripetal terms of the carrier frame (physics.md §3.5)
     #[arg(long)]
     pub gyroscopic: bool,
+    /// Shaft-line inertia on the input shaft (engine, flywheel, coupling) [kg·m²], attached rigidly to the sun s1
+    #[arg(
+        long,
+        value_name = "KG_M2",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub input_inertia: f64,
+    /// Shaft-line inertia on the output shaft (propeller, entrained water, shafting) [kg·m²], attached rigidly to the carrier H
+    #[arg(
+        long,
+        value_name = "KG_M2",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub output_inertia: f64,
     /// Override a parameter: --set differential.planet_bearing.eccentricity=0.55 (repeatable)
     #[arg(long = "set", value_name = "PATH=VALUE")]
     pub set: Vec<String>,

@@ -1,23 +1,28 @@
 //! Time integration of the gearbox: the solver the FMU drives inside every communication step.
 //!
 //! * The motion is split into the rigid-body rotation of the train (carrier angle Φ and speed
-//!   Ω, driven by i·T_D − T_L through the total inertia J = rᵀMr referred to the carrier) and
-//!   the elastic part d, M-orthogonal to r, driven by the projected static force
-//!   P F = F − M r (rᵀF)/J and the mesh error excitation. Mesh angles follow the integrated
-//!   rotation: φ_j = Z_j Φ − 2πγ_j, Z_1 = Z_s1(i − 1), Z_2 = Z_s2·u2 mesh cycles per carrier radian.
-//!   The Euler force of a changing carrier speed on the rotating frame is neglected.
+//!   Ω, driven by i·T_D − T_L through the total inertia J = rᵀMr referred to the carrier,
+//!   attached shaft-line inertias included) and the elastic part d, driven by the projected
+//!   force P F = F − M r (rᵀF)/J and the mesh error excitation. Mesh angles follow the
+//!   integrated rotation in either direction: φ_j = Z_j Φ − 2πγ_j with Z_1 = Z_s1(i − 1),
+//!   Z_2 = Z_r2 mesh radians per carrier radian. The Euler force of a changing carrier speed on
+//!   the rotating frame is neglected.
 //! * The elastic part is integrated by generalized-α (`galpha`), second order, unconditionally
 //!   stable, with user-set ρ∞.
-//! * Speed-dependent terms (bearing coefficients, centrifugal force, carrier-bearing and
-//!   gyroscopic terms) and the torque-dependent ones (bearing load direction, self-consistent
-//!   eccentricity, projected torques) are re-assembled when the carrier speed has moved by more
-//!   than `Settings::speed_tolerance` (relative) or an input torque by more than
-//!   `Settings::torque_tolerance` (relative to the larger of old and new) since the last
-//!   assembly; the acceleration is then re-initialised from the equation of motion.
+//! * What is linear in the inputs acts at every internal step: the input and load torques (with
+//!   optional linear ramps) and the centrifugal planet force Ω²·f_c enter the force vector
+//!   through fixed projected basis vectors. Only the genuinely nonlinear dependencies wait for a
+//!   re-assembly (`reassembly.rs`): the oil-film coefficients and carrier-bearing terms on the
+//!   speed, the bearing orientation (and the self-consistent eccentricity) on the load, the
+//!   gyroscopic terms on the speed. A re-assembly carries the elastic state over
+//!   quasi-statically (the change of the static deflection is added), so no output steps.
 //! * Time is t_start + k·h with an integer k: `advance(duration)` covers the interval exactly
-//!   with h = duration / ceil(duration / h_nominal).
+//!   with h = duration / ceil(duration / h_nominal), re-planned after a re-assembly.
+
+mod reassembly;
 
 use super::galpha::{GeneralizedAlpha, LinearModel, MeshTerm};
+use crate::model::dofs::THETA;
 use crate::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble, statics};
 use nalgebra::DVector;
 use std::f64::consts::PI;
@@ -39,10 +44,12 @@ pub struct Settings {
     /// High-frequency spectral radius ρ∞ ∈ [0, 1]; 1 is the trapezoidal (average acceleration) rule.
     pub rho_inf: f64,
     pub speed_mode: SpeedMode,
-    /// Relative change of the carrier speed that triggers a re-assembly.
+    /// Relative change of the carrier speed that triggers a re-assembly (relative to the speed,
+    /// but at least to the speed at which the fastest journal reaches the low-speed hold).
     pub speed_tolerance: f64,
-    /// Relative change of an input torque that triggers a re-assembly.
-    pub torque_tolerance: f64,
+    /// Change of a planet-bearing load that triggers a re-assembly: its direction in rad, and
+    /// (self-consistent bearings) its magnitude relative to the larger of old and new.
+    pub load_tolerance: f64,
 }
 
 impl Default for Settings {
@@ -52,7 +59,7 @@ impl Default for Settings {
             rho_inf: 0.9,
             speed_mode: SpeedMode::Prescribed,
             speed_tolerance: 0.005,
-            torque_tolerance: 0.02,
+            load_tolerance: 0.01,
         }
     }
 }
@@ -73,7 +80,7 @@ impl Settings {
         }
         for (name, v) in [
             ("speed tolerance", self.speed_tolerance),
-            ("torque tolerance", self.torque_tolerance),
+            ("load tolerance", self.load_tolerance),
         ] {
             if !(v > 0.0 && v < 1.0) {
                 return Err(SimError::Invalid(format!(
@@ -91,10 +98,6 @@ pub enum SimError {
         "the response diverged at t = {time} s (parametric instability or an unstable operating point)"
     )]
     Diverged { time: f64 },
-    #[error(
-        "the free-running train stopped or reversed at t = {time} s (carrier speed {speed} rad/s); the model assumes forward rotation"
-    )]
-    SpeedOutOfRange { time: f64, speed: f64 },
     #[error("{0}")]
     Invalid(String),
     #[error("model: {0}")]
@@ -103,10 +106,8 @@ pub enum SimError {
 
 /// Mesh deflection beyond which the response is declared divergent [m] (≈100× a static deflection).
 pub const DIVERGENCE_DEFLECTION: f64 = 1e-2;
-/// Internal steps one `advance` may take (a guard against a runaway free speed).
+/// Internal steps one step plan may take (a guard against a runaway free speed).
 pub const MAX_STEPS_PER_ADVANCE: u64 = 50_000_000;
-/// Lowest carrier speed used to assemble speed-dependent terms [rad/s].
-const MIN_ASSEMBLY_SPEED: f64 = 1e-3;
 /// Natural frequencies up to this multiple of the highest retained mesh harmonic are resolved.
 const MODAL_BAND: f64 = 4.0;
 /// Oversampling of those natural frequencies relative to `steps_per_period`: lightly damped
@@ -126,15 +127,24 @@ pub struct State {
     pub a: Vec<f64>,
     /// C v + K(t) d − F(t) at the current time (generalized-α history term).
     pub history: Vec<f64>,
+    /// Torques at `torque_time` and their rates: T(t) = T + rate·(t − torque_time) [N·m, N·m/s].
     pub input_torque: f64,
     pub load_torque: f64,
-    /// Carrier speed, input speed and torques at which the speed-dependent terms were last
-    /// assembled (the input speed is kept as given, so a restored state re-assembles exactly).
+    pub input_torque_rate: f64,
+    pub load_torque_rate: f64,
+    pub torque_time: f64,
+    /// Carrier speed, input speed and torques at which the speed- and load-dependent terms were
+    /// last assembled (the input speed is kept as given, so a restored state re-assembles exactly).
     pub assembled_speed: f64,
     pub assembled_input_speed: f64,
     pub assembled_input_torque: f64,
     pub assembled_load_torque: f64,
+    /// Undamped natural frequencies used by the step rule [Hz] and the carrier speed they were
+    /// computed at (they are refreshed less often than the assembly).
+    pub natural_frequencies: Vec<f64>,
+    pub modal_speed: f64,
     pub steps: u64,
+    pub reassemblies: u64,
 }
 
 /// What an observer sees after every step.
@@ -149,6 +159,21 @@ pub struct StepView<'a> {
     /// Elastic displacement and velocity.
     pub displacement: &'a DVector<f64>,
     pub velocity: &'a DVector<f64>,
+    /// Torques acting at the end of the step [N·m].
+    pub input_torque: f64,
+    pub load_torque: f64,
+    /// Whether the system was re-assembled right after the previous step.
+    pub reassembled: bool,
+}
+
+/// The projected force vectors that the inputs scale: P F = base + ΔT_D·input + ΔT_L·load +
+/// Δ(Ω²)·centrifugal, deltas against the assembled point.
+#[derive(Debug, Clone)]
+struct ForceBasis {
+    base: DVector<f64>,
+    input: DVector<f64>,
+    load: DVector<f64>,
+    centrifugal: DVector<f64>,
 }
 
 /// Time integrator of one gearbox.
@@ -159,31 +184,18 @@ pub struct Simulator {
     sys: System,
     core: GeneralizedAlpha,
     inertia: f64,
-    /// Undamped natural frequencies of the mean system, ascending [Hz].
-    natural_frequencies: Vec<f64>,
+    forces: ForceBasis,
     state: State,
 }
 
 /// The integrator's linear model of an assembled system: projected static force, meshes in
 /// sparse form, reported forces transverse.
 pub fn linear_model(sys: &System) -> LinearModel {
-    let r = &sys.rigid_body;
-    let mr = &sys.mass * r;
-    let inertia = r.dot(&mr);
-    let force = &sys.force - &mr * (r.dot(&sys.force) / inertia);
-    let carrier = sys.speeds.carrier;
-    let cycles_of = |stage| {
-        sys.meshes
-            .iter()
-            .find(|m| m.stage == stage)
-            .map(|m| m.frequency_hz * 2.0 * PI / carrier)
-            .unwrap_or(0.0)
-    };
     LinearModel {
         mass: sys.mass.diagonal(),
         damping: &sys.damping + &sys.gyroscopic,
         stiffness: sys.stiffness.clone(),
-        force,
+        force: projected(sys, &sys.force),
         meshes: sys
             .meshes
             .iter()
@@ -209,10 +221,31 @@ pub fn linear_model(sys: &System) -> LinearModel {
                 output_scale: m.cos_base_helix,
             })
             .collect(),
-        cycles: [
-            cycles_of(StageId::Differential),
-            cycles_of(StageId::Encased),
-        ],
+        cycles: sys.mesh_angle_per_carrier_angle,
+    }
+}
+
+/// P f = f − M r (rᵀf)/J: the part of a force that deforms the train.
+fn projected(sys: &System, f: &DVector<f64>) -> DVector<f64> {
+    let r = &sys.rigid_body;
+    let mr = &sys.mass * r;
+    f - &mr * (r.dot(f) / r.dot(&mr))
+}
+
+impl ForceBasis {
+    fn of(sys: &System) -> ForceBasis {
+        let n = sys.dof();
+        let unit = |i: usize, sign: f64| {
+            let mut e = DVector::zeros(n);
+            e[i] = sign;
+            projected(sys, &e)
+        };
+        ForceBasis {
+            base: projected(sys, &sys.force),
+            input: unit(sys.layout.sun1 + THETA, 1.0),
+            load: unit(sys.layout.carrier + THETA, -1.0),
+            centrifugal: projected(sys, &sys.centrifugal),
+        }
     }
 }
 
@@ -228,6 +261,7 @@ impl Simulator {
         settings.validate()?;
         let sys = assemble(gearbox, config, op).map_err(|e| SimError::Model(e.to_string()))?;
         let stat = statics::solve(&sys).map_err(|e| SimError::Model(e.to_string()))?;
+        let natural_frequencies = reassembly::natural_frequencies(&sys)?;
         let n = sys.dof();
         let state = State {
             time: 0.0,
@@ -239,11 +273,17 @@ impl Simulator {
             history: vec![0.0; n],
             input_torque: op.input_torque,
             load_torque: op.load_torque,
+            input_torque_rate: 0.0,
+            load_torque_rate: 0.0,
+            torque_time: 0.0,
             assembled_speed: sys.speeds.carrier,
             assembled_input_speed: op.input_speed,
             assembled_input_torque: op.input_torque,
             assembled_load_torque: op.load_torque,
+            natural_frequencies,
+            modal_speed: sys.speeds.carrier,
             steps: 0,
+            reassemblies: 0,
         };
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
         sim.core
@@ -274,6 +314,11 @@ impl Simulator {
                 state.d.len()
             )));
         }
+        if state.natural_frequencies.iter().any(|f| !f.is_finite()) {
+            return Err(SimError::Invalid(
+                "saved state has non-finite natural frequencies".into(),
+            ));
+        }
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
         let s = &sim.state;
         sim.core.restore(
@@ -284,6 +329,8 @@ impl Simulator {
             s.carrier_angle,
             s.carrier_speed,
         );
+        sim.core
+            .set_force(&sim.force_now(sim.state.time, sim.state.carrier_speed));
         Ok(sim)
     }
 
@@ -295,18 +342,15 @@ impl Simulator {
         state: State,
     ) -> Simulator {
         let model = linear_model(&sys);
-        let r = &sys.rigid_body;
-        let inertia = r.dot(&(&sys.mass * r));
-        let natural_frequencies =
-            crate::model::modes::natural_frequencies(&sys).unwrap_or_default();
+        let inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
         Simulator {
             gearbox: gearbox.clone(),
             config: *config,
             settings,
             core: GeneralizedAlpha::new(model, settings.rho_inf),
+            forces: ForceBasis::of(&sys),
             sys,
             inertia,
-            natural_frequencies,
             state,
         }
     }
@@ -329,12 +373,25 @@ impl Simulator {
         &self.settings
     }
 
+    pub fn gearbox(&self) -> &Gearbox {
+        &self.gearbox
+    }
+
+    pub fn config(&self) -> &ModelConfig {
+        &self.config
+    }
+
     pub fn time(&self) -> f64 {
         self.state.time
     }
 
     pub fn steps(&self) -> u64 {
         self.state.steps
+    }
+
+    /// Number of re-assemblies since the start.
+    pub fn reassemblies(&self) -> u64 {
+        self.state.reassemblies
     }
 
     pub fn carrier_speed(&self) -> f64 {
@@ -345,12 +402,13 @@ impl Simulator {
         self.state.carrier_angle
     }
 
-    /// Total rotational inertia of the train referred to the carrier, J = rᵀMr [kg·m²].
+    /// Total rotational inertia referred to the carrier, J = rᵀMr [kg·m²]: the train and the
+    /// attached shaft-line inertias (i²·J_in + J_out).
     pub fn reduced_inertia(&self) -> f64 {
         self.inertia
     }
 
-    /// Elastic displacement and velocity (M-orthogonal to the rigid-body rotation).
+    /// Elastic displacement and velocity (the motion relative to the rigid-body rotation).
     pub fn displacement(&self) -> &DVector<f64> {
         self.core.displacement()
     }
@@ -369,25 +427,77 @@ impl Simulator {
         self.core.mesh_deflections()
     }
 
+    /// Input torque acting now [N·m] (the ramp evaluated at the current time).
     pub fn input_torque(&self) -> f64 {
-        self.state.input_torque
+        self.torques_at(self.state.time).0
     }
 
+    /// Load torque acting now [N·m].
     pub fn load_torque(&self) -> f64 {
-        self.state.load_torque
+        self.torques_at(self.state.time).1
     }
 
+    /// Sets constant torques from now on.
     pub fn set_torques(&mut self, input_torque: f64, load_torque: f64) -> Result<(), SimError> {
-        for (name, v) in [("input torque", input_torque), ("load torque", load_torque)] {
+        self.set_torque_ramps(input_torque, load_torque, 0.0, 0.0)
+    }
+
+    /// Sets torques that change linearly from now on: T(t) = T + rate·(t − now) [N·m, N·m/s].
+    pub fn set_torque_ramps(
+        &mut self,
+        input_torque: f64,
+        load_torque: f64,
+        input_rate: f64,
+        load_rate: f64,
+    ) -> Result<(), SimError> {
+        for (name, v, unit) in [
+            ("input torque", input_torque, "N·m"),
+            ("load torque", load_torque, "N·m"),
+            ("input torque rate", input_rate, "N·m/s"),
+            ("load torque rate", load_rate, "N·m/s"),
+        ] {
             if !v.is_finite() {
                 return Err(SimError::Invalid(format!(
-                    "{name} = {v} is outside the allowed range: a finite value [N·m]"
+                    "{name} = {v} is outside the allowed range: a finite value [{unit}]"
                 )));
             }
         }
-        self.state.input_torque = input_torque;
-        self.state.load_torque = load_torque;
+        let s = &mut self.state;
+        s.input_torque = input_torque;
+        s.load_torque = load_torque;
+        s.input_torque_rate = input_rate;
+        s.load_torque_rate = load_rate;
+        s.torque_time = s.time;
         Ok(())
+    }
+
+    fn torques_at(&self, t: f64) -> (f64, f64) {
+        let s = &self.state;
+        let dt = t - s.torque_time;
+        (
+            s.input_torque + s.input_torque_rate * dt,
+            s.load_torque + s.load_torque_rate * dt,
+        )
+    }
+
+    fn ramping(&self) -> bool {
+        self.state.input_torque_rate != 0.0 || self.state.load_torque_rate != 0.0
+    }
+
+    /// Projected force at time t and carrier speed Ω.
+    fn force_now(&self, t: f64, omega: f64) -> DVector<f64> {
+        let (td, tl) = self.torques_at(t);
+        let s = &self.state;
+        let b = &self.forces;
+        let mut f = b.base.clone();
+        f.axpy(td - s.assembled_input_torque, &b.input, 1.0);
+        f.axpy(tl - s.assembled_load_torque, &b.load, 1.0);
+        f.axpy(
+            omega * omega - s.assembled_speed * s.assembled_speed,
+            &b.centrifugal,
+            1.0,
+        );
+        f
     }
 
     /// Nominal step at the current speed: one period of the resolved frequency divided by
@@ -397,17 +507,28 @@ impl Simulator {
     /// the lightly damped modes, which the mesh harmonic alone under-resolves (measured at 16
     /// steps per period, dynamic RMS against a step-halved run: 4.5 % at 500 r/min and 1.4 % at
     /// 3000 r/min with springs under the mesh rule alone; 0.2 % and 0.34 % with this rule).
+    /// Near a standstill the mesh harmonic is taken as at least the lowest elastic natural
+    /// frequency, so that torque changes still excite resolved modes.
     pub fn nominal_step(&self) -> f64 {
         1.0 / (self.resolved_frequency() * self.settings.steps_per_period as f64)
     }
 
     /// The frequency the nominal step resolves [Hz].
     pub fn resolved_frequency(&self) -> f64 {
-        let omega = self.state.carrier_speed.abs().max(MIN_ASSEMBLY_SPEED);
         let c = self.core.model().cycles;
-        let mesh =
-            self.gearbox.model.stiffness_harmonics as f64 * c[0].max(c[1]) * omega / (2.0 * PI);
+        let omega = self.state.carrier_speed.abs();
+        let lowest = self
+            .state
+            .natural_frequencies
+            .iter()
+            .copied()
+            .find(|&f| f > 0.0)
+            .unwrap_or(0.0);
+        let mesh = (self.gearbox.model.stiffness_harmonics as f64 * c[0].max(c[1]) * omega
+            / (2.0 * PI))
+            .max(lowest);
         let modal = self
+            .state
             .natural_frequencies
             .iter()
             .copied()
@@ -416,10 +537,25 @@ impl Simulator {
         mesh.max(MODAL_OVERSAMPLING * modal)
     }
 
-    /// Number of steps and step size that cover `duration` exactly.
+    /// Number of steps and step size that cover `duration` exactly at the current speed.
     pub fn step_plan(&self, duration: f64) -> (u64, f64) {
         let n = (duration / self.nominal_step() - 1e-9).ceil().max(1.0);
-        (n as u64, duration / n)
+        if n.is_finite() && n < u64::MAX as f64 {
+            (n as u64, duration / n)
+        } else {
+            (u64::MAX, 0.0)
+        }
+    }
+
+    fn checked_plan(&self, duration: f64) -> Result<(u64, f64), SimError> {
+        let (steps, h) = self.step_plan(duration);
+        if steps > MAX_STEPS_PER_ADVANCE || !(h > 0.0) {
+            return Err(SimError::Invalid(format!(
+                "the interval of {duration} s needs {steps} internal steps (more than {MAX_STEPS_PER_ADVANCE}); \
+                 advance in shorter intervals"
+            )));
+        }
+        Ok((steps, h))
     }
 
     /// Integrates over [t, t + duration], calling `observe` after every step. On divergence the
@@ -434,106 +570,71 @@ impl Simulator {
                 "step duration = {duration} is outside the allowed range: finite and > 0"
             )));
         }
-        self.maybe_reassemble()?;
-        let (steps, h) = self.step_plan(duration);
-        if steps > MAX_STEPS_PER_ADVANCE {
-            return Err(SimError::Invalid(format!(
-                "the interval of {duration} s needs {steps} internal steps (more than {MAX_STEPS_PER_ADVANCE}); \
-                 advance in shorter intervals"
-            )));
-        }
-        let t0 = self.state.time;
-        for k in 1..=steps {
+        let t_end = self.state.time + duration;
+        // Refused before anything changes if the interval needs too many steps.
+        self.checked_plan(duration)?;
+        let mut reassembled = self.maybe_reassemble()?;
+        let (mut steps, mut h) = self.checked_plan(duration)?;
+        let mut plan_start = self.state.time;
+        let mut k = 0;
+        loop {
+            k += 1;
             let t = if k == steps {
-                t0 + duration
+                t_end
             } else {
-                t0 + k as f64 * h
+                plan_start + k as f64 * h
             };
-            let omega0 = self.state.carrier_speed;
-            let omega1 = match self.settings.speed_mode {
-                SpeedMode::Prescribed => omega0,
-                SpeedMode::Free => {
-                    let net =
-                        self.sys.ratios.overall * self.state.input_torque - self.state.load_torque;
-                    omega0 + h * net / self.inertia
-                }
-            };
-            // Trapezoidal rule for the rigid rotation: exact for constant torques.
-            let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
-            let stepped = self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION);
-            self.state.time = t;
-            self.state.steps += 1;
-            self.state.carrier_angle = phi1;
-            self.state.carrier_speed = omega1;
-            if stepped.is_err() || !omega1.is_finite() {
-                return Err(SimError::Diverged { time: t });
-            }
-            if omega1 <= 0.0 {
-                return Err(SimError::SpeedOutOfRange {
-                    time: t,
-                    speed: omega1,
-                });
-            }
+            self.step_to(t, h)?;
             observe(&StepView {
                 time: t,
                 mesh_forces: self.core.mesh_forces(),
                 mesh_deflections: self.core.mesh_deflections(),
-                carrier_speed: omega1,
-                carrier_angle: phi1,
+                carrier_speed: self.state.carrier_speed,
+                carrier_angle: self.state.carrier_angle,
                 displacement: self.core.displacement(),
                 velocity: self.core.velocity(),
+                input_torque: self.torques_at(t).0,
+                load_torque: self.torques_at(t).1,
+                reassembled,
             });
-            if self.settings.speed_mode == SpeedMode::Free {
-                self.maybe_reassemble()?;
+            if k == steps {
+                return Ok(());
+            }
+            reassembled = false;
+            if (self.settings.speed_mode == SpeedMode::Free || self.ramping())
+                && self.maybe_reassemble()?
+            {
+                reassembled = true;
+                plan_start = t;
+                k = 0;
+                (steps, h) = self.checked_plan(t_end - t)?;
             }
         }
-        Ok(())
     }
 
-    fn needs_reassembly(&self) -> bool {
-        let s = &self.state;
-        let moved = |now: f64, then: f64, tol: f64| {
-            let scale = now.abs().max(then.abs());
-            scale > 0.0 && (now - then).abs() > tol * scale
+    /// One step of size h ending at time t (the last step of a plan ends exactly at the end of
+    /// the interval; it differs from h by round-off only).
+    fn step_to(&mut self, t: f64, h: f64) -> Result<(), SimError> {
+        let omega0 = self.state.carrier_speed;
+        let omega1 = match self.settings.speed_mode {
+            SpeedMode::Prescribed => omega0,
+            SpeedMode::Free => {
+                // The torque at the mid-step: exact for constant and linearly ramped torques.
+                let (td, tl) = self.torques_at(t - 0.5 * h);
+                omega0 + h * (self.sys.ratios.overall * td - tl) / self.inertia
+            }
         };
-        moved(
-            s.carrier_speed,
-            s.assembled_speed,
-            self.settings.speed_tolerance,
-        ) || moved(
-            s.input_torque,
-            s.assembled_input_torque,
-            self.settings.torque_tolerance,
-        ) || moved(
-            s.load_torque,
-            s.assembled_load_torque,
-            self.settings.torque_tolerance,
-        )
-    }
-
-    fn maybe_reassemble(&mut self) -> Result<(), SimError> {
-        if !self.needs_reassembly() {
-            return Ok(());
+        let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
+        let force = self.force_now(t, omega1);
+        self.core.set_force(&force);
+        let stepped = self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION);
+        self.state.time = t;
+        self.state.steps += 1;
+        self.state.carrier_angle = phi1;
+        self.state.carrier_speed = omega1;
+        if stepped.is_err() || !omega1.is_finite() || !phi1.is_finite() {
+            return Err(SimError::Diverged { time: t });
         }
-        self.state.assembled_speed = self.state.carrier_speed;
-        self.state.assembled_input_speed =
-            self.state.carrier_speed.max(MIN_ASSEMBLY_SPEED) * self.sys.ratios.overall;
-        self.state.assembled_input_torque = self.state.input_torque;
-        self.state.assembled_load_torque = self.state.load_torque;
-        let sys = assemble(&self.gearbox, &self.config, &assembly_point(&self.state))
-            .map_err(|e| SimError::Model(e.to_string()))?;
-        let d = self.core.displacement().clone();
-        let v = self.core.velocity().clone();
-        let state = self.state.clone();
-        *self = Simulator::with_system(
-            &self.gearbox.clone(),
-            &self.config.clone(),
-            self.settings,
-            sys,
-            state,
-        );
-        self.core
-            .set_state(&d, &v, self.state.carrier_angle, self.state.carrier_speed);
         Ok(())
     }
 }

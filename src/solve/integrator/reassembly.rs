@@ -1,0 +1,168 @@
+//! When and how the speed- and load-dependent terms are re-assembled.
+//!
+//! * **When.** The oil-film coefficients (journal bearings: planets and carrier) and the
+//!   gyroscopic terms depend on the carrier speed; they are refreshed when it has moved by more
+//!   than `Settings::speed_tolerance` relative to max(|Ω|, |Ω_a|, Ω_floor), where Ω_floor is the
+//!   carrier speed at which the fastest journal reaches `model.min_journal_speed` (below it the
+//!   coefficients change linearly with the speed, `Coefficients::with_rotation`). The planet
+//!   bearings are oriented along their static load, which the input torque and the centrifugal
+//!   force set; they are refreshed when a load direction has turned by more than
+//!   `Settings::load_tolerance` rad (modulo π: the coefficients of a bearing and of the opposite
+//!   load direction are the same) or, self-consistent bearings, when a load magnitude has
+//!   changed by more than that fraction.
+//! * **How.** The new system is assembled at the current speed and torques, and the elastic
+//!   state is carried over quasi-statically: d ← d + q*_new − q*_old, where q* are the static
+//!   deflections of the old and the new system under the same current force. The static forces
+//!   (mesh and bearing reactions, fixed by equilibrium) therefore stay continuous and no impulse
+//!   is put into the motion: the deflection follows the stiffness change as it would when the
+//!   change is slow against the bearing dynamics. The velocity is kept; the acceleration follows
+//!   from the equation of motion.
+//! * The natural frequencies that set the step (an eigenvalue problem, the costly part) are
+//!   refreshed only when the speed has moved by `MODAL_REFRESH` since they were computed.
+
+use super::{ForceBasis, SimError, Simulator, linear_model};
+use crate::model::assembly::planet_bearing_loads;
+use crate::model::params::BearingMode;
+use crate::model::{
+    CarrierSupport, OperatingPoint, PlanetSupport, System, assemble, kinematics, statics,
+};
+use crate::solve::galpha::GeneralizedAlpha;
+use nalgebra::Vector2;
+use std::f64::consts::PI;
+
+/// Relative speed change after which the step rule's natural frequencies are recomputed.
+const MODAL_REFRESH: f64 = 0.1;
+
+/// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
+/// mesh harmonic alone then sets the step).
+pub(super) fn natural_frequencies(sys: &System) -> Result<Vec<f64>, SimError> {
+    Ok(crate::model::modes::natural_frequencies(sys).unwrap_or_default())
+}
+
+/// |now − then| beyond `tol` × max(|now|, |then|, floor).
+fn moved(now: f64, then: f64, tol: f64, floor: f64) -> bool {
+    (now - then).abs() > tol * now.abs().max(then.abs()).max(floor)
+}
+
+/// Angle between two load directions modulo π [rad] (a zero load has the direction +η, as in
+/// the assembly).
+fn turned(now: Vector2<f64>, then: Vector2<f64>) -> f64 {
+    let angle = |l: Vector2<f64>| {
+        if l.norm() > 0.0 {
+            l.y.atan2(l.x)
+        } else {
+            0.5 * PI
+        }
+    };
+    let d = angle(now) - angle(then);
+    (d - PI * (d / PI).round()).abs()
+}
+
+impl Simulator {
+    /// Whether any assembled term depends on the carrier speed (the centrifugal force does not
+    /// count: it is rescaled at every step).
+    fn speed_dependent(&self) -> bool {
+        self.config.planet_support == PlanetSupport::Journal
+            || self.config.carrier_support == CarrierSupport::Journal
+            || self.config.gyroscopic
+    }
+
+    /// Carrier speed at which the fastest journal bearing reaches the low-speed hold [rad/s].
+    pub(super) fn speed_floor(&self) -> f64 {
+        let per_carrier = kinematics::speeds(&self.gearbox, self.sys.ratios.overall);
+        let mut fastest: f64 = 1.0; // the carrier bearing turns with the carrier
+        if self.config.planet_support == PlanetSupport::Journal {
+            fastest = fastest
+                .max(per_carrier.planet_relative.abs())
+                .max(per_carrier.star_planet.abs());
+        }
+        self.gearbox.model.min_journal_speed / fastest
+    }
+
+    fn needs_reassembly(&self) -> bool {
+        let s = &self.state;
+        let floor = self.speed_floor();
+        if self.speed_dependent()
+            && moved(
+                s.carrier_speed,
+                s.assembled_speed,
+                self.settings.speed_tolerance,
+                floor,
+            )
+        {
+            return true;
+        }
+        if self.config.planet_support != PlanetSupport::Journal {
+            return false;
+        }
+        let (td, _) = self.torques_at(s.time);
+        let geometry = &self.sys.geometry;
+        let now = planet_bearing_loads(&self.gearbox, geometry, td, s.carrier_speed);
+        let then = planet_bearing_loads(
+            &self.gearbox,
+            geometry,
+            s.assembled_input_torque,
+            s.assembled_speed,
+        );
+        let tol = self.settings.load_tolerance;
+        let modes = [
+            self.gearbox.differential.planet_bearing.mode,
+            self.gearbox.encased.planet_bearing.mode,
+        ];
+        (0..2).any(|k| {
+            turned(now[k], then[k]) > tol
+                || (modes[k] == BearingMode::SelfConsistent
+                    && moved(now[k].norm(), then[k].norm(), tol, 0.0))
+        })
+    }
+
+    /// Re-assembles if the speed or a bearing load has moved enough; true if it did.
+    pub(super) fn maybe_reassemble(&mut self) -> Result<bool, SimError> {
+        if !self.needs_reassembly() {
+            return Ok(false);
+        }
+        self.reassemble()?;
+        Ok(true)
+    }
+
+    fn reassemble(&mut self) -> Result<(), SimError> {
+        let t = self.state.time;
+        let omega = self.state.carrier_speed;
+        let (input_torque, load_torque) = self.torques_at(t);
+        let point = OperatingPoint {
+            input_speed: omega * self.sys.ratios.overall,
+            input_torque,
+            load_torque,
+        };
+        let model_error = |e: &dyn std::fmt::Display| SimError::Model(e.to_string());
+        let sys = assemble(&self.gearbox, &self.config, &point).map_err(|e| model_error(&e))?;
+        let force = self.force_now(t, omega);
+        let old_static =
+            statics::elastic_deflection(&self.sys, &force).map_err(|e| model_error(&e))?;
+        let new_static = statics::elastic_deflection(&sys, &force).map_err(|e| model_error(&e))?;
+        let d = self.core.displacement() + (new_static - old_static);
+        let v = self.core.velocity().clone();
+
+        let s = &mut self.state;
+        s.assembled_speed = omega;
+        s.assembled_input_speed = point.input_speed;
+        s.assembled_input_torque = input_torque;
+        s.assembled_load_torque = load_torque;
+        s.reassemblies += 1;
+        let floor = self.speed_floor();
+        let s = &mut self.state;
+        if moved(omega, s.modal_speed, MODAL_REFRESH, floor) {
+            s.natural_frequencies = natural_frequencies(&sys)?;
+            s.modal_speed = omega;
+        }
+        let phi = s.carrier_angle;
+        self.core = GeneralizedAlpha::new(linear_model(&sys), self.settings.rho_inf);
+        self.forces = ForceBasis::of(&sys);
+        self.inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
+        self.sys = sys;
+        let force = self.force_now(t, omega);
+        self.core.set_force(&force);
+        self.core.set_state(&d, &v, phi, omega);
+        Ok(())
+    }
+}
