@@ -136,3 +136,175 @@ fn steady_unstable_exits_3_with_null_metrics() {
     assert!(j["meshes"].is_null() && j["dynamic_deviation"].is_null());
     assert!(stderr.contains("unstable"), "{stderr}");
 }
+
+/// Propeller constant that balances 1 MW at 3000 r/min: K·ω_out² = i·T_D [N·m·s²/rad²].
+fn rated_propeller() -> (f64, f64) {
+    let ratio = 1.0 + 2.6 * (1.0 + 106.0 / 44.0);
+    let omega_in = 3000.0 * std::f64::consts::PI / 30.0;
+    let td = 1.0e6 / omega_in;
+    (td, ratio * td / (omega_in / ratio).powi(2))
+}
+
+/// Free speed from rest: a constant engine torque against a propeller runs the train up to the
+/// speed where K·ω² = i·T_D (3000 r/min here); from rated speed with the engine off the
+/// propeller brakes it (coast-down); every scenario completes with exit status 0.
+#[test]
+fn simulate_runs_up_from_rest_and_coasts_down() {
+    let (td, k) = rated_propeller();
+    let (td, k) = (td.to_string(), k.to_string());
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "0",
+        "--speed-mode",
+        "free",
+        "--input-torque",
+        &td,
+        "--propeller",
+        &k,
+        "--duration",
+        "0.6",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let end = j["final_input_speed_rpm"].as_f64().unwrap();
+    assert!((end / 3000.0 - 1.0).abs() < 2e-3, "{end} r/min");
+    assert!(j["input_speed_range_rpm"][0].as_f64().unwrap() < 10.0);
+    assert!(j["reassemblies"].as_u64().unwrap() > 100);
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--speed-mode",
+        "free",
+        "--input-torque",
+        "0",
+        "--propeller",
+        &k,
+        "--duration",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    // Coasting against K·ω²: J ω' = −K ω², so ω(t) = ω0/(1 + K·ω0·t/J), J = rᵀMr of the train
+    // (from `edgt matrices`).
+    let (_, m, _) = edgt(&["matrices", "--json"]);
+    let r: Vec<f64> = m["rigid_body"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let j_train: f64 = (0..r.len())
+        .map(|i| m["M"][i][i].as_f64().unwrap() * r[i] * r[i])
+        .sum();
+    let omega0 = 3000.0 * std::f64::consts::PI / 30.0 / (1.0 + 2.6 * (1.0 + 106.0 / 44.0));
+    let k: f64 = k.parse().unwrap();
+    let expected = 3000.0 / (1.0 + k * omega0 * 0.5 / j_train);
+    let end = j["final_input_speed_rpm"].as_f64().unwrap();
+    assert!(
+        (end / expected - 1.0).abs() < 5e-3,
+        "{end} r/min, expected {expected}"
+    );
+}
+
+/// A crash stop from a schedule file: full ahead, engine reversed at 0.05 s; the train stops,
+/// runs astern and the propeller (K·ω|ω|) brakes it there; the CSV carries the torques.
+#[test]
+fn simulate_crash_stop_from_a_schedule() {
+    let dir = std::env::temp_dir().join(format!("edgt-crash-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (td, k) = rated_propeller();
+    let schedule = dir.join("crash.csv");
+    std::fs::write(
+        &schedule,
+        format!("# engine torque reversed in 10 ms\ntime,input_torque,load_torque\n0,{td},0\n0.05,{td},0\n0.06,{},0\n", -td),
+    )
+    .unwrap();
+    let csv = dir.join("crash_run.csv");
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--speed-mode",
+        "free",
+        "--schedule",
+        schedule.to_str().unwrap(),
+        "--propeller",
+        &k.to_string(),
+        "--duration",
+        "0.4",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--csv-interval",
+        "0.001",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let end = j["final_input_speed_rpm"].as_f64().unwrap();
+    assert!(end < -2500.0, "astern: {end} r/min");
+    assert_eq!(j["final_input_torque"].as_f64().unwrap(), -td);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        &header[header.len() - 3..],
+        ["input_torque", "load_torque", "output_torque"]
+    );
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!((last[header.len() - 3] + td).abs() < 1e-6 * td);
+    assert!(last[header.len() - 2] < 0.0, "the propeller brakes astern");
+}
+
+#[test]
+fn simulate_refuses_what_it_cannot_run() {
+    let (code, j, _) = edgt(&["simulate", "--speed", "0", "--duration", "0.01", "--json"]);
+    assert_eq!(code, 1);
+    assert!(
+        j["error"]
+            .as_str()
+            .unwrap()
+            .contains("needs explicit torques"),
+        "{j}"
+    );
+    let dir = std::env::temp_dir().join(format!("edgt-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "time,input_torque,load_torque\n0,1,1\n0.5,x,1\n").unwrap();
+    let (code, j, _) = edgt(&[
+        "simulate",
+        "--speed",
+        "100",
+        "--duration",
+        "0.01",
+        "--schedule",
+        bad.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 1);
+    let e = j["error"].as_str().unwrap();
+    assert!(
+        e.contains("line 3") && e.contains("input_torque = 'x'"),
+        "{e}"
+    );
+    let (code, j, _) = edgt(&[
+        "simulate",
+        "--speed",
+        "100",
+        "--duration",
+        "0.01",
+        "--input-inertia",
+        "-1",
+        "--json",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        j["error"].as_str().unwrap().contains("--input-inertia"),
+        "{j}"
+    );
+}

@@ -1,13 +1,9 @@
-//! The packaged FMU through an FMI 2.0 importer: the `fmi` crate unzips the .fmu, dlopens
-//! binaries/linux64/EncasedDifferentialGearbox.so and calls its C functions (its C logger shim
-//! formats the variadic messages and forwards them to the `log` crate, captured here).
-//!
-//! The FMU is packaged by the test itself (`edgt::package::package`) from the cdylib that cargo
-//! builds with the library for this test run: `target/<profile>/deps/libedgt.so`, next to the
-//! test executable (`target/<profile>/deps/fmu_importer-*`). Packages go to
-//! `CARGO_TARGET_TMPDIR` (target/tmp).
-//!
-//! Needs libclang at build time (`apt-get install -y libclang-dev`): `fmi-sys` runs bindgen.
+//! The packaged FMU through an FMI 2.0 importer (`tests/importer`: the `fmi` crate): the state
+//! machine, values, FMU states, threads, and its outputs against the library's own simulator.
+
+mod importer;
+
+use importer::*;
 
 use edgt::model::dofs::THETA;
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId};
@@ -21,168 +17,10 @@ use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
 use nalgebra::Vector2;
 use std::collections::HashMap;
 use std::ffi::CString;
-use std::path::{Path, PathBuf};
-use std::sync::{Mutex, Once, OnceLock};
+use std::path::Path;
+use std::sync::OnceLock;
 
 const ID: &str = "EncasedDifferentialGearbox";
-
-// ---------------------------------------------------------------------------------------------
-// Log capture: the importer's logger forwards every FMU message to `log` with the instance name
-// as target.
-
-struct Capture;
-static LOG: Mutex<Vec<(String, log::Level, String)>> = Mutex::new(Vec::new());
-static CAPTURE: Capture = Capture;
-
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, r: &log::Record) {
-        if r.module_path() == Some("logger") {
-            LOG.lock()
-                .unwrap()
-                .push((r.target().to_string(), r.level(), r.args().to_string()));
-        }
-    }
-    fn flush(&self) {}
-}
-
-fn init_log() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&CAPTURE).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-}
-
-/// Messages logged so far by the instance called `name`.
-fn messages(name: &str) -> Vec<String> {
-    LOG.lock()
-        .unwrap()
-        .iter()
-        .filter(|(t, _, _)| t == name)
-        .map(|(_, _, m)| m.clone())
-        .collect()
-}
-
-fn last_message(name: &str) -> String {
-    messages(name).pop().unwrap_or_default()
-}
-
-// ---------------------------------------------------------------------------------------------
-// Packaging and import.
-
-/// The cdylib cargo built with the library for this test run. Cargo compiles the lib once with
-/// both crate types (cdylib, rlib) into `target/<profile>/deps/`, next to this test executable;
-/// only `cargo build` copies it up to `target/<profile>/libedgt.so`, which may be stale here.
-fn library() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let lib = exe.parent().unwrap().join("libedgt.so");
-    assert!(
-        lib.exists(),
-        "{} is missing: cargo builds it with the library (crate-type cdylib)",
-        lib.display()
-    );
-    lib
-}
-
-/// Packages `toml` into CARGO_TARGET_TMPDIR/fmu_importer/<tag>/.
-fn package(tag: &str, toml: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("fmu_importer")
-        .join(tag);
-    edgt::package::package(toml, &library(), &dir).unwrap()
-}
-
-fn reference_fmu() -> &'static Path {
-    static P: OnceLock<PathBuf> = OnceLock::new();
-    P.get_or_init(|| package("reference", edgt::model::params::REFERENCE_TOML))
-}
-
-/// One import (one unzip, one dlopen) shared by the tests, which run on several threads.
-fn import() -> &'static Fmi2Import {
-    static I: OnceLock<Fmi2Import> = OnceLock::new();
-    init_log();
-    I.get_or_init(|| fmi::import::from_path(reference_fmu()).unwrap())
-}
-
-fn vrs() -> &'static HashMap<String, u32> {
-    static V: OnceLock<HashMap<String, u32>> = OnceLock::new();
-    V.get_or_init(|| {
-        import()
-            .model_description()
-            .model_variables
-            .variables
-            .iter()
-            .map(|v| (v.name.clone(), v.value_reference))
-            .collect()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    *vrs()
-        .get(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-}
-
-/// Real outputs in model-description order.
-fn output_names() -> Vec<String> {
-    import()
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .filter(|v| {
-            v.causality == fmi::fmi2::schema::Causality::Output
-                && matches!(v.elem, fmi::fmi2::schema::ScalarVariableElement::Real(_))
-        })
-        .map(|v| v.name.clone())
-        .collect()
-}
-
-fn new_instance(name: &str) -> InstanceCS {
-    import().instantiate_cs(name, false, true).unwrap()
-}
-
-fn init(inst: &mut InstanceCS) {
-    FmiInstance::enter_initialization_mode(inst, None, 0.0, None).unwrap();
-    FmiInstance::exit_initialization_mode(inst).unwrap();
-}
-
-fn get(inst: &mut InstanceCS, name: &str) -> f64 {
-    let mut v = [0.0];
-    inst.get_real(&[vr(name)], &mut v).unwrap();
-    v[0]
-}
-
-fn set(inst: &mut InstanceCS, name: &str, v: f64) -> Result<Fmi2Res, Fmi2Error> {
-    inst.set_real(&[vr(name)], &[v])
-}
-
-fn outputs(inst: &mut InstanceCS) -> Vec<f64> {
-    let names = output_names();
-    let refs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let mut v = vec![0.0; refs.len()];
-    inst.get_real(&refs, &mut v).unwrap();
-    v
-}
-
-fn is_error<T>(r: Result<T, Fmi2Error>) -> bool {
-    matches!(r, Err(Fmi2Error::Error))
-}
-
-/// Steps n times by h from t, asserting fmi2OK.
-fn run(inst: &mut InstanceCS, t: &mut f64, h: f64, n: usize) {
-    for _ in 0..n {
-        inst.do_step(*t, h, true).unwrap();
-        *t += h;
-    }
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
 
 // ---------------------------------------------------------------------------------------------
 // The library's own run of the same case, with the outputs computed from its public API.

@@ -432,3 +432,73 @@ fn instances_on_many_threads() {
 fn empty_instance_name_is_refused() {
     assert!(instantiate_raw("", FMI2_FALSE).is_null());
 }
+
+/// fmi2SetRealInputDerivatives ramps the torques linearly inside the next communication step
+/// (FMI 2.0 §4.2.1: derivatives refer to the start of the step) and only in that step: the FMU
+/// equals the library's simulator with `set_torque_ramps` for the first step and with constant
+/// torques for the next. Wrong orders and variables are refused, the instance goes on.
+#[test]
+fn input_derivatives_ramp_the_torques_inside_one_step() {
+    use edgt::fmi2::variables::table;
+    use edgt::model::{ModelConfig, OperatingPoint};
+    use edgt::solve::integrator::{Settings, Simulator};
+    let gb = Gearbox::reference();
+    let t = table(&gb).unwrap();
+    let vr = |n: &str| t.by_name(n).unwrap().value_reference;
+    let c = instantiate("ramps");
+    start(&c);
+    let op = edgt::fmi2::variables::default_operating_point(&gb);
+    let (rate_in, rate_load) = (2.0e5, -1.0e6);
+    let h = 1e-3;
+    let force = vr("mesh_force_differential_external_1");
+    let mut value = 0.0;
+    unsafe {
+        let refs = [vr("input_torque"), vr("load_torque")];
+        let order = [1, 1];
+        let rates = [rate_in, rate_load];
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c.0, refs.as_ptr(), 2, order.as_ptr(), rates.as_ptr()),
+            fmi2Status::fmi2OK
+        );
+        // Second order and a non-input are refused; the rates above stay.
+        let order2 = [2];
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c.0, refs.as_ptr(), 1, order2.as_ptr(), rates.as_ptr()),
+            fmi2Status::fmi2Error
+        );
+        assert!(messages("ramps").last().unwrap().contains("order = 2"));
+        let other = [vr("rho_inf")];
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c.0, other.as_ptr(), 1, order.as_ptr(), rates.as_ptr()),
+            fmi2Status::fmi2Error
+        );
+        assert!(messages("ramps").last().unwrap().contains("rho_inf"));
+        assert_eq!(fmi2DoStep(c.0, 0.0, h, FMI2_TRUE), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
+    }
+    // The library: start as the FMU does (static start, restarted through from_state), ramp.
+    let config = ModelConfig::default();
+    let first =
+        Simulator::new(&gb, &config, Settings::default(), &OperatingPoint { ..op }).unwrap();
+    let mut sim = Simulator::from_state(&gb, &config, Settings::default(), first.state()).unwrap();
+    sim.set_torque_ramps(op.input_torque, op.load_torque, rate_in, rate_load)
+        .unwrap();
+    sim.advance(h, |_| {}).unwrap();
+    let expected = sim.mesh_forces()[0];
+    assert!(
+        (value - expected).abs() < 1e-9 * expected.abs(),
+        "{value} vs {expected}"
+    );
+    // The next step has no derivatives: constant torques again (the set values).
+    unsafe {
+        assert_eq!(fmi2DoStep(c.0, h, h, FMI2_TRUE), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
+    }
+    sim.set_torques(op.input_torque, op.load_torque).unwrap();
+    sim.advance(h, |_| {}).unwrap();
+    let expected = sim.mesh_forces()[0];
+    assert!(
+        (value - expected).abs() < 1e-9 * expected.abs(),
+        "{value} vs {expected}"
+    );
+}

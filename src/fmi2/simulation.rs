@@ -871,28 +871,10 @@ fn deviation(s: &Statistics, sys: &System, g: usize) -> f64 {
     (sum / (group.len() as f64 * s.deviation_weight)).sqrt()
 }
 
-/// Force of planet bearing b on its pin, (radial, tangential) = K Δ + D Δ', Δ = B q.
+/// Force of planet bearing b on its pin, (radial, tangential) [N].
 fn bearing_force(sys: &System, view: &View, b: usize) -> [f64; 2] {
-    let pb = &sys.planet_bearings[b];
-    let mut delta = [0.0; 2];
-    let mut rate = [0.0; 2];
-    for r in 0..2 {
-        for (k, (d, v)) in view.d.iter().zip(view.v).enumerate() {
-            let c = pb.b[(r, k)];
-            if c != 0.0 {
-                delta[r] += c * d;
-                rate[r] += c * v;
-            }
-        }
-    }
-    let mut f = [0.0; 2];
-    for (r, fr) in f.iter_mut().enumerate() {
-        *fr = pb.k[(r, 0)] * delta[0]
-            + pb.k[(r, 1)] * delta[1]
-            + pb.d[(r, 0)] * rate[0]
-            + pb.d[(r, 1)] * rate[1];
-    }
-    f
+    let f = sys.bearing_force(b, view.d, view.v);
+    [f.x, f.y]
 }
 
 fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
@@ -901,26 +883,13 @@ fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
     let (s1, h) = (l.sun1 + THETA, l.carrier + THETA);
     let input_speed = ratio * view.carrier_speed + view.v[s1];
     let output_speed = view.carrier_speed + view.v[h];
-    // Torque into H (as statics.rs, with the damping forces): pins r_c·ΣF_η of the
-    // differential planets plus the f2–H sleeve κ(θ_f2 − θ_H) + c(θ̇_f2 − θ̇_H).
-    let r_c = sys.geometry[0].centre_distance;
-    let pins: f64 = sys
-        .planet_bearings
-        .iter()
-        .enumerate()
-        .filter(|(_, b)| b.stage == crate::model::StageId::Differential)
-        .map(|(i, _)| r_c * bearing_force(sys, view, i)[1])
-        .sum();
-    let sleeve = sys.coupling("f2-H");
-    let sleeve_torque = sleeve.stiffness * (view.d[sleeve.a] - view.d[sleeve.b])
-        + sleeve.damping * (view.v[sleeve.a] - view.v[sleeve.b]);
     let [input_angle, output_angle] = shaft_angles(sys, view);
     Outputs {
         input_speed,
         output_speed,
         input_angle,
         output_angle,
-        output_torque: pins + sleeve_torque,
+        output_torque: sys.output_torque(view.d, view.v),
         input_power: input_torque * input_speed,
     }
 }

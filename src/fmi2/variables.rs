@@ -612,7 +612,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
     }
 
     // Calculated parameters.
-    let train_inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
+    let train_inertia = sys.rigid_body_inertia();
     for (name, unit, id, value, text) in [
         (
             "ratio",

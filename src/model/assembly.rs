@@ -403,18 +403,29 @@ const MIN_SELF_CONSISTENT_LOAD: f64 = 1e-6;
 /// Eccentricity ratio used for a self-consistent bearing below `MIN_SELF_CONSISTENT_LOAD`.
 const MIN_SELF_CONSISTENT_ECCENTRICITY: f64 = 1e-3;
 
-/// Journal speed with the low-speed hold (issue: coefficients vanish as ω → 0).
+/// Prefix of the note that lists the bearings below the low-speed hold.
+const HOLD_NOTE: &str = "journal speed below model.min_journal_speed";
+
+/// Journal speed with the low-speed hold (the short-bearing stiffness vanishes as ω → 0): below
+/// `model.min_journal_speed` the direct terms keep their value there and the cross-coupling
+/// falls with the speed (`rotation_factor`). The bearing is added to the one note that lists them.
 fn held_journal_speed(omega: f64, gb: &Gearbox, label: &str, notes: &mut Vec<String>) -> f64 {
-    if omega < gb.model.min_journal_speed {
-        notes.push(format!(
-            "{label}: journal speed {omega:.3} rad/s is below model.min_journal_speed = {} rad/s; \
-             oil-film coefficients are held at their value there",
-            gb.model.min_journal_speed
-        ));
-        gb.model.min_journal_speed
-    } else {
-        omega
+    let min = gb.model.min_journal_speed;
+    if omega >= min {
+        return omega;
     }
+    let entry = format!("{label} ({omega:.3} rad/s)");
+    match notes.iter_mut().find(|n| n.starts_with(HOLD_NOTE)) {
+        Some(note) => {
+            let at = note.rfind(';').unwrap_or(note.len());
+            note.insert_str(at, &format!(", {entry}"));
+        }
+        None => notes.push(format!(
+            "{HOLD_NOTE} = {min} rad/s: {entry}; the direct oil-film terms are held at their value \
+             there and the cross-coupling falls linearly with the speed"
+        )),
+    }
+    min
 }
 
 /// Geometry of one stage's mesh w-vectors. `sense` = +1 when the sun drives CCW, −1 when CW.
@@ -901,6 +912,43 @@ impl System {
         (0..self.meshes.len())
             .filter(|&j| self.meshes[j].stage == stage && self.meshes[j].kind == kind)
             .collect()
+    }
+
+    /// Force of planet bearing `b` on its pin, (radial ζ, tangential η) = K Δ + D Δ' with
+    /// Δ = B q, for displacement q and velocity q' [N].
+    pub fn bearing_force(&self, b: usize, q: &[f64], rate: &[f64]) -> Vector2<f64> {
+        let pb = &self.planet_bearings[b];
+        let mut delta = Vector2::zeros();
+        let mut delta_rate = Vector2::zeros();
+        for r in 0..2 {
+            for (k, (x, v)) in q.iter().zip(rate).enumerate() {
+                let c = pb.b[(r, k)];
+                if c != 0.0 {
+                    delta[r] += c * x;
+                    delta_rate[r] += c * v;
+                }
+            }
+        }
+        pb.k * delta + pb.d * delta_rate
+    }
+
+    /// Torque delivered into the carrier H [N·m]: the differential planet pins, r_c·Σ F_η, plus
+    /// the f2–H sleeve, κ(θ_f2 − θ_H) + c(θ̇_f2 − θ̇_H) (statics: `StaticSolution::output_torque`).
+    pub fn output_torque(&self, q: &[f64], rate: &[f64]) -> f64 {
+        let r_c = self.geometry[0].centre_distance;
+        let pins: f64 = (0..self.planet_bearings.len())
+            .filter(|&b| self.planet_bearings[b].stage == StageId::Differential)
+            .map(|b| r_c * self.bearing_force(b, q, rate).y)
+            .sum();
+        let sleeve = self.coupling("f2-H");
+        pins + sleeve.stiffness * (q[sleeve.a] - q[sleeve.b])
+            + sleeve.damping * (rate[sleeve.a] - rate[sleeve.b])
+    }
+
+    /// Total rotational inertia of the rigid-body rotation referred to the carrier, J = rᵀMr
+    /// [kg·m²] (attached shaft-line inertias included).
+    pub fn rigid_body_inertia(&self) -> f64 {
+        self.rigid_body.dot(&(&self.mass * &self.rigid_body))
     }
 
     /// A coupling by name (`r1-g1`, `g1-f1`, `f1-s2`, `r2-g2`, `g2-f2`, `f2-H`).

@@ -7,6 +7,8 @@ mod commands;
 mod dynamics;
 mod options;
 mod package_cmd;
+mod schedule;
+mod simulate;
 mod steady;
 mod study_cmd;
 
@@ -57,7 +59,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => commands::modes(args),
         Command::Matrices(args) => commands::matrices(args),
         Command::Steady(args) => steady::steady(args),
-        Command::Simulate(args) => dynamics::simulate(args),
+        Command::Simulate(args) => simulate::simulate(args),
         Command::Package(args) => package_cmd::package(args),
         Command::Study(args) => study_cmd::study(args),
     };

@@ -93,7 +93,7 @@ pub struct ModelArgs {
     /// Gearbox parameter file (TOML, SI units); the built-in reference gearbox when the default path is absent
     #[arg(long, value_name = "FILE", default_value = "gearboxes/reference.toml")]
     pub config: PathBuf,
-    /// Input (sun s1) speed [r/min]
+    /// Input (sun s1) speed [r/min] (simulate: also 0, from rest, and negative, astern)
     #[arg(
         long,
         value_name = "RPM",
@@ -201,4 +201,34 @@ pub struct SimulateArgs {
     /// Interval between CSV rows [s] (default: every integrator step)
     #[arg(long, value_name = "S")]
     pub csv_interval: Option<f64>,
+    /// Constant torque on the input sun s1 [N·m] (default: --power at --speed)
+    #[arg(
+        long,
+        value_name = "NM",
+        allow_negative_numbers = true,
+        conflicts_with = "schedule"
+    )]
+    pub input_torque: Option<f64>,
+    /// Constant load torque on the output carrier [N·m] (default: ratio × input torque, balanced)
+    #[arg(
+        long,
+        value_name = "NM",
+        allow_negative_numbers = true,
+        conflicts_with = "schedule"
+    )]
+    pub load_torque: Option<f64>,
+    /// Torque schedule: CSV with header time,input_torque,load_torque [s, N·m, N·m], linear between rows, held beyond
+    #[arg(long, value_name = "FILE")]
+    pub schedule: Option<PathBuf>,
+    /// Propeller law added to the load torque: K·ω_out·|ω_out| [N·m·s²/rad²], ω_out averaged over the last control interval
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub propeller: f64,
+    /// Interval at which the propeller law is re-evaluated [s]
+    #[arg(long, value_name = "S", default_value_t = 1e-4)]
+    pub control_interval: f64,
 }

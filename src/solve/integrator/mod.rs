@@ -342,7 +342,7 @@ impl Simulator {
         state: State,
     ) -> Simulator {
         let model = linear_model(&sys);
-        let inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
+        let inertia = sys.rigid_body_inertia();
         Simulator {
             gearbox: gearbox.clone(),
             config: *config,

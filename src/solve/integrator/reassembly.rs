@@ -158,7 +158,7 @@ impl Simulator {
         let phi = s.carrier_angle;
         self.core = GeneralizedAlpha::new(linear_model(&sys), self.settings.rho_inf);
         self.forces = ForceBasis::of(&sys);
-        self.inertia = sys.rigid_body.dot(&(&sys.mass * &sys.rigid_body));
+        self.inertia = sys.rigid_body_inertia();
         self.sys = sys;
         let force = self.force_now(t, omega);
         self.core.set_force(&force);

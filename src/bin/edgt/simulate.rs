@@ -1,0 +1,335 @@
+//! `simulate`: time integration from the static state, at a held speed or driven by torques
+//! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
+
+use crate::Failure;
+use crate::commands::{Output, operating_json, prepare_at};
+use crate::dynamics::{
+    contact_loss_note, deviation, deviation_json, meshes_json, stability, summary_text,
+};
+use crate::options::{SimulateArgs, SpeedModeArg};
+use crate::schedule::{Drive, Schedule};
+use edgt::model::System;
+use edgt::model::dofs::THETA;
+use edgt::model::kinematics;
+use edgt::solve::integrator::{Settings, SimError, Simulator, SpeedMode, StepView};
+use edgt::solve::metrics::Accumulator;
+use serde_json::json;
+use std::fmt::Write as _;
+use std::io::Write as _;
+
+fn fail(message: String) -> Failure {
+    Failure { message, status: 1 }
+}
+
+struct CsvWriter {
+    out: std::io::BufWriter<std::fs::File>,
+    interval: Option<f64>,
+    next: f64,
+    row: String,
+}
+
+fn csv_header(sys: &System) -> String {
+    let mut h = String::from("time,input_speed,output_speed");
+    for m in &sys.meshes {
+        write!(h, ",mesh_force_{}", m.name).unwrap();
+    }
+    for m in &sys.meshes {
+        write!(h, ",dte_{}", m.name).unwrap();
+    }
+    for b in &sys.planet_bearings {
+        let base = format!("bearing_force_{}_{}", b.stage.as_str(), b.planet);
+        write!(h, ",{base}_radial,{base}_tangential").unwrap();
+    }
+    h.push_str(",input_torque,load_torque,output_torque");
+    h
+}
+
+impl CsvWriter {
+    fn row(&mut self, sys: &System, v: &StepView) -> std::io::Result<()> {
+        if !self.interval.is_none_or(|_| v.time + 1e-12 >= self.next) {
+            return Ok(());
+        }
+        if let Some(dt) = self.interval {
+            self.next += dt;
+        }
+        let l = &sys.layout;
+        let input_speed = sys.ratios.overall * v.carrier_speed + v.velocity[l.sun1 + THETA];
+        let output_speed = v.carrier_speed + v.velocity[l.carrier + THETA];
+        let r = &mut self.row;
+        r.clear();
+        write!(r, "{:.9e},{input_speed:.9e},{output_speed:.9e}", v.time).unwrap();
+        for f in v.mesh_forces {
+            write!(r, ",{f:.9e}").unwrap();
+        }
+        for (d, m) in v.mesh_deflections.iter().zip(&sys.meshes) {
+            write!(r, ",{:.9e}", d / m.cos_base_helix).unwrap();
+        }
+        let (q, rate) = (v.displacement.as_slice(), v.velocity.as_slice());
+        for b in 0..sys.planet_bearings.len() {
+            let f = sys.bearing_force(b, q, rate);
+            write!(r, ",{:.9e},{:.9e}", f.x, f.y).unwrap();
+        }
+        write!(
+            r,
+            ",{:.9e},{:.9e},{:.9e}",
+            v.input_torque,
+            v.load_torque,
+            sys.output_torque(q, rate)
+        )
+        .unwrap();
+        writeln!(self.out, "{}", self.row)
+    }
+}
+
+/// What drives the run: the schedule, or constant torques (input: --input-torque or --power at
+/// --speed; load: --load-torque, or balanced, i × input, without a propeller law and 0 with one).
+fn drive(a: &SimulateArgs, power_torque: Option<f64>, ratio: f64) -> Result<Drive, Failure> {
+    let schedule = a.schedule.as_deref().map(Schedule::load).transpose()?;
+    if !a.propeller.is_finite() {
+        return Err(fail(format!(
+            "--propeller = {} is outside the allowed range: a finite value [N·m·s²/rad²]",
+            a.propeller
+        )));
+    }
+    if !(a.control_interval.is_finite() && a.control_interval > 0.0) {
+        return Err(fail(format!(
+            "--control-interval = {} is outside the allowed range: finite and > 0 [s]",
+            a.control_interval
+        )));
+    }
+    for (name, v) in [
+        ("input-torque", a.input_torque),
+        ("load-torque", a.load_torque),
+    ] {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            return Err(fail(format!(
+                "--{name} = {v} is outside the allowed range: a finite value [N·m]"
+            )));
+        }
+    }
+    let input = match (a.input_torque, power_torque) {
+        (Some(t), _) | (None, Some(t)) => t,
+        (None, None) if schedule.is_some() => 0.0,
+        (None, None) => {
+            return Err(fail(
+                "--speed = 0 needs explicit torques (--input-torque, --load-torque or --schedule): \
+                 constant power has no torque at rest"
+                    .into(),
+            ));
+        }
+    };
+    let balanced = if a.propeller != 0.0 {
+        0.0
+    } else {
+        ratio * input
+    };
+    Ok(Drive {
+        schedule,
+        constant: [input, a.load_torque.unwrap_or(balanced)],
+        propeller: a.propeller,
+        control_interval: a.control_interval,
+    })
+}
+
+pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        return Err(fail(format!(
+            "--duration = {} is outside the allowed range: finite and > 0",
+            a.duration
+        )));
+    }
+    // Gearbox, ratio and options first (an assembly at zero torque), then the start torques.
+    let ratio = prepare_at(&a.model, Some((0.0, 0.0)))?
+        .system
+        .ratios
+        .overall;
+    let input_speed = kinematics::rpm_to_rad_s(a.model.speed);
+    let power_torque = (input_speed != 0.0)
+        .then(|| kinematics::input_torque(a.model.power * 1e3, input_speed))
+        .filter(|t| t.is_finite());
+    let drive = drive(a, power_torque, ratio)?;
+    let omega_out0 = input_speed / ratio;
+    let ([td0, tl0], _) = drive.base(0.0);
+    let p = prepare_at(
+        &a.model,
+        Some((td0, tl0 + drive.propeller_torque(omega_out0))),
+    )?;
+    let def = deviation(a.deviation);
+    let free = a.speed_mode == SpeedModeArg::Free;
+    let settings = Settings {
+        steps_per_period: a.steps_per_period,
+        rho_inf: a.rho_inf,
+        speed_mode: if free {
+            SpeedMode::Free
+        } else {
+            SpeedMode::Prescribed
+        },
+        ..Settings::default()
+    };
+    let mut notes = p.system.notes.clone();
+    let settle = match a.settle {
+        Some(s) if s.is_finite() && s >= 0.0 && s < a.duration => s,
+        Some(s) => {
+            return Err(fail(format!(
+                "--settle = {s} is outside the allowed range 0 <= settle < duration"
+            )));
+        }
+        None => {
+            let an = stability(&p.system)?;
+            if an.unstable {
+                notes.push(format!(
+                    "the averaged system is unstable (Re(lambda)/|lambda| = {:.3e}): expect divergence",
+                    an.max_relative_growth
+                ));
+            }
+            let wanted = 10.0 / an.slowest_decay;
+            if wanted > 0.5 * a.duration {
+                notes.push(format!(
+                    "settle time limited to half the duration ({:.3} s); ten decay times of the slowest mode are {:.3} s",
+                    0.5 * a.duration,
+                    wanted
+                ));
+            }
+            wanted.min(0.5 * a.duration)
+        }
+    };
+    let mut sim = Simulator::new(&p.gearbox, &p.config, settings, &p.operating_point)?;
+    let sys = sim.system().clone();
+    let mut acc = Accumulator::new(&sys);
+    let mut csv = match &a.csv {
+        Some(path) => {
+            let file = std::fs::File::create(path)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            let mut out = std::io::BufWriter::new(file);
+            writeln!(out, "{}", csv_header(&sys)).map_err(|e| e.to_string())?;
+            Some(CsvWriter {
+                out,
+                interval: a.csv_interval,
+                next: 0.0,
+                row: String::new(),
+            })
+        }
+        None => None,
+    };
+    let window = a.duration - settle;
+    let (fs1, fs2) =
+        kinematics::static_mesh_forces(&p.gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);
+    let stage_of: Vec<f64> = sys
+        .meshes
+        .iter()
+        .map(|m| {
+            if m.stage == edgt::model::StageId::Differential {
+                fs1
+            } else {
+                fs2
+            }
+        })
+        .collect();
+    let mut io_error = None;
+    let mut loss = false;
+    let mut speed_range = [f64::INFINITY, f64::NEG_INFINITY];
+    let (steps, h) = sim.step_plan(a.duration);
+    let start = std::time::Instant::now();
+    let mut t = 0.0;
+    let mut omega_out = omega_out0;
+    let result = loop {
+        let end = drive.chunk_end(t, a.duration);
+        let ([td, tl], [rd, rl]) = drive.base(t);
+        sim.set_torque_ramps(td, tl + drive.propeller_torque(omega_out), rd, rl)?;
+        let angle0 = sim.carrier_angle() + sim.displacement()[sys.layout.carrier + THETA];
+        let stepped = sim.advance(end - t, |v| {
+            if v.time >= settle {
+                let x = (v.time - settle) / window;
+                acc.add(v.mesh_forces, (std::f64::consts::PI * x).sin().powi(2));
+            }
+            for (f, k) in v.mesh_forces.iter().zip(&stage_of) {
+                loss |= f * k * v.input_torque < 0.0;
+            }
+            let w = ratio * v.carrier_speed + v.velocity[sys.layout.sun1 + THETA];
+            speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
+            if let Some(c) = csv.as_mut() {
+                if let Err(e) = c.row(&sys, v) {
+                    io_error.get_or_insert(e.to_string());
+                }
+            }
+        });
+        if stepped.is_err() || end >= a.duration {
+            break stepped;
+        }
+        let angle1 = sim.carrier_angle() + sim.displacement()[sys.layout.carrier + THETA];
+        omega_out = (angle1 - angle0) / (end - t);
+        t = end;
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(c) = csv.as_mut() {
+        c.out.flush().map_err(|e| e.to_string())?;
+    }
+    if let Some(e) = io_error {
+        return Err(e.into());
+    }
+    if let Err(SimError::Diverged { time }) = result {
+        let msg = format!("the response diverged at t = {time:.6} s: unstable operating point");
+        notes.push(msg.clone());
+        return Ok(Output {
+            text: format!("{msg}\n"),
+            json: json!({"error": msg, "diverged_at": time, "stable": false, "notes": notes}),
+            notes,
+            status: 3,
+        });
+    }
+    result?;
+    let stats = acc.finish(&sys);
+    contact_loss_note(loss, &mut notes);
+    let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
+    let final_input_speed = ratio * sim.carrier_speed() + sim.velocity()[sys.layout.sun1 + THETA];
+    let final_output_speed = sim.carrier_speed() + sim.velocity()[sys.layout.carrier + THETA];
+    let mut text = summary_text(&stats, def);
+    writeln!(
+        text,
+        "{steps} steps of {h:.4e} s planned over [0, {}] s ({} taken, {} re-assemblies), summary over [{settle:.4}, {}] s \
+         (Hann window); final input speed {:.3} r/min; {:.2} s wall, {:.2} simulated s per wall s",
+        a.duration,
+        sim.steps(),
+        sim.reassemblies(),
+        a.duration,
+        rpm(final_input_speed),
+        seconds,
+        a.duration / seconds
+    )
+    .unwrap();
+    Ok(Output {
+        text,
+        json: json!({
+            "stable": true,
+            "meshes": meshes_json(&stats),
+            "dynamic_deviation": deviation_json(&stats, def),
+            "deviation": def.as_str(),
+            "contact_loss": loss,
+            "steps": steps,
+            "step_size": h,
+            "steps_taken": sim.steps(),
+            "reassemblies": sim.reassemblies(),
+            "resolved_frequency_hz": sim.resolved_frequency(),
+            "duration": a.duration,
+            "settle": settle,
+            "window": "hann",
+            "wall_seconds": seconds,
+            "speed_mode": if free { "free" } else { "prescribed" },
+            "final_input_speed_rpm": rpm(final_input_speed),
+            "final_output_speed_rpm": rpm(final_output_speed),
+            "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
+            "final_input_torque": sim.input_torque(),
+            "final_load_torque": sim.load_torque(),
+            "final_output_torque": sys_output_torque(&sim),
+            "operating_point": operating_json(&p),
+            "notes": notes,
+        }),
+        notes,
+        status: 0,
+    })
+}
+
+fn sys_output_torque(sim: &Simulator) -> f64 {
+    sim.system()
+        .output_torque(sim.displacement().as_slice(), sim.velocity().as_slice())
+}

@@ -1,0 +1,152 @@
+//! The packaged FMU as a drivetrain component (through the `fmi` importer): from rest, through
+//! a stop, astern; step-mean speeds; per-step mesh extremes; static forces; the calculated
+//! ratio and train inertias.
+
+mod importer;
+
+use edgt::model::{Gearbox, ModelConfig, assemble};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiInstance;
+use importer::*;
+
+fn free_start(inst: &mut InstanceCS, input_torque: f64) {
+    inst.set_integer(&[vr("speed_mode")], &[1]).unwrap();
+    for (name, value) in [
+        ("initial_speed", 0.0),
+        ("input_inertia", 20.0),
+        ("output_inertia", 500.0),
+        ("input_torque", input_torque),
+        ("load_torque", 0.0),
+    ] {
+        set(inst, name, value).unwrap();
+    }
+    init(inst);
+}
+
+/// From rest (initial_speed = 0) the train runs up; with the torque reversed it stops and runs
+/// astern — every step fmi2OK. The step-mean speeds are the angle increments over the step,
+/// and the mean speeds keep the ratio once the wind-up has settled.
+#[test]
+fn from_rest_through_a_stop_to_astern() {
+    let mut inst = new_instance("reversal");
+    let rated = edgt::fmi2::variables::rated_input_torque();
+    free_start(&mut inst, rated);
+    let ratio = get(&mut inst, "ratio");
+    let j = get(&mut inst, "train_inertia_output") + 500.0 + ratio * ratio * 20.0;
+    let h = 1e-3;
+    let mut t = 0.0;
+    let mut previous = [
+        get(&mut inst, "input_angle"),
+        get(&mut inst, "output_angle"),
+    ];
+    let mut speeds = Vec::new();
+    let mut history = vec![previous];
+    for k in 0..600 {
+        if k == 200 {
+            set(&mut inst, "input_torque", -rated).unwrap();
+        }
+        inst.do_step(t, h, true).unwrap();
+        t += h;
+        let angles = [
+            get(&mut inst, "input_angle"),
+            get(&mut inst, "output_angle"),
+        ];
+        let means = [
+            get(&mut inst, "input_speed_mean"),
+            get(&mut inst, "output_speed_mean"),
+        ];
+        for i in 0..2 {
+            let increment = (angles[i] - previous[i]) / h;
+            assert!((means[i] - increment).abs() <= 1e-9 * increment.abs().max(1.0));
+        }
+        previous = angles;
+        history.push(angles);
+        speeds.push(means);
+    }
+    // The mean over the step ending at 0.2 s is the speed at 0.1995 s: J Ω' = i T_D exactly
+    // (plus the elastic wind-up); then decelerating through zero.
+    let peak = speeds[199][1];
+    assert!(
+        (peak / (ratio * rated / j * 0.1995) - 1.0).abs() < 1e-3,
+        "{peak}"
+    );
+    assert!(speeds[599][1] < -0.9 * peak, "astern: {}", speeds[599][1]);
+    // Over 50 ms the torsional ringing that the reversal excites averages out.
+    for (a, b) in [(150, 200), (550, 600)] {
+        let [d_in, d_out] = [0, 1].map(|i| history[b][i] - history[a][i]);
+        assert!(
+            (d_in / d_out / ratio - 1.0).abs() < 1e-3,
+            "{d_in} / {d_out}"
+        );
+    }
+    // The loaded flank follows the torque: negative static and mean forces astern.
+    assert!(get(&mut inst, "static_mesh_force_differential") < 0.0);
+    assert!(get(&mut inst, "mesh_force_max_differential_external_1") < 0.0);
+    FmiInstance::terminate(&mut inst).unwrap();
+}
+
+/// Per-step extremes bracket the instantaneous force; the static forces are T/(N·r_b) at the
+/// current input torque (set, not yet stepped: direct feedthrough).
+#[test]
+fn per_step_extremes_and_static_forces() {
+    let mut inst = new_instance("extremes");
+    init(&mut inst);
+    let gb = Gearbox::reference();
+    let sys = assemble(
+        &gb,
+        &ModelConfig::default(),
+        &edgt::fmi2::variables::default_operating_point(&gb),
+    )
+    .unwrap();
+    let mut t = 0.0;
+    for _ in 0..20 {
+        inst.do_step(t, 1e-3, true).unwrap();
+        t += 1e-3;
+        for m in &sys.meshes {
+            let f = get(&mut inst, &format!("mesh_force_{}", m.name));
+            let max = get(&mut inst, &format!("mesh_force_max_{}", m.name));
+            let min = get(&mut inst, &format!("mesh_force_min_{}", m.name));
+            assert!(
+                min <= f && f <= max && max > min,
+                "{}: {min} {f} {max}",
+                m.name
+            );
+        }
+    }
+    set(&mut inst, "input_torque", 1234.0).unwrap();
+    let (fs1, fs2) = edgt::model::kinematics::static_mesh_forces(
+        &gb,
+        &sys.geometry[0],
+        &sys.geometry[1],
+        1234.0,
+    );
+    assert!((get(&mut inst, "static_mesh_force_differential") - fs1).abs() < 1e-9 * fs1);
+    assert!((get(&mut inst, "static_mesh_force_encased") - fs2).abs() < 1e-9 * fs2);
+    let mut loss = [7];
+    inst.get_integer(&[vr("contact_loss")], &mut loss).unwrap();
+    assert_eq!(loss, [0], "no contact loss at rated load and speed");
+    FmiInstance::terminate(&mut inst).unwrap();
+}
+
+/// ratio, train_inertia_input and train_inertia_output are calculated parameters: the
+/// library's values, readable, not settable.
+#[test]
+fn calculated_parameters() {
+    let mut inst = new_instance("calculated");
+    let gb = Gearbox::reference();
+    let sys = assemble(
+        &gb,
+        &ModelConfig::default(),
+        &edgt::fmi2::variables::default_operating_point(&gb),
+    )
+    .unwrap();
+    let i = sys.ratios.overall;
+    let j = sys.rigid_body_inertia();
+    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    assert_eq!(get(&mut inst, "ratio"), i);
+    assert_eq!(get(&mut inst, "train_inertia_output"), j);
+    assert!((get(&mut inst, "train_inertia_input") - j / (i * i)).abs() < 1e-15 * j);
+    assert!(is_error(set(&mut inst, "ratio", 2.0)));
+    assert!(last_message("calculated").contains("calculated parameter"));
+    FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+}
