@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{592dbcb1-6ed7-80c0-be4c-5081efa348f7}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{ce9f9147-7886-8e56-b59d-4a8e5672714d}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0" stopTime="0.2" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="edgt">
-      <Gearbox file="resources/gearbox.toml" sha256="120a47e823c79ee7814234a33be5ccc457b9974373a11789803c06df5a17244b"/>
+      <Gearbox file="resources/gearbox.toml" sha256="97135c37caba70c78ea8c18ff6c84bb37203479a958d56f533e2a863de04a201"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

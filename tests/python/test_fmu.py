@@ -3,13 +3,11 @@ simulation with an input file, low-level calls), fmu-manipulation-toolbox (``fmu
 and libcosimpy (the OSP libcosim master, two instances coupled).
 
 Setup: ``build/python-env`` (creates .venv with pinned versions), then
-``.venv/bin/python -m pytest tests/python``. The FMU is built here with
-``cargo build --release`` + ``target/release/edgt package`` unless EDGT_FMU names one.
+``.venv/bin/python -m pytest tests/python``. The FMU comes from the ``fmu`` fixture
+(conftest.py).
 """
 
-import json
 import math
-import os
 import shutil
 import subprocess
 import sys
@@ -21,25 +19,6 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 MODEL_IDENTIFIER = "EncasedDifferentialGearbox"
 OMEGA_3000 = 3000 * math.pi / 30
-
-
-@pytest.fixture(scope="session")
-def fmu(tmp_path_factory):
-    given = os.environ.get("EDGT_FMU")
-    if given:
-        return Path(given)
-    subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=ROOT, check=True)
-    out = tmp_path_factory.mktemp("fmu")
-    done = subprocess.run(
-        [str(ROOT / "target/release/edgt"), "package", "--out", str(out), "--json"],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
-    )
-    info = json.loads(done.stdout)
-    assert info["model_identifier"] == MODEL_IDENTIFIER
-    return Path(info["fmu"])
 
 
 def test_fmpy_validate_finds_no_problems(fmu):
