@@ -321,6 +321,29 @@ fn direct_feedthrough(v: &Variable) -> bool {
     v.name == "input_power" || v.name.starts_with("static_mesh_force_")
 }
 
+/// The coupling guidance of the documentation page (the README says the same).
+const COUPLING_HTML: &str = "<h2>Coupling in a propulsion chain</h2>\n<ul>\n\
+<li><b>Causality</b>: torques in, speeds out. <code>input_torque</code> from the engine on the input shaft, \
+<code>load_torque</code> from the propeller on the output shaft (positive against forward rotation). Use \
+<code>speed_mode = 1</code> (free) so that the torques drive the train; 0 holds the input speed.</li>\n\
+<li><b>Feed back the step means</b> <code>input_speed_mean</code> (governor) and <code>output_speed_mean</code> \
+(propeller): the angle increment over the step. The instantaneous speeds carry the kHz mesh vibration, which a \
+millisecond communication step aliases.</li>\n\
+<li><b>Inertias into the FMU</b>: set <code>input_inertia</code> (engine, flywheel, coupling) and \
+<code>output_inertia</code> (propeller with entrained water, shafting) and keep the partners algebraic \
+(torque from speed): the FMU integrates the whole shaft line implicitly. <code>ratio</code>, \
+<code>train_inertia_input</code> and <code>train_inertia_output</code> give the train's own data.</li>\n\
+<li><b>Communication step</b>: 1e-3 s recommended; 1e-2 s and 1e-4 s were tested stable with a PI governor and \
+a propeller law. The internal step (a few microseconds) does not depend on it; keep it short against the \
+partners' time constants.</li>\n\
+<li><b>Consistent start</b>: set <code>initial_speed</code> (0 from rest, negative astern) and both torques \
+before fmi2ExitInitializationMode; the run starts from the static solution at them.</li>\n\
+<li><b>Ramps</b>: fmi2SetRealInputDerivatives (order 1, the two torques) ramps the torques inside the next \
+step; the derivatives are cleared after it.</li>\n\
+<li><b>Through zero and astern</b>: speeds and mesh forces change sign with the rotation and the torque; \
+use <code>mesh_force_max_*</code>/<code>_min_*</code> (every internal step) for fatigue and contact checks \
+and <code>contact_loss</code> for a change of the loaded flank.</li>\n</ul>\n";
+
 /// 1-based positions (ModelStructure indices) of the variables that match.
 fn positions(vars: &[Variable], keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
     vars.iter()
@@ -420,6 +443,7 @@ pub fn documentation_html(desc: &Description, gb: &Gearbox) -> String {
          <li>Log categories: logStatusError and logStatusFatal are always on; logStatusWarning and \
          logStatusDiscard follow loggingOn; logCalls (one line per call) only through fmi2SetDebugLogging.</li>\n</ul>\n",
     );
+    h.push_str(COUPLING_HTML);
     h.push_str(
         "<h2>References</h2>\n<ul>\n\
          <li>Dynamic characteristics of the marine encased differential gear train with journal bearings, \
@@ -437,11 +461,17 @@ pub fn documentation_html(desc: &Description, gb: &Gearbox) -> String {
         "<h2>Limitations</h2>\n<ul>\n\
          <li>The paper's Table 1 is lost: the gearbox data are a documented substitute \
          (resources/gearbox.toml), so absolute values will not match the paper.</li>\n\
-         <li>Linear lumped-parameter model: contact loss (a negative mesh force) is not modelled; the forces then \
-         leave the model's validity. Short-bearing theory without finite-length corrections.</li>\n\
-         <li>Speed- and torque-dependent terms are re-assembled when the carrier speed moves by more than 0.5 % \
-         or a torque by more than 2 %; the Euler force of a changing carrier speed is neglected.</li>\n\
-         <li>No directional derivatives, no input interpolation, no asynchronous stepping.</li>\n\
+         <li>Linear lumped-parameter model without backlash: a mesh force of the opposite sign of its static \
+         force (<code>contact_loss</code>) is carried by the coast flank with the drive-flank stiffness, where \
+         real teeth would separate. Short-bearing theory without finite-length corrections.</li>\n\
+         <li>Paper-mode bearings (eccentricity given) are not self-consistent: at low speed and high torque the \
+         film is far too soft for its load; below model.min_journal_speed the direct film terms are held and \
+         the cross-coupling falls with the speed, so the coefficients pass continuously through a standstill.</li>\n\
+         <li>The oil-film, carrier-bearing and gyroscopic terms are refreshed when the carrier speed moves by \
+         0.5 %, the bearing orientation when a bearing load turns by 0.01 rad; the elastic state is carried over \
+         quasi-statically. The Euler force of a changing carrier speed is neglected. The attached inertias are \
+         rigid on s1 and H (no shaft-line torsional modes).</li>\n\
+         <li>No directional derivatives, no output derivatives, no asynchronous stepping.</li>\n\
          <li>Built for linux64 only.</li>\n</ul>\n</body>\n</html>\n",
     );
     h
