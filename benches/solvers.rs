@@ -7,11 +7,15 @@
 //!   full effective matrix (what the low-rank Woodbury update avoids).
 //! * Harmonic balance at the default orders: ms per operating point (mesh statistics included),
 //!   against the direct block solver (one complex LU per harmonic block) as the baseline.
+//! * The drivetrain in a loop (explicit coupling every 1 ms, as a master does): a prescribed-speed
+//!   run at rated speed (the baseline), a free-speed run-up 30 → 100 % against a propeller and a
+//!   crash stop through zero to astern, each 0.5 simulated s: wall time, steps, re-assemblies and
+//!   the ratio to the baseline.
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, assemble};
 use edgt::solve::galpha::Alpha;
 use edgt::solve::harmonic::{self, BlockSolver, HarmonicOrders, SolverOptions};
-use edgt::solve::integrator::{Settings, Simulator};
+use edgt::solve::integrator::{Settings, Simulator, SpeedMode};
 use nalgebra::{DMatrix, DVector};
 use std::time::Instant;
 
@@ -104,6 +108,73 @@ fn main() {
             modal * 1e3,
             direct * 1e3,
             direct / modal
+        );
+    }
+    drivetrain(&gb);
+}
+
+/// One drivetrain scenario: `engine(t, ω_out)` and `load(ω_out)` every `dt` from the step-mean
+/// output speed; returns (wall s, steps, re-assemblies).
+fn scenario(
+    gb: &Gearbox,
+    mode: SpeedMode,
+    start: OperatingPoint,
+    engine: impl Fn(f64) -> f64,
+    load: impl Fn(f64) -> f64,
+) -> (f64, u64, u64) {
+    let settings = Settings {
+        speed_mode: mode,
+        ..Settings::default()
+    };
+    let mut sim = Simulator::new(gb, &ModelConfig::default(), settings, &start).unwrap();
+    let (dt, duration) = (1e-3, 0.5);
+    let mut omega = sim.carrier_speed();
+    let t = Instant::now();
+    for _ in 0..(duration / dt) as usize {
+        sim.set_torques(engine(sim.time()), load(omega)).unwrap();
+        let phi = sim.carrier_angle();
+        sim.advance(dt, |_| {}).unwrap();
+        omega = (sim.carrier_angle() - phi) / dt;
+    }
+    (t.elapsed().as_secs_f64(), sim.steps(), sim.reassemblies())
+}
+
+fn drivetrain(gb: &Gearbox) {
+    let op = OperatingPoint::from_power(gb, 3000.0, 1.0e6);
+    let ratio = edgt::model::kinematics::Ratios::new(gb).overall;
+    let k = op.load_torque / (op.input_speed / ratio).powi(2);
+    let propeller = |w: f64| k * w * w.abs();
+    let rated = op.input_torque;
+    let runup = OperatingPoint {
+        input_speed: 0.3 * op.input_speed,
+        load_torque: 0.09 * op.load_torque,
+        ..op
+    };
+    let runs = [
+        ("prescribed, rated", SpeedMode::Prescribed, op, 0.0),
+        ("free, run-up 30-100 %", SpeedMode::Free, runup, 0.0),
+        ("free, crash stop", SpeedMode::Free, op, 0.05),
+    ];
+    println!("\ndrivetrain in a loop (coupling every 1 ms, 0.5 simulated s each):");
+    println!(
+        "{:<24} {:>9} {:>9} {:>13} {:>10} {:>9}",
+        "scenario", "wall [s]", "steps", "reassemblies", "µs/step", "ratio"
+    );
+    let mut base = None;
+    for (name, mode, start, reverse_at) in runs {
+        let engine = |t: f64| {
+            if reverse_at > 0.0 && t >= reverse_at {
+                -rated
+            } else {
+                rated
+            }
+        };
+        let (wall, steps, re) = scenario(gb, mode, start, engine, propeller);
+        let b = *base.get_or_insert(wall);
+        println!(
+            "{name:<24} {wall:>9.3} {steps:>9} {re:>13} {:>10.3} {:>9.2}",
+            wall / steps as f64 * 1e6,
+            wall / b
         );
     }
 }

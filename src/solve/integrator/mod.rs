@@ -174,6 +174,10 @@ struct ForceBasis {
     input: DVector<f64>,
     load: DVector<f64>,
     centrifugal: DVector<f64>,
+    /// The deltas of the force last handed to the integrator core (None: not yet).
+    applied: Option<[f64; 3]>,
+    /// Work vector for the force.
+    work: DVector<f64>,
 }
 
 /// Time integrator of one gearbox.
@@ -245,7 +249,23 @@ impl ForceBasis {
             input: unit(sys.layout.sun1 + THETA, 1.0),
             load: unit(sys.layout.carrier + THETA, -1.0),
             centrifugal: projected(sys, &sys.centrifugal),
+            applied: None,
+            work: DVector::zeros(n),
         }
+    }
+
+    /// base + Σ delta_k·basis_k into the work vector.
+    fn compose(&mut self, deltas: [f64; 3]) -> &DVector<f64> {
+        self.work.copy_from(&self.base);
+        for (delta, basis) in deltas
+            .iter()
+            .zip([&self.input, &self.load, &self.centrifugal])
+        {
+            if *delta != 0.0 {
+                self.work.axpy(*delta, basis, 1.0);
+            }
+        }
+        &self.work
     }
 }
 
@@ -329,8 +349,8 @@ impl Simulator {
             s.carrier_angle,
             s.carrier_speed,
         );
-        sim.core
-            .set_force(&sim.force_now(sim.state.time, sim.state.carrier_speed));
+        let (t, omega) = (sim.state.time, sim.state.carrier_speed);
+        sim.apply_force(t, omega);
         Ok(sim)
     }
 
@@ -484,20 +504,31 @@ impl Simulator {
         self.state.input_torque_rate != 0.0 || self.state.load_torque_rate != 0.0
     }
 
-    /// Projected force at time t and carrier speed Ω.
-    fn force_now(&self, t: f64, omega: f64) -> DVector<f64> {
+    /// Deltas of the torques and of Ω² at time t against the assembled point.
+    fn force_deltas(&self, t: f64, omega: f64) -> [f64; 3] {
         let (td, tl) = self.torques_at(t);
         let s = &self.state;
-        let b = &self.forces;
-        let mut f = b.base.clone();
-        f.axpy(td - s.assembled_input_torque, &b.input, 1.0);
-        f.axpy(tl - s.assembled_load_torque, &b.load, 1.0);
-        f.axpy(
+        [
+            td - s.assembled_input_torque,
+            tl - s.assembled_load_torque,
             omega * omega - s.assembled_speed * s.assembled_speed,
-            &b.centrifugal,
-            1.0,
-        );
-        f
+        ]
+    }
+
+    /// Projected force at time t and carrier speed Ω.
+    fn force_now(&mut self, t: f64, omega: f64) -> &DVector<f64> {
+        let deltas = self.force_deltas(t, omega);
+        self.forces.compose(deltas)
+    }
+
+    /// Hands the force at (t, Ω) to the integrator core (nothing to do if it is unchanged).
+    fn apply_force(&mut self, t: f64, omega: f64) {
+        let deltas = self.force_deltas(t, omega);
+        if self.forces.applied != Some(deltas) {
+            self.forces.compose(deltas);
+            self.core.set_force(&self.forces.work);
+            self.forces.applied = Some(deltas);
+        }
     }
 
     /// Nominal step at the current speed: one period of the resolved frequency divided by
@@ -625,8 +656,7 @@ impl Simulator {
             }
         };
         let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
-        let force = self.force_now(t, omega1);
-        self.core.set_force(&force);
+        self.apply_force(t, omega1);
         let stepped = self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION);
         self.state.time = t;
         self.state.steps += 1;

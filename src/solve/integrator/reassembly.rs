@@ -136,7 +136,7 @@ impl Simulator {
         };
         let model_error = |e: &dyn std::fmt::Display| SimError::Model(e.to_string());
         let sys = assemble(&self.gearbox, &self.config, &point).map_err(|e| model_error(&e))?;
-        let force = self.force_now(t, omega);
+        let force = self.force_now(t, omega).clone();
         let old_static =
             statics::elastic_deflection(&self.sys, &force).map_err(|e| model_error(&e))?;
         let new_static = statics::elastic_deflection(&sys, &force).map_err(|e| model_error(&e))?;
@@ -160,8 +160,7 @@ impl Simulator {
         self.forces = ForceBasis::of(&sys);
         self.inertia = sys.rigid_body_inertia();
         self.sys = sys;
-        let force = self.force_now(t, omega);
-        self.core.set_force(&force);
+        self.apply_force(t, omega);
         self.core.set_state(&d, &v, phi, omega);
         Ok(())
     }
