@@ -505,3 +505,52 @@ mod regression {
         }
     }
 }
+
+/// Astern with astern torque is the mirror image of ahead: reflecting the plane turns the train
+/// the other way, loads the other (coast) flank of every symmetric tooth, mirrors every
+/// oil film and maps the planet at ψ to the one at −ψ. The model reproduces it: every mesh force
+/// of the astern run is minus the ahead force of the mirrored planet, at every step.
+#[test]
+fn astern_is_the_mirror_image_of_ahead() {
+    let gb = reference();
+    let ahead = rated(&gb, 3000.0);
+    let astern = OperatingPoint {
+        input_speed: -ahead.input_speed,
+        input_torque: -ahead.input_torque,
+        load_torque: -ahead.load_torque,
+    };
+    let history = |op: &OperatingPoint| {
+        let mut sim =
+            Simulator::new(&gb, &ModelConfig::default(), Settings::default(), op).unwrap();
+        let mut forces = Vec::new();
+        sim.advance(0.05, |v| forces.push(v.mesh_forces.to_vec()))
+            .unwrap();
+        (forces, sim.system().clone())
+    };
+    let (a, sys) = history(&ahead);
+    let (b, _) = history(&astern);
+    assert_eq!(a.len(), b.len());
+    // Mesh index of (stage, planet i, kind) and of its mirror planet (N − i) mod N.
+    let (n1, n2) = (
+        gb.differential.planets as usize,
+        gb.encased.planets as usize,
+    );
+    let mirror = |j: usize| {
+        let (offset, n, local) = if j < 2 * n1 {
+            (0, n1, j)
+        } else {
+            (2 * n1, n2, j - 2 * n1)
+        };
+        let (planet, kind) = (local / 2, local % 2);
+        offset + 2 * ((n - planet) % n) + kind
+    };
+    let scale = a.iter().flatten().fold(0.0_f64, |m, f| m.max(f.abs()));
+    let mut worst = 0.0_f64;
+    for (fa, fb) in a.iter().zip(&b) {
+        for j in 0..sys.meshes.len() {
+            worst = worst.max((fb[mirror(j)] + fa[j]).abs());
+        }
+    }
+    eprintln!("mirror: worst difference {worst:e} N of {scale:e} N");
+    assert!(worst < 1e-9 * scale, "worst difference {worst} N");
+}

@@ -149,7 +149,7 @@ impl Reference {
             o.insert(format!("mesh_force_min_{}", m.name), self.min[j]);
             o.insert(
                 format!("dte_{}", m.name),
-                sim.mesh_deflections()[j] / m.cos_base_helix,
+                sim.mesh_deflections()[j] * m.flank / m.cos_base_helix,
             );
         }
         for stage in [StageId::Differential, StageId::Encased] {
@@ -912,7 +912,7 @@ fn a_stale_model_description_is_caught_at_instantiation() {
         1,
     );
     let other = package("other-damping", &other_toml);
-    let hybrid = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu_importer/hybrid.fmu");
+    let hybrid = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu_tests/hybrid.fmu");
     {
         let mut src = zip::ZipArchive::new(std::fs::File::open(&other).unwrap()).unwrap();
         let mut reference =

@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"EDGTFMUS";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 /// Marks a live in-memory state (cleared on free).
 const STATE_MAGIC: u64 = 0x4544_4754_5354_4154; // "EDGTSTAT"
 

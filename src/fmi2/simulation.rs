@@ -724,6 +724,18 @@ impl Slave {
                     offset + time
                 )))
             }
+            Err(SimError::StepLimit { time, speed }) => {
+                let good = offset + last_good.time;
+                self.last_successful_time = good;
+                self.compute_outputs(true);
+                Err(SlaveError::Diverged(format!(
+                    "free speed mode: at t = {} s the carrier speed reached {speed} rad/s and the rest of the step \
+                     needs more than {} internal steps (a runaway: the torques are far from balanced); the last \
+                     good internal step ended at t = {good} s",
+                    offset + time,
+                    crate::solve::integrator::MAX_STEPS_PER_ADVANCE
+                )))
+            }
             // Refused before any internal step (e.g. too many steps): nothing changed.
             Err(SimError::Invalid(m)) => Err(SlaveError::Rejected(m)),
             Err(e) => Err(SlaveError::Failed(format!(
@@ -761,7 +773,9 @@ impl Slave {
                 OutputId::LoadSharing(k) => load_sharing(sys, view.forces, k),
                 OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
                 OutputId::MeshForce(j) => view.forces[j],
-                OutputId::Dte(j) => view.deflections[j] / sys.meshes[j].cos_base_helix,
+                OutputId::Dte(j) => {
+                    view.deflections[j] * sys.meshes[j].flank / sys.meshes[j].cos_base_helix
+                }
                 OutputId::BearingRadial(b) => bearing_force(sys, &view, b)[0],
                 OutputId::BearingTangential(b) => bearing_force(sys, &view, b)[1],
                 OutputId::MeshForceRms(j) => self.stats.rms(j),

@@ -147,11 +147,22 @@ pub struct Mesh {
     pub damping: f64,
     /// cosβ_b: the reported transverse force is F_t = cosβ_b·F_n (decision 1).
     pub cos_base_helix: f64,
+    /// The loaded flank: +1 the drive flank of forward operation, −1 the coast flank (the input
+    /// torque is negative). The coast flank is the mirror image: its line of action, mesh phases
+    /// and contact-length and error functions are those of the reversed sense; w, the stiffness
+    /// and the error describe the compression of the loaded flank, and reported forces carry
+    /// this sign (negative on the coast flank).
+    pub flank: f64,
     /// Static transverse force of the stage T/(N r_b) [N], for deviations.
     pub static_force: f64,
 }
 
 impl Mesh {
+    /// Reported (transverse, signed by the flank) force per normal-plane force: flank·cosβ_b.
+    pub fn report_scale(&self) -> f64 {
+        self.flank * self.cos_base_helix
+    }
+
     /// Mesh angle 2π(f t − γ) at time t for a constant speed.
     pub fn angle(&self, t: f64) -> f64 {
         2.0 * PI * (self.frequency_hz * t - self.phase)
@@ -231,8 +242,9 @@ pub struct System {
     /// Centrifugal planet forces per unit carrier speed squared [N·s²]: the part of `force` that
     /// is Ω²·`centrifugal` (the integrator rescales it as the speed changes).
     pub centrifugal: DVector<f64>,
-    /// Mesh angle per carrier angle, differential and encased stage [rad/rad]: Z_s1(i − 1) and
-    /// Z_r2. A geometric constant: the mesh angles follow the rigid-body rotation either way.
+    /// Mesh angle per carrier angle, differential and encased stage [rad/rad]: ±Z_s1(i − 1) and
+    /// ±Z_r2, the sign of the loaded flank (the coast flank's contact runs the other way). A
+    /// geometric constant: the mesh angles follow the rigid-body rotation either way.
     pub mesh_angle_per_carrier_angle: [f64; 2],
     pub meshes: Vec<Mesh>,
     pub planet_bearings: Vec<PlanetBearing>,
@@ -530,6 +542,8 @@ pub fn assemble(
     let (fm1, fm2) = kinematics::mesh_frequencies(gb, op.input_speed);
     let (fs1, fs2) = kinematics::static_mesh_forces(gb, &g1, &g2, op.input_torque);
     let bearing_loads = planet_bearing_loads(gb, &[g1, g2], op.input_torque, omega);
+    // The loaded flank of both stages follows the sign of the transmitted (input) torque.
+    let flank = loaded_flank(op.input_torque);
     let zs = gb.model.support_damping_ratio;
     let mut notes = Vec::new();
 
@@ -662,7 +676,7 @@ pub fn assemble(
             StageFrame {
                 stage: d,
                 geom: &g1,
-                sense: 1.0,
+                sense: flank,
             },
             layout.sun1,
             layout.ring1,
@@ -676,7 +690,7 @@ pub fn assemble(
             StageFrame {
                 stage: e,
                 geom: &g2,
-                sense: -1.0,
+                sense: -flank,
             },
             layout.sun2,
             layout.ring2,
@@ -744,6 +758,7 @@ pub fn assemble(
                     error_phase: st.error_phase_deg.to_radians(),
                     damping: cm,
                     cos_base_helix: cos_bb,
+                    flank,
                     static_force: fs,
                 });
             }
@@ -844,8 +859,8 @@ pub fn assemble(
         force,
         centrifugal,
         mesh_angle_per_carrier_angle: [
-            d.sun_teeth as f64 * (ratios.overall - 1.0),
-            e.ring_teeth as f64,
+            flank * d.sun_teeth as f64 * (ratios.overall - 1.0),
+            flank * e.ring_teeth as f64,
         ],
         meshes,
         planet_bearings,
@@ -855,6 +870,11 @@ pub fn assemble(
         static_mesh_force: [fs1, fs2],
         notes,
     })
+}
+
+/// The loaded flank for an input torque: +1 drive (forward), −1 coast (negative torque).
+pub fn loaded_flank(input_torque: f64) -> f64 {
+    if input_torque < 0.0 { -1.0 } else { 1.0 }
 }
 
 /// Static force a planet exerts on its pin, in planet (ζ radial, η tangential) coordinates [N],
@@ -972,7 +992,8 @@ K(t) = K + sum_j k0_j * D_j(t) * w_j w_j^T with D_j(t) = sum_{s=1..S} fourier_a[
 phi_j(t) = 2*pi*(frequency_hz_j * t - phase_j); K already contains k0_j w_j w_j^T and C already contains damping_j w_j w_j^T. \
 Normal-plane mesh deflection delta_j = w_j^T q + e_j(t), e_j(t) = error_amplitude_j * sin(phi_j(t) + error_phase_j). \
 Normal mesh force F_n,j = k_j(t) delta_j + damping_j delta_j', k_j(t) = k0_j (1 + D_j(t)); reported (transverse, both helices) \
-mesh force F_j = cos_base_helix_j * F_n,j. Generalized force of the meshes on q: -sum_j F_n,j w_j, so the error excitation is \
+mesh force F_j = flank_j * cos_base_helix_j * F_n,j (flank = +1, the drive flank loaded, for the positive input torque of \
+this export; -1 marks the coast flank of a negative torque, whose w and phases are those of the mirrored sense). Generalized force of the meshes on q: -sum_j F_n,j w_j, so the error excitation is \
 F_e(t) = -sum_j w_j (k_j(t) e_j(t) + damping_j e_j'(t)). F = static generalized forces (input torque on s1.theta, minus load \
 torque on H.theta, centrifugal force on each differential planet zeta). The rigid-body vector r (K r = 0) is exported; \
 remove it (e.g. project onto the M-orthogonal complement of r) for statics, modes and steady states.";

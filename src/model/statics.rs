@@ -90,7 +90,7 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
             stage: m.stage,
             kind: m.kind,
             planet: m.planet,
-            force: m.cos_base_helix * m.k0 * m.w.dot(&q),
+            force: m.report_scale() * m.k0 * m.w.dot(&q),
         })
         .collect();
     let bearings: Vec<BearingReaction> = sys

@@ -420,7 +420,7 @@ pub fn matrices(a: &ModelArgs) -> Result<Output, Failure> {
                 "name": m.name, "stage": m.stage.as_str(), "kind": m.kind.as_str(), "planet": m.planet,
                 "w": vec(&m.w), "k0": m.k0, "fourier_a": m.series.a, "fourier_b": m.series.b,
                 "phase": m.phase, "frequency_hz": m.frequency_hz, "error_amplitude": m.error_amplitude,
-                "error_phase": m.error_phase, "damping": m.damping, "cos_base_helix": m.cos_base_helix,
+                "error_phase": m.error_phase, "damping": m.damping, "cos_base_helix": m.cos_base_helix, "flank": m.flank,
                 "static_force": m.static_force,
             })
         })

@@ -62,7 +62,7 @@ impl CsvWriter {
             write!(r, ",{f:.9e}").unwrap();
         }
         for (d, m) in v.mesh_deflections.iter().zip(&sys.meshes) {
-            write!(r, ",{:.9e}", d / m.cos_base_helix).unwrap();
+            write!(r, ",{:.9e}", d * m.flank / m.cos_base_helix).unwrap();
         }
         let (q, rate) = (v.displacement.as_slice(), v.velocity.as_slice());
         for b in 0..sys.planet_bearings.len() {

@@ -122,6 +122,13 @@ impl Problem {
         }
         let mut omega = [f64::NAN; 2];
         for mesh in &sys.meshes {
+            if mesh.flank < 0.0 {
+                return Err(HarmonicError::Invalid(format!(
+                    "mesh {}: the harmonic balance assumes forward drive (the drive flank loaded, a positive \
+                     input torque)",
+                    mesh.name
+                )));
+            }
             let st = stage_index(mesh.stage);
             let w = 2.0 * PI * mesh.frequency_hz;
             if !(w.is_finite() && w > 0.0) {

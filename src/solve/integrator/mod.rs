@@ -98,6 +98,12 @@ pub enum SimError {
         "the response diverged at t = {time} s (parametric instability or an unstable operating point)"
     )]
     Diverged { time: f64 },
+    /// A re-plan inside an interval needs more internal steps than allowed: the speed ran away.
+    #[error(
+        "at t = {time} s the carrier speed reached {speed} rad/s and the rest of the interval needs more than \
+         {MAX_STEPS_PER_ADVANCE} internal steps (a runaway: the torques are far from balanced)"
+    )]
+    StepLimit { time: f64, speed: f64 },
     #[error("{0}")]
     Invalid(String),
     #[error("model: {0}")]
@@ -222,7 +228,7 @@ pub fn linear_model(sys: &System) -> LinearModel {
                 },
                 error_amplitude: m.error_amplitude,
                 error_phase: m.error_phase,
-                output_scale: m.cos_base_helix,
+                output_scale: m.report_scale(),
             })
             .collect(),
         cycles: sys.mesh_angle_per_carrier_angle,
@@ -555,9 +561,10 @@ impl Simulator {
             .copied()
             .find(|&f| f > 0.0)
             .unwrap_or(0.0);
-        let mesh = (self.gearbox.model.stiffness_harmonics as f64 * c[0].max(c[1]) * omega
-            / (2.0 * PI))
-            .max(lowest);
+        let mesh =
+            (self.gearbox.model.stiffness_harmonics as f64 * c[0].abs().max(c[1].abs()) * omega
+                / (2.0 * PI))
+                .max(lowest);
         let modal = self
             .state
             .natural_frequencies
@@ -638,7 +645,12 @@ impl Simulator {
                 reassembled = true;
                 plan_start = t;
                 k = 0;
-                (steps, h) = self.checked_plan(t_end - t)?;
+                (steps, h) = self
+                    .checked_plan(t_end - t)
+                    .map_err(|_| SimError::StepLimit {
+                        time: t,
+                        speed: self.state.carrier_speed,
+                    })?;
             }
         }
     }

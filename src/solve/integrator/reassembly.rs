@@ -21,7 +21,7 @@
 //!   refreshed only when the speed has moved by `MODAL_REFRESH` since they were computed.
 
 use super::{ForceBasis, SimError, Simulator, linear_model};
-use crate::model::assembly::planet_bearing_loads;
+use crate::model::assembly::{loaded_flank, planet_bearing_loads};
 use crate::model::params::BearingMode;
 use crate::model::{
     CarrierSupport, OperatingPoint, PlanetSupport, System, assemble, kinematics, statics,
@@ -81,6 +81,11 @@ impl Simulator {
 
     fn needs_reassembly(&self) -> bool {
         let s = &self.state;
+        let (td, _) = self.torques_at(s.time);
+        // The loaded flank changes with the sign of the torque (every support type).
+        if loaded_flank(td) != loaded_flank(s.assembled_input_torque) {
+            return true;
+        }
         let floor = self.speed_floor();
         if self.speed_dependent()
             && moved(
@@ -95,7 +100,6 @@ impl Simulator {
         if self.config.planet_support != PlanetSupport::Journal {
             return false;
         }
-        let (td, _) = self.torques_at(s.time);
         let geometry = &self.sys.geometry;
         let now = planet_bearing_loads(&self.gearbox, geometry, td, s.carrier_speed);
         let then = planet_bearing_loads(
