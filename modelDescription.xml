@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{ce9f9147-7886-8e56-b59d-4a8e5672714d}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{e1eb2268-0b87-891d-ae0d-47b98fe1f729}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -216,67 +216,67 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="mesh_force_differential_external_1" valueReference="41" description="Transverse line-of-action force of mesh differential_external_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_1" valueReference="41" description="Transverse line-of-action force of mesh differential_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="42" description="Transverse line-of-action force of mesh differential_internal_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="42" description="Transverse line-of-action force of mesh differential_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="mesh_force_differential_external_2" valueReference="43" description="Transverse line-of-action force of mesh differential_external_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_2" valueReference="43" description="Transverse line-of-action force of mesh differential_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="44" description="Transverse line-of-action force of mesh differential_internal_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="44" description="Transverse line-of-action force of mesh differential_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="mesh_force_differential_external_3" valueReference="45" description="Transverse line-of-action force of mesh differential_external_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_3" valueReference="45" description="Transverse line-of-action force of mesh differential_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="46" description="Transverse line-of-action force of mesh differential_internal_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="46" description="Transverse line-of-action force of mesh differential_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="mesh_force_encased_external_1" valueReference="47" description="Transverse line-of-action force of mesh encased_external_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_1" valueReference="47" description="Transverse line-of-action force of mesh encased_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="48" description="Transverse line-of-action force of mesh encased_internal_1, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="48" description="Transverse line-of-action force of mesh encased_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="mesh_force_encased_external_2" valueReference="49" description="Transverse line-of-action force of mesh encased_external_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_2" valueReference="49" description="Transverse line-of-action force of mesh encased_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="50" description="Transverse line-of-action force of mesh encased_internal_2, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="50" description="Transverse line-of-action force of mesh encased_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="mesh_force_encased_external_3" valueReference="51" description="Transverse line-of-action force of mesh encased_external_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_3" valueReference="51" description="Transverse line-of-action force of mesh encased_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="52" description="Transverse line-of-action force of mesh encased_internal_3, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="52" description="Transverse line-of-action force of mesh encased_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="mesh_force_encased_external_4" valueReference="53" description="Transverse line-of-action force of mesh encased_external_4, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_4" valueReference="53" description="Transverse line-of-action force of mesh encased_external_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="54" description="Transverse line-of-action force of mesh encased_internal_4, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="54" description="Transverse line-of-action force of mesh encased_internal_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="mesh_force_encased_external_5" valueReference="55" description="Transverse line-of-action force of mesh encased_external_5, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_5" valueReference="55" description="Transverse line-of-action force of mesh encased_external_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="56" description="Transverse line-of-action force of mesh encased_internal_5, both helices; positive on the drive flank of forward operation. Negative: the coast flank carries the load (zero-backlash linear model, the same mesh stiffness on both flanks)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="56" description="Transverse line-of-action force of mesh encased_internal_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 58 -->

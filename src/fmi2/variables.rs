@@ -786,8 +786,8 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             OutputId::MeshForce(j),
             &format!(
                 "Transverse line-of-action force of mesh {name}, both helices; positive on the drive \
-                 flank of forward operation. Negative: the coast flank carries the load (zero-backlash \
-                 linear model, the same mesh stiffness on both flanks)."
+                 flank of forward operation, negative on the coast flank (loaded when the input torque \
+                 is negative; zero-backlash linear model)."
             ),
         ));
     }
