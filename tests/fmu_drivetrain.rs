@@ -150,3 +150,30 @@ fn calculated_parameters() {
     assert!(last_message("calculated").contains("calculated parameter"));
     FmiInstance::exit_initialization_mode(&mut inst).unwrap();
 }
+
+/// A start astern: negative initial_speed with astern torques (prescribed speed) runs with the
+/// mirrored model; the speeds and the loaded-flank forces are negative.
+#[test]
+fn a_start_astern() {
+    let mut inst = new_instance("astern");
+    let rated = edgt::fmi2::variables::rated_input_torque();
+    let ratio = edgt::model::kinematics::Ratios::new(&Gearbox::reference()).overall;
+    let omega = -3000.0 * std::f64::consts::PI / 30.0;
+    for (name, value) in [
+        ("initial_speed", omega),
+        ("input_torque", -rated),
+        ("load_torque", -ratio * rated),
+    ] {
+        set(&mut inst, name, value).unwrap();
+    }
+    init(&mut inst);
+    let mut t = 0.0;
+    for _ in 0..20 {
+        inst.do_step(t, 1e-3, true).unwrap();
+        t += 1e-3;
+    }
+    assert!((get(&mut inst, "input_speed_mean") / omega - 1.0).abs() < 1e-3);
+    assert!((get(&mut inst, "output_torque") / (-ratio * rated) - 1.0).abs() < 0.05);
+    assert!(get(&mut inst, "mesh_force_max_differential_external_1") < 0.0);
+    FmiInstance::terminate(&mut inst).unwrap();
+}
