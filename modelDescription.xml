@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{e1eb2268-0b87-891d-ae0d-47b98fe1f729}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{e9fc1984-86b2-84ca-8ce0-757ede2c4d8b}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -160,11 +160,11 @@
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="input_angle" valueReference="27" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_angle" valueReference="27" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1 less its value at the start (the static wind-up), so 0 at the start." causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="output_angle" valueReference="28" description="Rotation of the output carrier H since the start: Phi + theta_H." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_angle" valueReference="28" description="Rotation of the output carrier H since the start: Phi + theta_H less its value at the start, so 0 at the start." causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 30 -->
@@ -188,7 +188,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact_loss" valueReference="34" description="1 if during the last communication step some mesh force had the opposite sign of its stage&apos;s static force (the tooth pair left its loaded flank: with backlash the teeth would separate; this zero-backlash linear model lets the other flank carry it), else 0." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contact_loss" valueReference="34" description="1 if during the last communication step some mesh force left the flank the input torque loads (the drive flank at zero or positive torque, the coast flank at negative): with backlash the teeth would separate (rattle, at zero torque too); this zero-backlash linear model lets the other flank carry it. Else 0." causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 36 -->

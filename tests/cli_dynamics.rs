@@ -307,4 +307,98 @@ fn simulate_refuses_what_it_cannot_run() {
         j["error"].as_str().unwrap().contains("--input-inertia"),
         "{j}"
     );
+    let (code, j, _) = edgt(&[
+        "simulate",
+        "--speed",
+        "100",
+        "--duration",
+        "0.01",
+        "--propeller",
+        "-5",
+        "--json",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        j["error"].as_str().unwrap().contains("--propeller = -5"),
+        "{j}"
+    );
+}
+
+/// Astern at rated power is the mirror of ahead in the summary too: the same dynamic
+/// deviations (positive: RMS measures), static forces of the astern sign; after a crash stop the
+/// window is measured against the astern static force.
+#[test]
+fn astern_summaries_mirror_ahead() {
+    let summary = |speed: &str| {
+        let (code, j, stderr) = edgt(&[
+            "simulate",
+            "--speed",
+            speed,
+            "--duration",
+            "0.1",
+            "--settle",
+            "0.05",
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        j
+    };
+    let (ahead, astern) = (summary("3000"), summary("-3000"));
+    for g in [
+        "differential_external",
+        "differential_internal",
+        "encased_external",
+        "encased_internal",
+    ] {
+        let (a, b) = (
+            ahead["dynamic_deviation"][g].as_f64().unwrap(),
+            astern["dynamic_deviation"][g].as_f64().unwrap(),
+        );
+        assert!(
+            a > 0.0 && (a - b).abs() < 1e-9 * a,
+            "{g}: {a} ahead, {b} astern"
+        );
+    }
+    let fs = |j: &serde_json::Value| j["meshes"][0]["static_force"].as_f64().unwrap();
+    assert!((fs(&ahead) + fs(&astern)).abs() < 1e-9 * fs(&ahead));
+    assert_eq!(astern["contact_loss"], false);
+    // A crash stop: the summary window (0.3–0.4 s) is astern under −T.
+    let dir = std::env::temp_dir().join(format!("edgt-mirror-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (td, k) = rated_propeller();
+    let schedule = dir.join("crash.csv");
+    std::fs::write(
+        &schedule,
+        format!(
+            "time,input_torque,load_torque\n0,{td},0\n0.05,{td},0\n0.1,{},0\n",
+            -td
+        ),
+    )
+    .unwrap();
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--speed-mode",
+        "free",
+        "--schedule",
+        schedule.to_str().unwrap(),
+        "--propeller",
+        &k.to_string(),
+        "--duration",
+        "0.4",
+        "--settle",
+        "0.3",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        (fs(&j) + fs(&ahead)).abs() < 1e-6 * fs(&ahead),
+        "{}",
+        fs(&j)
+    );
+    let d = j["dynamic_deviation"]["differential_external"]
+        .as_f64()
+        .unwrap();
+    assert!(d > 0.0 && d < 1.0, "{d}");
 }

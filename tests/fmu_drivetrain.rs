@@ -128,6 +128,23 @@ fn per_step_extremes_and_static_forces() {
     FmiInstance::terminate(&mut inst).unwrap();
 }
 
+/// At zero torque the transmission error shakes the unloaded teeth across zero (rattle, with
+/// backlash): contact_loss says so.
+#[test]
+fn rattle_at_zero_torque_is_contact_loss() {
+    let mut inst = new_instance("rattle");
+    set(&mut inst, "input_torque", 0.0).unwrap();
+    set(&mut inst, "load_torque", 0.0).unwrap();
+    init(&mut inst);
+    let mut loss = [0];
+    inst.do_step(0.0, 1e-3, true).unwrap();
+    inst.get_integer(&[vr("contact_loss")], &mut loss).unwrap();
+    assert_eq!(loss, [1]);
+    assert!(get(&mut inst, "mesh_force_min_differential_external_1") < 0.0);
+    assert!(get(&mut inst, "mesh_force_max_differential_external_1") > 0.0);
+    FmiInstance::terminate(&mut inst).unwrap();
+}
+
 /// ratio, train_inertia_input and train_inertia_output are calculated parameters: the
 /// library's values, readable, not settable.
 #[test]

@@ -34,6 +34,8 @@ struct Reference {
     max: Vec<f64>,
     min: Vec<f64>,
     mean_speeds: Option<[f64; 2]>,
+    /// Shaft angles at the start: the FMU's angles count from there.
+    origin: [f64; 2],
 }
 
 impl Reference {
@@ -52,7 +54,7 @@ impl Reference {
         let sim = Simulator::new(gb, &config, settings, &op).unwrap();
         let acc = Accumulator::new(sim.system());
         let forces = sim.mesh_forces().to_vec();
-        Reference {
+        let mut reference = Reference {
             sim,
             acc,
             previous: 0.0,
@@ -60,7 +62,10 @@ impl Reference {
             max: forces.clone(),
             min: forces,
             mean_speeds: None,
-        }
+            origin: [0.0; 2],
+        };
+        reference.origin = reference.angles();
+        reference
     }
 
     fn angles(&self) -> [f64; 2] {
@@ -118,14 +123,9 @@ impl Reference {
         );
         o.insert("static_mesh_force_differential".into(), fs1);
         o.insert("static_mesh_force_encased".into(), fs2);
-        o.insert(
-            "input_angle".into(),
-            ratio * sim.carrier_angle() + d[l.sun1 + THETA],
-        );
-        o.insert(
-            "output_angle".into(),
-            sim.carrier_angle() + d[l.carrier + THETA],
-        );
+        let angles = self.angles();
+        o.insert("input_angle".into(), angles[0] - self.origin[0]);
+        o.insert("output_angle".into(), angles[1] - self.origin[1]);
         let mut pins = 0.0;
         for b in &sys.planet_bearings {
             let delta = &b.b * d;

@@ -502,3 +502,46 @@ fn input_derivatives_ramp_the_torques_inside_one_step() {
         "{value} vs {expected}"
     );
 }
+
+/// Derivatives set in initialization mode apply to the first step (they are not cleared by
+/// fmi2ExitInitializationMode).
+#[test]
+fn input_derivatives_set_before_the_start_apply_to_the_first_step() {
+    use edgt::fmi2::variables::table;
+    use edgt::model::ModelConfig;
+    use edgt::solve::integrator::{Settings, Simulator};
+    let gb = Gearbox::reference();
+    let t = table(&gb).unwrap();
+    let vr = |n: &str| t.by_name(n).unwrap().value_reference;
+    let c = instantiate("ramps-init");
+    let force = vr("mesh_force_differential_external_1");
+    let rate = 5.0e5;
+    let mut value = 0.0;
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(c.0, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(c.0), fmi2Status::fmi2OK);
+        let (refs, order, rates) = ([vr("input_torque")], [1], [rate]);
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c.0, refs.as_ptr(), 1, order.as_ptr(), rates.as_ptr()),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(fmi2ExitInitializationMode(c.0), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(c.0, 0.0, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
+    }
+    let op = edgt::fmi2::variables::default_operating_point(&gb);
+    let config = ModelConfig::default();
+    let first = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
+    let mut sim = Simulator::from_state(&gb, &config, Settings::default(), first.state()).unwrap();
+    sim.set_torque_ramps(op.input_torque, op.load_torque, rate, 0.0)
+        .unwrap();
+    sim.advance(1e-3, |_| {}).unwrap();
+    let expected = sim.mesh_forces()[0];
+    assert!(
+        (value - expected).abs() < 1e-9 * expected.abs(),
+        "{value} vs {expected}"
+    );
+}

@@ -462,8 +462,8 @@ pub fn documentation_html(desc: &Description, gb: &Gearbox) -> String {
          <li>The paper's Table 1 is lost: the gearbox data are a documented substitute \
          (resources/gearbox.toml), so absolute values will not match the paper.</li>\n\
          <li>Linear lumped-parameter model without backlash: the loaded flank follows the sign of the input \
-         torque (the coast flank is the mirror image of the drive flank); a mesh force of the opposite sign of \
-         its static force (<code>contact_loss</code>) is one where real teeth would separate. Short-bearing \
+         torque (the coast flank is the mirror image of the drive flank); a mesh force on the other flank \
+         (<code>contact_loss</code>) is one where real teeth would separate. Short-bearing \
          theory without finite-length corrections.</li>\n\
          <li>Paper-mode bearings (eccentricity given) are not self-consistent: at low speed and high torque the \
          film is far too soft for its load; below model.min_journal_speed the direct film terms are held and \

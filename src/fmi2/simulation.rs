@@ -4,6 +4,7 @@
 
 use super::description::Description;
 use super::variables::{Control, InputId, OutputId, Role, VarType, Variable, rated_input_torque};
+use crate::model::assembly::loaded_flank;
 use crate::model::dofs::THETA;
 use crate::model::kinematics;
 use crate::model::{CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System};
@@ -177,6 +178,8 @@ struct Run {
     static_force_per_torque: [f64; 2],
     last_good: LastGood,
     step: StepRecord,
+    /// Shaft angles at the start (the static wind-up): the angle outputs count from there.
+    angle_origin: [f64; 2],
 }
 
 /// Positions in the table of the variables the model side reads.
@@ -203,9 +206,9 @@ pub struct Snapshot {
     pub outputs_fresh: bool,
     pub start_time: f64,
     pub stop_time: Option<f64>,
-    /// Integrator state, time offset and last step record of a committed run (none before
-    /// initialization).
-    pub run: Option<(State, f64, StepRecord)>,
+    /// Integrator state, time offset, last step record and angle origin of a committed run
+    /// (none before initialization).
+    pub run: Option<(State, f64, StepRecord, [f64; 2])>,
     /// Input derivatives for the next step: d(input_torque)/dt, d(load_torque)/dt [N·m/s].
     pub input_rates: [f64; 2],
     pub stats: Statistics,
@@ -556,6 +559,7 @@ impl Slave {
         let (fs1, fs2) =
             kinematics::static_mesh_forces(&gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);
         let step = StepRecord::at(sim.mesh_forces());
+        let angle_origin = shaft_angles(sim.system(), &View::of(&sim));
         Ok(Run {
             sim,
             time_offset,
@@ -563,6 +567,7 @@ impl Slave {
             static_force_per_torque: [fs1, fs2],
             last_good,
             step,
+            angle_origin,
         })
     }
 
@@ -591,7 +596,6 @@ impl Slave {
             self.run = Some(self.build_run()?);
         }
         self.provisional = false;
-        self.input_rates = [0.0; 2];
         self.stats = Statistics::new(
             self.desc.table.meshes.len(),
             self.values[self.slots.statistics_start_time],
@@ -664,6 +668,7 @@ impl Slave {
         };
         let result = sim.advance(h, |view| {
             let fs = per_torque.map(|k| k * view.input_torque);
+            let flank = loaded_flank(view.input_torque);
             let deviation_fs = if view.input_torque.abs() < min_deviation_torque {
                 [0.0, 0.0]
             } else {
@@ -679,7 +684,7 @@ impl Slave {
             for (j, &f) in view.mesh_forces.iter().enumerate() {
                 record.force_max[j] = record.force_max[j].max(f);
                 record.force_min[j] = record.force_min[j].min(f);
-                record.contact_loss |= f * fs[mesh_stage[j]] < 0.0;
+                record.contact_loss |= f * flank < 0.0;
             }
             previous = view.time;
             last_good.time = view.time;
@@ -765,8 +770,8 @@ impl Slave {
                 OutputId::OutputSpeedMean => run.step.mean_speeds.map_or(o.output_speed, |m| m[1]),
                 OutputId::StaticMeshForce(k) => run.static_force_per_torque[k] * input_torque,
                 OutputId::ContactLoss => f64::from(u8::from(run.step.contact_loss)),
-                OutputId::InputAngle => o.input_angle,
-                OutputId::OutputAngle => o.output_angle,
+                OutputId::InputAngle => o.input_angle - run.angle_origin[0],
+                OutputId::OutputAngle => o.output_angle - run.angle_origin[1],
                 OutputId::OutputTorque => o.output_torque,
                 OutputId::InputPower => o.input_power,
                 OutputId::OutputPower => o.output_torque * o.output_speed,
@@ -794,7 +799,7 @@ impl Slave {
             stop_time: self.stop_time,
             run: match &self.run {
                 Some(r) if !self.provisional => {
-                    Some((r.sim.state(), r.time_offset, r.step.clone()))
+                    Some((r.sim.state(), r.time_offset, r.step.clone(), r.angle_origin))
                 }
                 _ => None,
             },
@@ -824,7 +829,7 @@ impl Slave {
         }
         let run = match &s.run {
             None => None,
-            Some((state, offset, step)) => {
+            Some((state, offset, step, origin)) => {
                 let (gearbox, config, settings) = self.configure(&s.values)?;
                 let sim = Simulator::from_state(&gearbox, &config, settings, state.clone())
                     .map_err(|e| {
@@ -838,6 +843,7 @@ impl Slave {
                 }
                 let mut run = self.finish_run(gearbox, sim, *offset)?;
                 run.step = step.clone();
+                run.angle_origin = *origin;
                 Some(run)
             }
         };

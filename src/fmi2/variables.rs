@@ -116,7 +116,7 @@ pub enum OutputId {
     OutputSpeedMean,
     /// Static transverse mesh force of a stage at the current input torque.
     StaticMeshForce(usize),
-    /// 1 if a mesh force had the opposite sign of its stage's static force in the last step.
+    /// 1 if a mesh force left the loaded flank (its sign against the torque's flank) in the last step.
     ContactLoss,
     InputAngle,
     OutputAngle,
@@ -691,13 +691,15 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         "input_angle",
         "rad",
         OutputId::InputAngle,
-        "Rotation of the input sun s1 since the start: i*Phi + theta_s1.",
+        "Rotation of the input sun s1 since the start: i*Phi + theta_s1 less its value at the start \
+         (the static wind-up), so 0 at the start.",
     ));
     rows.push(out(
         "output_angle",
         "rad",
         OutputId::OutputAngle,
-        "Rotation of the output carrier H since the start: Phi + theta_H.",
+        "Rotation of the output carrier H since the start: Phi + theta_H less its value at the start, \
+         so 0 at the start.",
     ));
     rows.push(out(
         "output_torque",
@@ -735,9 +737,10 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         Row::integer(
             "contact_loss",
             Role::Output(OutputId::ContactLoss),
-            "1 if during the last communication step some mesh force had the opposite sign of its \
-             stage's static force (the tooth pair left its loaded flank: with backlash the teeth \
-             would separate; this zero-backlash linear model lets the other flank carry it), else 0."
+            "1 if during the last communication step some mesh force left the flank the input torque \
+             loads (the drive flank at zero or positive torque, the coast flank at negative): with \
+             backlash the teeth would separate (rattle, at zero torque too); this zero-backlash linear \
+             model lets the other flank carry it. Else 0."
                 .into(),
         )
         .variability(Variability::Discrete),

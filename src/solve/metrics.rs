@@ -14,7 +14,7 @@ pub struct MeshStats {
     pub stage: StageId,
     pub kind: MeshKind,
     pub planet: usize,
-    /// Static force of the stage F_s [N].
+    /// Static force of the stage F_s [N] (its mean over the window when the torque changes).
     pub static_force: f64,
     pub mean: f64,
     /// sqrt(mean(F²)).
@@ -85,7 +85,11 @@ pub fn dynamic_deviation(
         .filter(|s| s.stage == stage && s.kind == kind)
         .collect();
     let n = group.len() as f64;
-    let fs = group.first().map(|s| s.static_force).unwrap_or(f64::NAN);
+    // A magnitude: astern the static force is negative.
+    let fs = group
+        .first()
+        .map(|s| s.static_force.abs())
+        .unwrap_or(f64::NAN);
     match def {
         Deviation::Rms => {
             (group.iter().map(|s| s.mean_square_deviation).sum::<f64>() / n).sqrt() / fs
@@ -97,39 +101,67 @@ pub fn dynamic_deviation(
     }
 }
 
-/// Accumulates weighted samples of every mesh force (weights allow a smooth window).
+/// Accumulates weighted samples of every mesh force (weights allow a smooth window). The
+/// deviations are taken from the static force at each sample's input torque, so a run whose
+/// torque changes is measured against the load of the moment.
 #[derive(Debug, Clone)]
 pub struct Accumulator {
     weight: f64,
     sum: Vec<f64>,
     sum_sq: Vec<f64>,
+    sum_sq_dev: Vec<f64>,
     sum_abs_dev: Vec<f64>,
+    sum_static: Vec<f64>,
     max: Vec<f64>,
     min: Vec<f64>,
-    static_force: Vec<f64>,
+    /// Static force per unit input torque of every mesh [N/(N·m)] and the assembled torque.
+    per_torque: Vec<f64>,
+    torque: f64,
 }
 
 impl Accumulator {
     pub fn new(sys: &System) -> Accumulator {
         let m = sys.meshes.len();
+        let [g1, g2] = &sys.geometry;
+        let planets = |stage| sys.meshes.iter().filter(|x| x.stage == stage).count() as f64 / 2.0;
+        let per_stage = [
+            1.0 / (planets(StageId::Differential) * g1.sun_base_radius),
+            sys.ratios.u1 / (planets(StageId::Encased) * g2.sun_base_radius),
+        ];
         Accumulator {
             weight: 0.0,
             sum: vec![0.0; m],
             sum_sq: vec![0.0; m],
+            sum_sq_dev: vec![0.0; m],
             sum_abs_dev: vec![0.0; m],
+            sum_static: vec![0.0; m],
             max: vec![f64::NEG_INFINITY; m],
             min: vec![f64::INFINITY; m],
-            static_force: sys.meshes.iter().map(|m| m.static_force).collect(),
+            per_torque: sys
+                .meshes
+                .iter()
+                .map(|x| per_stage[usize::from(x.stage == StageId::Encased)])
+                .collect(),
+            torque: sys.operating_point.input_torque,
         }
     }
 
-    /// Adds one sample of all mesh forces with weight `w` (w > 0 for extremes to count).
+    /// Adds one sample of all mesh forces with weight `w` (w > 0 for extremes to count), at the
+    /// input torque of the assembly.
     pub fn add(&mut self, forces: &[f64], w: f64) {
+        self.add_at(forces, w, self.torque);
+    }
+
+    /// Adds one sample taken at input torque `input_torque` [N·m].
+    pub fn add_at(&mut self, forces: &[f64], w: f64, input_torque: f64) {
         self.weight += w;
         for (j, &f) in forces.iter().enumerate() {
+            let fs = self.per_torque[j] * input_torque;
             self.sum[j] += w * f;
             self.sum_sq[j] += w * f * f;
-            self.sum_abs_dev[j] += w * (f - self.static_force[j]).abs();
+            self.sum_sq_dev[j] += w * (f - fs) * (f - fs);
+            self.sum_abs_dev[j] += w * (f - fs).abs();
+            self.sum_static[j] += w * fs;
             if w > 0.0 {
                 self.max[j] = self.max[j].max(f);
                 self.min[j] = self.min[j].min(f);
@@ -148,7 +180,7 @@ impl Accumulator {
             .map(|(j, m)| {
                 let mean = self.sum[j] / self.weight;
                 let mean_sq = self.sum_sq[j] / self.weight;
-                let fs = m.static_force;
+                let fs = self.sum_static[j] / self.weight;
                 MeshStats {
                     name: m.name.clone(),
                     stage: m.stage,
@@ -160,7 +192,7 @@ impl Accumulator {
                     rms_dynamic: (mean_sq - mean * mean).max(0.0).sqrt(),
                     max: self.max[j],
                     min: self.min[j],
-                    mean_square_deviation: (mean_sq - 2.0 * fs * mean + fs * fs).max(0.0),
+                    mean_square_deviation: self.sum_sq_dev[j] / self.weight,
                     mean_abs_deviation: self.sum_abs_dev[j] / self.weight,
                 }
             })

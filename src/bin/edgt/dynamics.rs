@@ -79,11 +79,11 @@ pub fn contact_loss(stats: &[MeshStats], notes: &mut Vec<String>) -> bool {
     loss
 }
 
-/// The note for a mesh force of the opposite sign of its stage's static force.
+/// The note for a mesh force on the other flank than the one the input torque loads.
 pub fn contact_loss_note(loss: bool, notes: &mut Vec<String>) {
     if loss {
         notes.push(
-            "contact loss: a mesh force took the opposite sign of its static force (the loaded flank \
+            "contact loss: a mesh force left the flank the input torque loads (the loaded flank \
              changed; with backlash the teeth would separate); the linear model is outside its validity"
                 .into(),
         );

@@ -9,6 +9,7 @@ use crate::dynamics::{
 use crate::options::{SimulateArgs, SpeedModeArg};
 use crate::schedule::{Drive, Schedule};
 use edgt::model::System;
+use edgt::model::assembly::loaded_flank;
 use edgt::model::dofs::THETA;
 use edgt::model::kinematics;
 use edgt::solve::integrator::{Settings, SimError, Simulator, SpeedMode, StepView};
@@ -85,9 +86,10 @@ impl CsvWriter {
 /// --speed; load: --load-torque, or balanced, i × input, without a propeller law and 0 with one).
 fn drive(a: &SimulateArgs, power_torque: Option<f64>, ratio: f64) -> Result<Drive, Failure> {
     let schedule = a.schedule.as_deref().map(Schedule::load).transpose()?;
-    if !a.propeller.is_finite() {
+    if !(a.propeller.is_finite() && a.propeller >= 0.0) {
         return Err(fail(format!(
-            "--propeller = {} is outside the allowed range: a finite value [N·m·s²/rad²]",
+            "--propeller = {} is outside the allowed range: finite and >= 0 [N·m·s²/rad²] (a propeller \
+             absorbs power ahead and astern)",
             a.propeller
         )));
     }
@@ -212,19 +214,6 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         None => None,
     };
     let window = a.duration - settle;
-    let (fs1, fs2) =
-        kinematics::static_mesh_forces(&p.gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);
-    let stage_of: Vec<f64> = sys
-        .meshes
-        .iter()
-        .map(|m| {
-            if m.stage == edgt::model::StageId::Differential {
-                fs1
-            } else {
-                fs2
-            }
-        })
-        .collect();
     let mut io_error = None;
     let mut loss = false;
     let mut speed_range = [f64::INFINITY, f64::NEG_INFINITY];
@@ -240,11 +229,14 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         let stepped = sim.advance(end - t, |v| {
             if v.time >= settle {
                 let x = (v.time - settle) / window;
-                acc.add(v.mesh_forces, (std::f64::consts::PI * x).sin().powi(2));
+                acc.add_at(
+                    v.mesh_forces,
+                    (std::f64::consts::PI * x).sin().powi(2),
+                    v.input_torque,
+                );
             }
-            for (f, k) in v.mesh_forces.iter().zip(&stage_of) {
-                loss |= f * k * v.input_torque < 0.0;
-            }
+            let flank = loaded_flank(v.input_torque);
+            loss |= v.mesh_forces.iter().any(|f| f * flank < 0.0);
             let w = ratio * v.carrier_speed + v.velocity[sys.layout.sun1 + THETA];
             speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
             if let Some(c) = csv.as_mut() {
