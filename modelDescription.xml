@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{e9fc1984-86b2-84ca-8ce0-757ede2c4d8b}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{f23d861e-7e30-8e2f-afb3-66b0b79527e7}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -38,8 +38,8 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Warnings: e.g. a communication point that differs from the FMU&apos;s time (the FMU continues from the master&apos;s time)."/>
-    <Category name="logStatusDiscard" description="Discarded steps: the response diverged (an unstable operating point); says when."/>
+    <Category name="logStatusWarning" description="Warnings. Always on."/>
+    <Category name="logStatusDiscard" description="Discarded steps and unavailable statuses: the response diverged, an output went non-finite or the free speed ran away; says when. Always on."/>
     <Category name="logStatusError" description="Errors: illegal call sequences, values outside their range, unknown value references, corrupted FMU states, unsupported functions. Always on."/>
     <Category name="logStatusFatal" description="Fatal errors (an internal panic); the instance is unusable. Always on."/>
     <Category name="logCalls" description="One line per fmi2 function call with its arguments (verbose)."/>
@@ -53,11 +53,11 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="input_torque" valueReference="0" description="Driving torque on the differential sun s1 (input shaft), counter-clockwise positive. Start: rated 1 MW at 3000 r/min, T_D = P/omega_in." causality="input" variability="continuous">
-      <Real unit="N.m" start="3183.0988618379065"/>
+      <Real unit="N.m" min="-1000000000" max="1000000000" start="3183.0988618379065"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="load_torque" valueReference="1" description="Load torque on the output carrier H, resisting its rotation. Start: balanced, T_L = i*T_D with the overall ratio i = 9.863636." causality="input" variability="continuous">
-      <Real unit="N.m" start="31396.929682673894"/>
+      <Real unit="N.m" min="-1000000000" max="1000000000" start="31396.929682673894"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="planet_bearing_model" valueReference="2" description="Planet supports of both stages: 0 = oil-film journal bearings (4 stiffness and 4 damping coefficients, short-bearing theory), 1 = isotropic springs (planet_spring_stiffness)." causality="parameter" variability="fixed" initial="exact">
@@ -65,43 +65,43 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="differential_eccentricity" valueReference="3" description="Eccentricity ratio epsilon of the differential-stage planet journal bearings, 0 &lt; epsilon &lt; 1 (gearbox file: differential.planet_bearing.eccentricity)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="5e-324" max="0.9999999999999999" start="0.37"/>
+      <Real unit="1" min="0.001" max="0.999" start="0.37"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="differential_clearance_ratio" valueReference="4" description="Clearance-to-radius ratio psi = c/R of the differential-stage planet journal bearings, a fraction (0.001 = 1 per mille)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="5e-324" max="0.09999999999999999" start="0.001"/>
+      <Real unit="1" min="1e-5" max="0.05" start="0.001"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="differential_viscosity" valueReference="5" description="Dynamic viscosity mu of the oil in the differential-stage planet journal bearings." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" min="5e-324" start="0.04"/>
+      <Real unit="Pa.s" min="0.0001" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="encased_eccentricity" valueReference="6" description="Eccentricity ratio epsilon of the encased-stage planet journal bearings, 0 &lt; epsilon &lt; 1 (gearbox file: encased.planet_bearing.eccentricity)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="5e-324" max="0.9999999999999999" start="0.37"/>
+      <Real unit="1" min="0.001" max="0.999" start="0.37"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="encased_clearance_ratio" valueReference="7" description="Clearance-to-radius ratio psi = c/R of the encased-stage planet journal bearings, a fraction (0.001 = 1 per mille)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="5e-324" max="0.09999999999999999" start="0.001"/>
+      <Real unit="1" min="1e-5" max="0.05" start="0.001"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="encased_viscosity" valueReference="8" description="Dynamic viscosity mu of the oil in the encased-stage planet journal bearings." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" min="5e-324" start="0.04"/>
+      <Real unit="Pa.s" min="0.0001" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="planet_spring_stiffness" valueReference="9" description="Isotropic planet support stiffness of the comparison model (planet_bearing_model = 1)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="5e-324" start="6000000"/>
+      <Real unit="N/m" min="1000" max="10000000000000" start="6000000"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="mesh_damping_ratio" valueReference="10" description="Damping ratio zeta of every gear mesh, c = 2*zeta*sqrt(k0*m_a*m_b/(m_a+m_b))." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="0.9999999999999999" start="0.07"/>
+      <Real unit="1" min="0" max="0.5" start="0.07"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="differential_error_amplitude" valueReference="11" description="Transmission-error amplitude E of every differential-stage mesh, e = E*cos(beta_b)*sin(mesh angle + phi0)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.0009999999999999998" start="1e-6"/>
+      <Real unit="m" min="0" max="0.001" start="1e-6"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="encased_error_amplitude" valueReference="12" description="Transmission-error amplitude E of every encased-stage mesh, e = E*cos(beta_b)*sin(mesh angle + phi0)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.0009999999999999998" start="1e-6"/>
+      <Real unit="m" min="0" max="0.001" start="1e-6"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="steps_per_period" valueReference="13" description="Internal integrator steps per period of the resolved frequency (highest retained mesh harmonic, or three times the highest natural frequency below four times it)." causality="parameter" variability="fixed" initial="exact">
@@ -113,508 +113,514 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="initial_speed" valueReference="15" description="Input (sun s1) speed at the start, counter-clockwise positive (ahead); 0 starts from rest, a negative value runs astern. The train starts from the static solution at this speed and the start torques." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="314.1592653589793"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-10000" max="10000" start="314.1592653589793"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="speed_mode" valueReference="16" description="0 = prescribed: the rigid-body speed is held at initial_speed; 1 = free: the torques drive the train, J*dOmega/dt = i*T_D - T_L." causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="max_speed" valueReference="16" description="Overspeed limit of the free speed mode: a step in which |input speed| exceeds it ends with fmi2Discard (a runaway: the torques far from balanced). Default three times the rated 3000 r/min." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1" max="10000" start="942.4777960769379"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="statistics_start_time" valueReference="17" description="Start of the running statistics (mesh_force_rms_*, dynamic_deviation_*): internal steps ending at or after this time are accumulated. Changing it clears the statistics." causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0" start="0"/>
+    <ScalarVariable name="max_internal_steps" valueReference="17" description="Most internal integrator steps one fmi2DoStep may take: a longer communication step is refused with fmi2Error before it starts (about 4 s of computing at the default), a free-speed step that would need more ends with fmi2Discard." causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100000000" start="2000000"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="input_inertia" valueReference="18" description="Shaft-line inertia on the input shaft (engine, flywheel, coupling), attached rigidly to the sun s1: it joins the rigid-body rotation (free speed mode) and the sun&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0"/>
+    <ScalarVariable name="speed_mode" valueReference="18" description="0 = prescribed: the rigid-body speed is held at initial_speed; 1 = free: the torques drive the train, J*dOmega/dt = i*T_D - T_L." causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="output_inertia" valueReference="19" description="Shaft-line inertia on the output shaft (propeller with entrained water, shafting), attached rigidly to the carrier H: it joins the rigid-body rotation and the carrier&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0"/>
+    <ScalarVariable name="statistics_start_time" valueReference="19" description="Start of the running statistics (mesh_force_rms_*, dynamic_deviation_*): internal steps ending at or after this time are accumulated. Changing it clears the statistics." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="ratio" valueReference="20" description="Overall speed ratio i = omega_in/omega_out = 1 + u1*(1 + u2) (Willis, no slip)." causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="input_inertia" valueReference="20" description="Shaft-line inertia on the input shaft (engine, flywheel, coupling), attached rigidly to the sun s1: it joins the rigid-body rotation (free speed mode) and the sun&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10000000" start="0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="train_inertia_input" valueReference="21" description="The gear train&apos;s own rotational inertia referred to the input shaft, J/i^2 (every member turning with the kinematic speed ratio; input_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="output_inertia" valueReference="21" description="Shaft-line inertia on the output shaft (propeller with entrained water, shafting), attached rigidly to the carrier H: it joins the rigid-body rotation and the carrier&apos;s torsion." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10000000" start="0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="train_inertia_output" valueReference="22" description="The gear train&apos;s own rotational inertia referred to the output shaft, J (output_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="ratio" valueReference="22" description="Overall speed ratio i = omega_in/omega_out = 1 + u1*(1 + u2) (Willis, no slip)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="input_speed" valueReference="23" description="Speed of the input sun s1: i*Omega + d(theta_s1)/dt (rigid-body rotation plus elastic part)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="train_inertia_input" valueReference="23" description="The gear train&apos;s own rotational inertia referred to the input shaft, J/i^2 (every member turning with the kinematic speed ratio; input_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="output_speed" valueReference="24" description="Speed of the output carrier H: Omega + d(theta_H)/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="train_inertia_output" valueReference="24" description="The gear train&apos;s own rotational inertia referred to the output shaft, J (output_inertia not included)." causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="input_speed_mean" valueReference="25" description="Mean speed of the input sun s1 over the last communication step: its angle increment divided by the step size (before the first step: input_speed). Feed this back to an engine model: it carries no aliased mesh-frequency vibration." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_speed" valueReference="25" description="Speed of the input sun s1: i*Omega + d(theta_s1)/dt (rigid-body rotation plus elastic part)." causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="output_speed_mean" valueReference="26" description="Mean speed of the output carrier H over the last communication step: its angle increment divided by the step size (before the first step: output_speed). Feed this back to a propeller model." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_speed" valueReference="26" description="Speed of the output carrier H: Omega + d(theta_H)/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="input_angle" valueReference="27" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1 less its value at the start (the static wind-up), so 0 at the start." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="input_speed_mean" valueReference="27" description="Mean speed of the input sun s1 over the last communication step: its angle increment divided by the step size (before the first step: input_speed). Feed this back to an engine model: it carries no aliased mesh-frequency vibration." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="output_angle" valueReference="28" description="Rotation of the output carrier H since the start: Phi + theta_H less its value at the start, so 0 at the start." causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="output_speed_mean" valueReference="28" description="Mean speed of the output carrier H over the last communication step: its angle increment divided by the step size (before the first step: output_speed). Feed this back to a propeller model." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="output_torque" valueReference="29" description="Torque delivered into the carrier H by the differential planet pins, r_c*sum(F_eta), plus the f2-H sleeve, kappa*(theta_f2 - theta_H) + c*(omega_f2 - omega_H); pin forces K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="input_angle" valueReference="29" description="Rotation of the input sun s1 since the start: i*Phi + theta_s1 less its value at the start (the static wind-up), so 0 at the start." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="input_power" valueReference="30" description="Power delivered by the input torque: input_torque*input_speed." causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="output_angle" valueReference="30" description="Rotation of the output carrier H since the start: Phi + theta_H less its value at the start, so 0 at the start." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="output_power" valueReference="31" description="Power delivered into the carrier: output_torque*output_speed." causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="output_torque" valueReference="31" description="Torque delivered into the carrier H by the differential planet pins, r_c*sum(F_eta), plus the f2-H sleeve, kappa*(theta_f2 - theta_H) + c*(omega_f2 - omega_H); pin forces K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="static_mesh_force_differential" valueReference="32" description="Static transverse mesh force of the differential stage at the current input torque, T/(N*r_b) with 3 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="input_power" valueReference="32" description="Power delivered by the input torque: input_torque*input_speed." causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="static_mesh_force_encased" valueReference="33" description="Static transverse mesh force of the encased stage at the current input torque, T/(N*r_b) with 5 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="output_power" valueReference="33" description="Power delivered into the carrier: output_torque*output_speed." causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact_loss" valueReference="34" description="1 if during the last communication step some mesh force left the flank the input torque loads (the drive flank at zero or positive torque, the coast flank at negative): with backlash the teeth would separate (rattle, at zero torque too); this zero-backlash linear model lets the other flank carry it. Else 0." causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="static_mesh_force_differential" valueReference="34" description="Static transverse mesh force of the differential stage at the current input torque, T/(N*r_b) with 3 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="load_sharing_differential" valueReference="35" description="Load sharing of the differential stage (3 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="static_mesh_force_encased" valueReference="35" description="Static transverse mesh force of the encased stage at the current input torque, T/(N*r_b) with 5 planets (negative when the torque is reversed)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="load_sharing_encased" valueReference="36" description="Load sharing of the encased stage (5 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact_loss" valueReference="36" description="1 if during the last communication step some mesh force left the flank the input torque loads (the drive flank at zero or positive torque, the coast flank at negative): with backlash the teeth would separate (rattle, at zero torque too); this zero-backlash linear model lets the other flank carry it. Else 0." causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="37" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="load_sharing_differential" valueReference="37" description="Load sharing of the differential stage (3 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="38" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="load_sharing_encased" valueReference="38" description="Load sharing of the encased stage (5 planets), current value: max |F| over the stage&apos;s sun and ring meshes divided by |mean F| (1 = equal sharing; 0 when the stage carries no load)." causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="39" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="39" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="40" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="40" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="mesh_force_differential_external_1" valueReference="41" description="Transverse line-of-action force of mesh differential_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="41" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="42" description="Transverse line-of-action force of mesh differential_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="42" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="mesh_force_differential_external_2" valueReference="43" description="Transverse line-of-action force of mesh differential_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_1" valueReference="43" description="Transverse line-of-action force of mesh differential_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="44" description="Transverse line-of-action force of mesh differential_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_1" valueReference="44" description="Transverse line-of-action force of mesh differential_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="mesh_force_differential_external_3" valueReference="45" description="Transverse line-of-action force of mesh differential_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_2" valueReference="45" description="Transverse line-of-action force of mesh differential_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="46" description="Transverse line-of-action force of mesh differential_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_2" valueReference="46" description="Transverse line-of-action force of mesh differential_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="mesh_force_encased_external_1" valueReference="47" description="Transverse line-of-action force of mesh encased_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_external_3" valueReference="47" description="Transverse line-of-action force of mesh differential_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="48" description="Transverse line-of-action force of mesh encased_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_differential_internal_3" valueReference="48" description="Transverse line-of-action force of mesh differential_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="mesh_force_encased_external_2" valueReference="49" description="Transverse line-of-action force of mesh encased_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_1" valueReference="49" description="Transverse line-of-action force of mesh encased_external_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="50" description="Transverse line-of-action force of mesh encased_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_1" valueReference="50" description="Transverse line-of-action force of mesh encased_internal_1, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="mesh_force_encased_external_3" valueReference="51" description="Transverse line-of-action force of mesh encased_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_2" valueReference="51" description="Transverse line-of-action force of mesh encased_external_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="52" description="Transverse line-of-action force of mesh encased_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_2" valueReference="52" description="Transverse line-of-action force of mesh encased_internal_2, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="mesh_force_encased_external_4" valueReference="53" description="Transverse line-of-action force of mesh encased_external_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_3" valueReference="53" description="Transverse line-of-action force of mesh encased_external_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="54" description="Transverse line-of-action force of mesh encased_internal_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_3" valueReference="54" description="Transverse line-of-action force of mesh encased_internal_3, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="mesh_force_encased_external_5" valueReference="55" description="Transverse line-of-action force of mesh encased_external_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_external_4" valueReference="55" description="Transverse line-of-action force of mesh encased_external_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="56" description="Transverse line-of-action force of mesh encased_internal_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_encased_internal_4" valueReference="56" description="Transverse line-of-action force of mesh encased_internal_4, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="dte_differential_external_1" valueReference="57" description="Dynamic transmission error of mesh differential_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_external_5" valueReference="57" description="Transverse line-of-action force of mesh encased_external_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="dte_differential_internal_1" valueReference="58" description="Dynamic transmission error of mesh differential_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="mesh_force_encased_internal_5" valueReference="58" description="Transverse line-of-action force of mesh encased_internal_5, both helices; positive on the drive flank of forward operation, negative on the coast flank (loaded when the input torque is negative; zero-backlash linear model)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="dte_differential_external_2" valueReference="59" description="Dynamic transmission error of mesh differential_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_1" valueReference="59" description="Dynamic transmission error of mesh differential_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="dte_differential_internal_2" valueReference="60" description="Dynamic transmission error of mesh differential_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_1" valueReference="60" description="Dynamic transmission error of mesh differential_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="dte_differential_external_3" valueReference="61" description="Dynamic transmission error of mesh differential_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_2" valueReference="61" description="Dynamic transmission error of mesh differential_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="dte_differential_internal_3" valueReference="62" description="Dynamic transmission error of mesh differential_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_2" valueReference="62" description="Dynamic transmission error of mesh differential_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="dte_encased_external_1" valueReference="63" description="Dynamic transmission error of mesh encased_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_external_3" valueReference="63" description="Dynamic transmission error of mesh differential_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="dte_encased_internal_1" valueReference="64" description="Dynamic transmission error of mesh encased_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_differential_internal_3" valueReference="64" description="Dynamic transmission error of mesh differential_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="dte_encased_external_2" valueReference="65" description="Dynamic transmission error of mesh encased_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_external_1" valueReference="65" description="Dynamic transmission error of mesh encased_external_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="dte_encased_internal_2" valueReference="66" description="Dynamic transmission error of mesh encased_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_internal_1" valueReference="66" description="Dynamic transmission error of mesh encased_internal_1: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="dte_encased_external_3" valueReference="67" description="Dynamic transmission error of mesh encased_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_external_2" valueReference="67" description="Dynamic transmission error of mesh encased_external_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="dte_encased_internal_3" valueReference="68" description="Dynamic transmission error of mesh encased_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_internal_2" valueReference="68" description="Dynamic transmission error of mesh encased_internal_2: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="dte_encased_external_4" valueReference="69" description="Dynamic transmission error of mesh encased_external_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_external_3" valueReference="69" description="Dynamic transmission error of mesh encased_external_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="dte_encased_internal_4" valueReference="70" description="Dynamic transmission error of mesh encased_internal_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_internal_3" valueReference="70" description="Dynamic transmission error of mesh encased_internal_3: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="dte_encased_external_5" valueReference="71" description="Dynamic transmission error of mesh encased_external_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_external_4" valueReference="71" description="Dynamic transmission error of mesh encased_external_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="dte_encased_internal_5" valueReference="72" description="Dynamic transmission error of mesh encased_internal_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte_encased_internal_4" valueReference="72" description="Dynamic transmission error of mesh encased_internal_4: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="bearing_force_differential_1_radial" valueReference="73" description="Force of planet differential_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_external_5" valueReference="73" description="Dynamic transmission error of mesh encased_external_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="bearing_force_differential_1_tangential" valueReference="74" description="Force of planet differential_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="dte_encased_internal_5" valueReference="74" description="Dynamic transmission error of mesh encased_internal_5: transverse line-of-action deflection including the error, (w^T q + e)/cos(beta_b)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="bearing_force_differential_2_radial" valueReference="75" description="Force of planet differential_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_1_radial" valueReference="75" description="Force of planet differential_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="bearing_force_differential_2_tangential" valueReference="76" description="Force of planet differential_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_1_tangential" valueReference="76" description="Force of planet differential_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="bearing_force_differential_3_radial" valueReference="77" description="Force of planet differential_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_2_radial" valueReference="77" description="Force of planet differential_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="bearing_force_differential_3_tangential" valueReference="78" description="Force of planet differential_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_2_tangential" valueReference="78" description="Force of planet differential_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="bearing_force_encased_1_radial" valueReference="79" description="Force of planet encased_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_3_radial" valueReference="79" description="Force of planet differential_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="bearing_force_encased_1_tangential" valueReference="80" description="Force of planet encased_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_differential_3_tangential" valueReference="80" description="Force of planet differential_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="bearing_force_encased_2_radial" valueReference="81" description="Force of planet encased_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_1_radial" valueReference="81" description="Force of planet encased_1 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="bearing_force_encased_2_tangential" valueReference="82" description="Force of planet encased_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_1_tangential" valueReference="82" description="Force of planet encased_1 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="bearing_force_encased_3_radial" valueReference="83" description="Force of planet encased_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_2_radial" valueReference="83" description="Force of planet encased_2 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="bearing_force_encased_3_tangential" valueReference="84" description="Force of planet encased_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_2_tangential" valueReference="84" description="Force of planet encased_2 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="bearing_force_encased_4_radial" valueReference="85" description="Force of planet encased_4 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_3_radial" valueReference="85" description="Force of planet encased_3 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="bearing_force_encased_4_tangential" valueReference="86" description="Force of planet encased_4 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_3_tangential" valueReference="86" description="Force of planet encased_3 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="bearing_force_encased_5_radial" valueReference="87" description="Force of planet encased_5 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_4_radial" valueReference="87" description="Force of planet encased_4 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="bearing_force_encased_5_tangential" valueReference="88" description="Force of planet encased_5 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_4_tangential" valueReference="88" description="Force of planet encased_4 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_1" valueReference="89" description="RMS of the force of mesh differential_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_5_radial" valueReference="89" description="Force of planet encased_5 on its pin, radial (zeta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_1" valueReference="90" description="RMS of the force of mesh differential_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="bearing_force_encased_5_tangential" valueReference="90" description="Force of planet encased_5 on its pin, tangential (eta) component: K*Delta + D*dDelta/dt." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_2" valueReference="91" description="RMS of the force of mesh differential_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_1" valueReference="91" description="RMS of the force of mesh differential_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_2" valueReference="92" description="RMS of the force of mesh differential_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_1" valueReference="92" description="RMS of the force of mesh differential_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="mesh_force_rms_differential_external_3" valueReference="93" description="RMS of the force of mesh differential_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_2" valueReference="93" description="RMS of the force of mesh differential_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mesh_force_rms_differential_internal_3" valueReference="94" description="RMS of the force of mesh differential_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_2" valueReference="94" description="RMS of the force of mesh differential_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_1" valueReference="95" description="RMS of the force of mesh encased_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_external_3" valueReference="95" description="RMS of the force of mesh differential_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_1" valueReference="96" description="RMS of the force of mesh encased_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_differential_internal_3" valueReference="96" description="RMS of the force of mesh differential_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_2" valueReference="97" description="RMS of the force of mesh encased_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_external_1" valueReference="97" description="RMS of the force of mesh encased_external_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_2" valueReference="98" description="RMS of the force of mesh encased_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_internal_1" valueReference="98" description="RMS of the force of mesh encased_internal_1, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_3" valueReference="99" description="RMS of the force of mesh encased_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_external_2" valueReference="99" description="RMS of the force of mesh encased_external_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_3" valueReference="100" description="RMS of the force of mesh encased_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_internal_2" valueReference="100" description="RMS of the force of mesh encased_internal_2, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_4" valueReference="101" description="RMS of the force of mesh encased_external_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_external_3" valueReference="101" description="RMS of the force of mesh encased_external_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_4" valueReference="102" description="RMS of the force of mesh encased_internal_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_internal_3" valueReference="102" description="RMS of the force of mesh encased_internal_3, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mesh_force_rms_encased_external_5" valueReference="103" description="RMS of the force of mesh encased_external_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_external_4" valueReference="103" description="RMS of the force of mesh encased_external_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="mesh_force_rms_encased_internal_5" valueReference="104" description="RMS of the force of mesh encased_internal_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_internal_4" valueReference="104" description="RMS of the force of mesh encased_internal_4, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="mesh_force_max_differential_external_1" valueReference="105" description="Largest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_external_5" valueReference="105" description="RMS of the force of mesh encased_external_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mesh_force_min_differential_external_1" valueReference="106" description="Smallest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_rms_encased_internal_5" valueReference="106" description="RMS of the force of mesh encased_internal_5, sqrt(mean(F^2)), time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_1" valueReference="107" description="Largest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_1" valueReference="107" description="Largest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_1" valueReference="108" description="Smallest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_1" valueReference="108" description="Smallest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="mesh_force_max_differential_external_2" valueReference="109" description="Largest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_1" valueReference="109" description="Largest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mesh_force_min_differential_external_2" valueReference="110" description="Smallest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_1" valueReference="110" description="Smallest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_2" valueReference="111" description="Largest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_2" valueReference="111" description="Largest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_2" valueReference="112" description="Smallest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_2" valueReference="112" description="Smallest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="mesh_force_max_differential_external_3" valueReference="113" description="Largest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_2" valueReference="113" description="Largest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="mesh_force_min_differential_external_3" valueReference="114" description="Smallest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_2" valueReference="114" description="Smallest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_3" valueReference="115" description="Largest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_3" valueReference="115" description="Largest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_3" valueReference="116" description="Smallest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_3" valueReference="116" description="Smallest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="mesh_force_max_encased_external_1" valueReference="117" description="Largest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_3" valueReference="117" description="Largest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="mesh_force_min_encased_external_1" valueReference="118" description="Smallest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_3" valueReference="118" description="Smallest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_1" valueReference="119" description="Largest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_1" valueReference="119" description="Largest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_1" valueReference="120" description="Smallest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_1" valueReference="120" description="Smallest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="mesh_force_max_encased_external_2" valueReference="121" description="Largest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_1" valueReference="121" description="Largest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="mesh_force_min_encased_external_2" valueReference="122" description="Smallest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_1" valueReference="122" description="Smallest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_2" valueReference="123" description="Largest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_2" valueReference="123" description="Largest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_2" valueReference="124" description="Smallest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_2" valueReference="124" description="Smallest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="mesh_force_max_encased_external_3" valueReference="125" description="Largest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_2" valueReference="125" description="Largest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="mesh_force_min_encased_external_3" valueReference="126" description="Smallest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_2" valueReference="126" description="Smallest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_3" valueReference="127" description="Largest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_3" valueReference="127" description="Largest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_3" valueReference="128" description="Smallest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_3" valueReference="128" description="Smallest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="mesh_force_max_encased_external_4" valueReference="129" description="Largest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_3" valueReference="129" description="Largest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="mesh_force_min_encased_external_4" valueReference="130" description="Smallest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_3" valueReference="130" description="Smallest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_4" valueReference="131" description="Largest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_4" valueReference="131" description="Largest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_4" valueReference="132" description="Smallest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_4" valueReference="132" description="Smallest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="mesh_force_max_encased_external_5" valueReference="133" description="Largest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_4" valueReference="133" description="Largest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="mesh_force_min_encased_external_5" valueReference="134" description="Smallest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_4" valueReference="134" description="Smallest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_5" valueReference="135" description="Largest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_5" valueReference="135" description="Largest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_5" valueReference="136" description="Smallest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_5" valueReference="136" description="Smallest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="mesh_force_max_encased_internal_5" valueReference="137" description="Largest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="mesh_force_min_encased_internal_5" valueReference="138" description="Smallest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies="" dependenciesKind=""/>
-      <Unknown index="25" dependencies="" dependenciesKind=""/>
       <Unknown index="26" dependencies="" dependenciesKind=""/>
       <Unknown index="27" dependencies="" dependenciesKind=""/>
       <Unknown index="28" dependencies="" dependenciesKind=""/>
       <Unknown index="29" dependencies="" dependenciesKind=""/>
       <Unknown index="30" dependencies="" dependenciesKind=""/>
-      <Unknown index="31" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
       <Unknown index="32" dependencies="" dependenciesKind=""/>
       <Unknown index="33" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="34" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="35" dependencies="" dependenciesKind=""/>
-      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="37" dependencies="" dependenciesKind=""/>
       <Unknown index="38" dependencies="" dependenciesKind=""/>
       <Unknown index="39" dependencies="" dependenciesKind=""/>
@@ -716,79 +722,79 @@
       <Unknown index="135" dependencies="" dependenciesKind=""/>
       <Unknown index="136" dependencies="" dependenciesKind=""/>
       <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21" dependencies="" dependenciesKind=""/>
-      <Unknown index="22" dependencies="" dependenciesKind=""/>
       <Unknown index="23" dependencies="" dependenciesKind=""/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="" dependenciesKind=""/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="" dependenciesKind=""/>
-      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="" dependenciesKind=""/>
+      <Unknown index="25" dependencies="" dependenciesKind=""/>
+      <Unknown index="26" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 16" dependenciesKind="dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="" dependenciesKind=""/>
-      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="92" dependencies="" dependenciesKind=""/>
       <Unknown index="93" dependencies="" dependenciesKind=""/>
       <Unknown index="94" dependencies="" dependenciesKind=""/>
@@ -803,38 +809,40 @@
       <Unknown index="103" dependencies="" dependenciesKind=""/>
       <Unknown index="104" dependencies="" dependenciesKind=""/>
       <Unknown index="105" dependencies="" dependenciesKind=""/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 16 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -152,7 +152,8 @@ fn errors_are_one_clear_json_object() {
     assert_ne!(code, 0);
     let e = j["error"].as_str().unwrap();
     assert!(
-        e.contains("differential.planet_bearing.eccentricity") && e.contains("0 < value < 1"),
+        e.contains("differential.planet_bearing.eccentricity")
+            && e.contains("0.001 <= value <= 0.999"),
         "{e}"
     );
     let (code, j, _) = edgt(&["static", "--speed", "-5", "--json"]);

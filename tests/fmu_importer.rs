@@ -346,7 +346,9 @@ fn bad_values_are_refused_with_the_variable_and_range() {
     assert!(is_error(set(&mut inst, "differential_eccentricity", 1.5)));
     let m = last_message(name);
     assert!(
-        m.contains("differential_eccentricity") && m.contains("0 < value < 1") && m.contains("1.5"),
+        m.contains("differential_eccentricity")
+            && m.contains("0.001 <= value <= 0.999")
+            && m.contains("1.5"),
         "{m}"
     );
     // The boundary itself is outside (exclusive).
@@ -365,7 +367,11 @@ fn bad_values_are_refused_with_the_variable_and_range() {
     assert!(last_message(name).contains("input_inertia"));
     assert!(is_error(set(&mut inst, "input_torque", f64::NAN)));
     let m = last_message(name);
-    assert!(m.contains("input_torque") && m.contains("finite"), "{m}");
+    assert!(
+        m.contains("input_torque") && m.contains("<= value <= 1000000000"),
+        "{m}"
+    );
+    assert!(is_error(set(&mut inst, "input_torque", 2e9)));
     assert!(is_error(set(&mut inst, "load_torque", f64::INFINITY)));
     // Unknown value reference, wrong type.
     assert!(is_error(inst.set_real(&[99_999], &[1.0])));
@@ -500,25 +506,33 @@ fn spring_bearings_and_free_speed_equal_the_library() {
     assert!(get(&mut inst, "input_speed") > 200.0 * 1.001);
 }
 
+/// FMI 2.0 §4.2.2: currentCommunicationPoint is the FMU's time. A skipped or repeated step is
+/// refused (fmi2Error, nothing changes), the round-off of a master that adds up its steps is
+/// accepted silently; a step beyond stopTime is refused.
 #[test]
-fn communication_point_mismatch_warns_and_continues() {
+fn communication_point_mismatch_is_refused() {
     let name = "mismatch";
     let mut inst = new_instance(name);
     init(&mut inst);
     inst.do_step(0.0, 1e-3, true).unwrap();
-    // The master says 0.5 s: warning, the FMU continues from there.
-    assert!(matches!(
-        inst.do_step(0.5, 1e-3, true),
-        Ok(Fmi2Res::Warning)
-    ));
-    assert!(last_message(name).contains("currentCommunicationPoint"));
-    inst.do_step(0.501, 1e-3, true).unwrap();
+    assert!(is_error(inst.do_step(0.5, 1e-3, true)));
+    assert!(last_message(name).contains("currentCommunicationPoint = 0.5"));
+    assert!(is_error(inst.do_step(0.0, 1e-3, true)));
+    inst.do_step(1e-3, 1e-3, true).unwrap();
     let last = inst.last_successful_time().unwrap();
-    assert!((last - 0.502).abs() < 1e-12, "{last}");
+    assert!((last - 0.002).abs() < 1e-15, "{last}");
     // A tiny float drift is accepted silently.
     let n = messages(name).len();
-    inst.do_step(0.502 + 1e-15, 1e-3, true).unwrap();
+    inst.do_step(0.002 + 1e-15, 1e-3, true).unwrap();
     assert_eq!(messages(name).len(), n);
+    // Stop time.
+    let mut bounded = new_instance("stop-time");
+    FmiInstance::enter_initialization_mode(&mut bounded, None, 0.0, Some(0.002)).unwrap();
+    FmiInstance::exit_initialization_mode(&mut bounded).unwrap();
+    bounded.do_step(0.0, 1e-3, true).unwrap();
+    bounded.do_step(1e-3, 1e-3, true).unwrap();
+    assert!(is_error(bounded.do_step(2e-3, 1e-3, true)));
+    assert!(last_message("stop-time").contains("stopTime = 0.002"));
     // A start time other than 0 (fmi2SetupExperiment).
     let mut late = new_instance("late-start");
     FmiInstance::enter_initialization_mode(&mut late, None, 10.0, Some(11.0)).unwrap();
@@ -576,13 +590,13 @@ fn fmu_state_round_trip_continues_bit_identically() {
     assert_eq!(other.serialize_fmu_state(&restored).unwrap(), bytes);
     assert!(other.update_fmu_state(&restored).ok().is_ok());
     assert_ne!(other.serialize_fmu_state(&restored).unwrap(), bytes);
-    // A state saved before initialization brings the instance back to instantiated.
+    // A state saved before initialization cannot be set after it (the instance would be left
+    // without a simulation): refused, the instance goes on.
     let mut fresh = new_instance("state-fresh");
     let early = fresh.get_fmu_state().unwrap();
     init(&mut fresh);
-    assert!(fresh.set_fmu_state(&early).ok().is_ok());
-    assert!(is_error(fresh.do_step(0.0, 1e-3, true)));
-    init(&mut fresh);
+    assert!(is_error(fresh.set_fmu_state(&early)));
+    assert!(last_message("state-fresh").contains("cannot be restored after it"));
     fresh.do_step(0.0, 1e-3, true).unwrap();
 }
 

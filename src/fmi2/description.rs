@@ -302,14 +302,31 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
         unknown(&mut x, i, direct);
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    let named = |names: &[&str]| positions(vars, |v| names.contains(&v.name.as_str()));
+    let speed = named(&["initial_speed"]);
+    let torque = named(&["input_torque"]);
+    let power = named(&["input_torque", "initial_speed"]);
     for i in positions(vars, |v| {
         v.initial == Some(Initial::Calculated)
             && (v.is_output() || v.causality == Causality::CalculatedParameter)
     }) {
-        // Statistics start at 0 and calculated parameters are constants of the gearbox file.
-        let constant = vars[i - 1].variability == Variability::Discrete
-            || vars[i - 1].causality == Causality::CalculatedParameter;
-        unknown(&mut x, i, if constant { &[] } else { &initial_knowns });
+        let v = &vars[i - 1];
+        let deps: &[usize] = match v.name.as_str() {
+            // The start has no elastic velocity, and the angles count from 0.
+            "input_speed" | "output_speed" | "input_speed_mean" | "output_speed_mean" => &speed,
+            "input_angle" | "output_angle" => &[],
+            "input_power" => &power,
+            n if n.starts_with("static_mesh_force_") => &torque,
+            // Statistics and flags start at 0; calculated parameters are constants of the file.
+            _ if v.variability == Variability::Discrete
+                || v.causality == Causality::CalculatedParameter =>
+            {
+                &[]
+            }
+            // Everything else is the static solution.
+            _ => &initial_knowns,
+        };
+        unknown(&mut x, i, deps);
     }
     x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
     x.push_str("</fmiModelDescription>\n");

@@ -3,8 +3,11 @@
 //! Serialized layout (little-endian):
 //!
 //! ```text
-//! magic "EDGTFMUS" | format version u32 | GUID length u32 | GUID bytes |
+//! magic "EDGTFMUS" | format version u32 | layout u64 | GUID length u32 | GUID bytes |
 //! payload length u64 | payload (postcard: mode + Snapshot) | SHA-256 of everything before
+//!
+//! The layout word is a hash of the sources that define the saved types, so a state written by
+//! a build with another data layout is refused by name rather than misread.
 //! ```
 //!
 //! postcard writes every f64 as its 8 bytes, so a state round-trips bit for bit and stepping on
@@ -18,9 +21,21 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"EDGTFMUS";
-pub const FORMAT_VERSION: u32 = 2;
-/// Marks a live in-memory state (cleared on free).
-const STATE_MAGIC: u64 = 0x4544_4754_5354_4154; // "EDGTSTAT"
+pub const FORMAT_VERSION: u32 = 3;
+
+/// First 8 bytes of SHA-256 over the sources of the saved types (this file, the FMU's model
+/// side, the integrator state).
+pub fn layout() -> u64 {
+    let mut h = Sha256::new();
+    for source in [
+        include_str!("fmustate.rs"),
+        include_str!("simulation.rs"),
+        include_str!("../solve/integrator/mod.rs"),
+    ] {
+        h.update(source.as_bytes());
+    }
+    u64::from_le_bytes(h.finalize()[..8].try_into().expect("8 bytes"))
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Payload {
@@ -31,7 +46,6 @@ struct Payload {
 /// The object an `fmi2FMUstate` points to.
 #[derive(Debug, Clone)]
 pub struct FmuState {
-    magic: u64,
     pub guid: String,
     pub mode: Mode,
     pub snapshot: Snapshot,
@@ -40,7 +54,6 @@ pub struct FmuState {
 impl FmuState {
     pub fn new(guid: &str, mode: Mode, snapshot: Snapshot) -> FmuState {
         FmuState {
-            magic: STATE_MAGIC,
             guid: guid.to_string(),
             mode,
             snapshot,
@@ -56,6 +69,7 @@ impl FmuState {
         let mut out = Vec::with_capacity(payload.len() + self.guid.len() + 64);
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&layout().to_le_bytes());
         out.extend_from_slice(&(self.guid.len() as u32).to_le_bytes());
         out.extend_from_slice(self.guid.as_bytes());
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -67,7 +81,7 @@ impl FmuState {
 
     /// Reads a serialized state of the model with this GUID.
     pub fn decode(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
-        const HEAD: usize = 8 + 4 + 4;
+        const HEAD: usize = 8 + 4 + 8 + 4;
         let corrupted = |why: &str| {
             format!("the serialized FMU state is corrupted or not from this FMU: {why}")
         };
@@ -88,7 +102,15 @@ impl FmuState {
                 "the serialized FMU state has format version {version}; this binary reads version {FORMAT_VERSION}"
             ));
         }
-        let guid_len = u32_at(12) as usize;
+        let theirs = u64::from_le_bytes(body[12..20].try_into().expect("8 bytes"));
+        if theirs != layout() {
+            return Err(format!(
+                "the serialized FMU state was written by a build with another data layout ({theirs:016x}; this \
+                 binary has {:016x})",
+                layout()
+            ));
+        }
+        let guid_len = u32_at(20) as usize;
         let guid_end = HEAD
             .checked_add(guid_len)
             .filter(|&e| e + 8 <= body.len())
@@ -114,60 +136,82 @@ impl FmuState {
     }
 }
 
-/// The state behind a pointer, after checking it is one of ours and of this model.
-pub fn borrow<'a>(ptr: fmi2FMUstate, guid: &str) -> Result<&'a FmuState, String> {
-    if ptr.is_null() {
-        return Err("FMUstate is NULL".into());
-    }
-    // SAFETY: a non-NULL FMUstate comes from fmi2GetFMUstate/fmi2DeSerializeFMUstate of this
-    // library (the master's contract); the marker catches freed or foreign pointers.
-    let state = unsafe { &*(ptr as *const FmuState) };
-    if state.magic != STATE_MAGIC {
-        return Err(
-            "FMUstate does not point to an FMU state of this FMU (freed or foreign)".into(),
-        );
-    }
-    if state.guid != guid {
-        return Err(format!(
-            "the FMU state belongs to another model (GUID {}; this instance has GUID {guid})",
-            state.guid
-        ));
-    }
-    Ok(state)
+/// The FMU states one instance has handed out: it owns them, recognises its own pointers
+/// without reading memory it does not own, and frees what is left with the instance (FMI 2.0
+/// §2.1.5: fmi2FreeInstance frees everything the instance allocated).
+#[derive(Debug, Default)]
+pub struct Registry {
+    live: std::collections::HashSet<usize>,
 }
 
-/// Writes a state into `*slot`: a new allocation if it is NULL, otherwise it reuses the state it
-/// points to (FMI 2.0: "*FMUstate points to a previously returned FMUstate").
-pub fn store(slot: &mut fmi2FMUstate, state: FmuState) -> Result<(), String> {
-    if slot.is_null() {
-        *slot = Box::into_raw(Box::new(state)) as fmi2FMUstate;
-        return Ok(());
-    }
-    // SAFETY: as in `borrow`.
-    let existing = unsafe { &mut *(*slot as *mut FmuState) };
-    if existing.magic != STATE_MAGIC {
-        return Err("*FMUstate is neither NULL nor an FMU state of this FMU".into());
-    }
-    *existing = state;
-    Ok(())
-}
-
-/// fmi2FreeFMUstate: NULL is ignored; `*slot` becomes NULL.
-pub fn free(slot: &mut fmi2FMUstate) -> Result<(), String> {
-    if slot.is_null() {
-        return Ok(());
-    }
-    let ptr = *slot as *mut FmuState;
-    // SAFETY: as in `borrow`; ownership returns to Rust once (the marker is cleared).
-    unsafe {
-        if (*ptr).magic != STATE_MAGIC {
+impl Registry {
+    /// The state behind a pointer, if this instance handed it out.
+    pub fn borrow(&self, ptr: fmi2FMUstate) -> Result<&FmuState, String> {
+        if ptr.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        if !self.live.contains(&(ptr as usize)) {
             return Err(
-                "*FMUstate is not an FMU state of this FMU (already freed or foreign)".into(),
+                "FMUstate is not a live FMU state of this instance (freed, foreign or from another instance)"
+                    .into(),
             );
         }
-        (*ptr).magic = 0;
-        drop(Box::from_raw(ptr));
+        // SAFETY: the pointer came from `Box::into_raw` in `store` and is still registered, so
+        // it points to a live `FmuState` that this registry owns.
+        Ok(unsafe { &*(ptr as *const FmuState) })
     }
-    *slot = std::ptr::null_mut();
-    Ok(())
+
+    /// Writes a state into `*slot`: a new allocation if it is NULL, otherwise the registered
+    /// state it points to is overwritten (FMI 2.0: "*FMUstate points to a previously returned
+    /// FMUstate").
+    pub fn store(&mut self, slot: &mut fmi2FMUstate, state: FmuState) -> Result<(), String> {
+        if slot.is_null() {
+            let ptr = Box::into_raw(Box::new(state));
+            self.live.insert(ptr as usize);
+            *slot = ptr as fmi2FMUstate;
+            return Ok(());
+        }
+        if !self.live.contains(&(*slot as usize)) {
+            return Err("*FMUstate is neither NULL nor a live FMU state of this instance".into());
+        }
+        // SAFETY: registered, see `borrow`; this registry holds the only ownership.
+        unsafe { *(*slot as *mut FmuState) = state };
+        Ok(())
+    }
+
+    /// fmi2FreeFMUstate: NULL is ignored; `*slot` becomes NULL.
+    pub fn free(&mut self, slot: &mut fmi2FMUstate) -> Result<(), String> {
+        if slot.is_null() {
+            return Ok(());
+        }
+        if !self.live.remove(&(*slot as usize)) {
+            return Err(
+                "*FMUstate is not a live FMU state of this instance (already freed or foreign)"
+                    .into(),
+            );
+        }
+        // SAFETY: it was registered, so it came from `Box::into_raw`; it is unregistered now,
+        // so ownership returns to Rust exactly once.
+        unsafe { drop(Box::from_raw(*slot as *mut FmuState)) };
+        *slot = std::ptr::null_mut();
+        Ok(())
+    }
+
+    /// Number of live states.
+    pub fn len(&self) -> usize {
+        self.live.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.live.is_empty()
+    }
+}
+
+impl Drop for Registry {
+    fn drop(&mut self) {
+        for ptr in self.live.drain() {
+            // SAFETY: every registered pointer came from `Box::into_raw` and is dropped once.
+            unsafe { drop(Box::from_raw(ptr as *mut FmuState)) };
+        }
+    }
 }

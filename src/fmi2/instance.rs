@@ -177,6 +177,18 @@ impl Call {
     /// The states a call is allowed in (FMI 2.0.4 §4.2.4 state table for Co-Simulation, as the
     /// Reference FMUs implement it). Which variables Set* may change in a state is checked per
     /// variable (`Slave::set`).
+    /// Whether the call writes its own logCalls line with its arguments.
+    pub const fn traces_itself(self) -> bool {
+        matches!(
+            self,
+            Call::SetupExperiment
+                | Call::SetReal
+                | Call::SetInteger
+                | Call::SetRealInputDerivatives
+                | Call::DoStep
+        )
+    }
+
     pub const fn allowed(self) -> Mask {
         match self {
             Call::SetDebugLogging => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
@@ -194,7 +206,7 @@ impl Call {
             | Call::SetBoolean
             | Call::SetString
             | Call::SetRealInputDerivatives => Mask::of(&[Inst, Init, Complete]),
-            Call::GetFMUstate => Mask::of(&[Inst, Init, Complete, Failed, Term]),
+            Call::GetFMUstate => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
             Call::SetFMUstate
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate
@@ -261,6 +273,8 @@ pub struct Instance {
     log: Switches,
     mode: Mode,
     slave: Slave,
+    /// The FMU states this instance handed out (freed with it).
+    states: fmustate::Registry,
 }
 
 impl Instance {
@@ -272,10 +286,10 @@ impl Instance {
         &self.slave.desc.guid
     }
 
-    /// Errors and fatal errors are always reported (as the LogCategories descriptions say);
-    /// warnings, discards and call traces follow fmi2SetDebugLogging.
+    /// Every non-OK status is reported (as the LogCategories descriptions say): a master sees
+    /// why a call failed even with logging off; only the call traces follow fmi2SetDebugLogging.
     fn log(&self, status: fmi2Status, category: Category, message: &str) {
-        if self.log.is_on(category) || matches!(category, Category::Error | Category::Fatal) {
+        if category != Category::Calls || self.log.is_on(category) {
             logger::send(&self.callbacks, &self.name, status, category, message);
         }
     }
@@ -494,32 +508,50 @@ impl Instance {
 
     pub fn get_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
         let state = FmuState::new(self.guid(), self.mode, self.slave.snapshot());
-        fmustate::store(slot, state).map_err(FmiError::Rejected)?;
+        self.states.store(slot, state).map_err(FmiError::Rejected)?;
         Ok(Done::Ok)
     }
 
+    /// Restores a state and its mode (a rollback after fmi2Discard returns to stepComplete; a
+    /// fresh instance continues a serialized run). A state taken before initialization cannot
+    /// be set after it: that would leave the instance without a simulation.
     pub fn set_fmu_state(&mut self, ptr: fmi2FMUstate) -> Outcome {
-        // SAFETY (inside `borrow`): the pointer is checked for NULL and for the state marker.
-        let state = fmustate::borrow(ptr, self.guid()).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
         let (mode, snapshot) = (state.mode, state.snapshot.clone());
+        let before = |m: Mode| matches!(m, Mode::Instantiated | Mode::InitializationMode);
+        if matches!(mode, Mode::Error | Mode::Fatal) {
+            return Err(FmiError::Rejected(format!(
+                "the FMU state was taken in state {}: it cannot be restored",
+                mode.name()
+            )));
+        }
+        if before(mode) && !before(self.mode) {
+            return Err(FmiError::Rejected(format!(
+                "the FMU state was taken in state {} and this instance is in state {}: a state from before \
+                 fmi2ExitInitializationMode cannot be restored after it (the instance would be left \
+                 without a simulation); use fmi2Reset",
+                mode.name(),
+                self.mode.name()
+            )));
+        }
         self.slave.restore(&snapshot)?;
         self.mode = mode;
         Ok(Done::Ok)
     }
 
     pub fn free_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
-        fmustate::free(slot).map_err(FmiError::Rejected)?;
+        self.states.free(slot).map_err(FmiError::Rejected)?;
         Ok(Done::Ok)
     }
 
     pub fn serialized_size(&mut self, ptr: fmi2FMUstate, size: &mut usize) -> Outcome {
-        let state = fmustate::borrow(ptr, self.guid()).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
         *size = state.encode().len();
         Ok(Done::Ok)
     }
 
     pub fn serialize(&mut self, ptr: fmi2FMUstate, buffer: &mut [u8]) -> Outcome {
-        let state = fmustate::borrow(ptr, self.guid()).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
         let bytes = state.encode();
         if buffer.len() < bytes.len() {
             return Err(FmiError::Rejected(format!(
@@ -537,7 +569,7 @@ impl Instance {
         // Its fit to this model (sizes, ranges, integrator state) is checked by fmi2SetFMUstate.
         // Deserialize always constructs a new state: the incoming *FMUstate may be uninitialised.
         *slot = std::ptr::null_mut();
-        fmustate::store(slot, state).map_err(FmiError::Rejected)?;
+        self.states.store(slot, state).map_err(FmiError::Rejected)?;
         Ok(Done::Ok)
     }
 
@@ -641,8 +673,12 @@ pub unsafe fn guard(
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: as above; the master calls one instance from one thread at a time.
         let inst = unsafe { &mut *ptr };
-        inst.trace(|| format!("{} (state {})", call.name(), inst.mode.name()));
-        if !call.allowed().contains(inst.mode) {
+        let allowed = call.allowed().contains(inst.mode);
+        // Calls with arguments worth reading trace themselves (once) when they run.
+        if !allowed || !call.traces_itself() {
+            inst.trace(|| format!("{} (state {})", call.name(), inst.mode.name()));
+        }
+        if !allowed {
             return Err(FmiError::IllegalCall {
                 call,
                 mode: inst.mode,
@@ -710,13 +746,15 @@ pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
     let raw = path.as_bytes();
     let mut i = 0;
     while i < raw.len() {
-        if raw[i] == b'%' {
-            let hex = raw
-                .get(i + 1..i + 3)
-                .and_then(|h| std::str::from_utf8(h).ok())
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| bad("invalid percent-encoding"))?;
-            bytes.push(hex);
+        // %XX is decoded; a '%' not followed by two hex digits is taken literally (masters
+        // that do not encode the path pass it so).
+        let hex = (raw[i] == b'%')
+            .then(|| raw.get(i + 1..i + 3))
+            .flatten()
+            .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
+            .and_then(|h| u8::from_str_radix(std::str::from_utf8(h).ok()?, 16).ok());
+        if let Some(byte) = hex {
+            bytes.push(byte);
             i += 3;
         } else {
             bytes.push(raw[i]);
@@ -740,6 +778,16 @@ pub const GEARBOX_FILE: &str = "gearbox.toml";
 pub fn load_model(resource_location: &str) -> Result<(String, Description), String> {
     let dir = resource_directory(resource_location)?;
     let path = dir.join(GEARBOX_FILE);
+    // A regular file only: a FIFO or a device of that name would block fmi2Instantiate.
+    match std::fs::metadata(&path) {
+        Ok(m) if !m.is_file() => {
+            return Err(format!(
+                "the gearbox parameter file {} is not a regular file",
+                path.display()
+            ));
+        }
+        _ => {}
+    }
     let text = std::fs::read_to_string(&path).map_err(|e| {
         format!(
             "cannot read the gearbox parameter file {}: {e}",
@@ -828,6 +876,7 @@ pub unsafe fn instantiate(
         log: Switches::initial(logging_on),
         mode: Mode::Instantiated,
         slave: Slave::new(desc, toml),
+        states: fmustate::Registry::default(),
     });
     inst.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));
     Some(inst)
@@ -845,7 +894,7 @@ pub unsafe fn instantiate_guarded(
     functions: *const fmi2CallbackFunctions,
     logging_on: bool,
 ) -> fmi2Component {
-    catch_unwind(|| {
+    let outcome = catch_unwind(|| {
         // SAFETY: forwarded contract.
         unsafe {
             instantiate(
@@ -857,9 +906,31 @@ pub unsafe fn instantiate_guarded(
                 logging_on,
             )
         }
-    })
-    .ok()
-    .flatten()
-    .map(|b| Box::into_raw(b) as fmi2Component)
-    .unwrap_or(std::ptr::null_mut())
+    });
+    match outcome {
+        Ok(instance) => instance
+            .map(|b| Box::into_raw(b) as fmi2Component)
+            .unwrap_or(std::ptr::null_mut()),
+        Err(panic) => {
+            // SAFETY: as in `instantiate`: NULL checked, the struct is copied.
+            if let Some(callbacks) = unsafe { functions.as_ref() }.copied() {
+                let name =
+                    CString::new(c_text(instance_name).unwrap_or_default()).unwrap_or_default();
+                let text = format!(
+                    "fmi2Instantiate: internal error ({}); no instance was created",
+                    panic_text(&*panic)
+                );
+                let _ = catch_unwind(|| {
+                    logger::send(
+                        &callbacks,
+                        &name,
+                        fmi2Status::fmi2Fatal,
+                        Category::Fatal,
+                        &text,
+                    )
+                });
+            }
+            std::ptr::null_mut()
+        }
+    }
 }

@@ -48,11 +48,10 @@ impl Category {
 
     pub fn description(self) -> &'static str {
         match self {
-            Category::Warning => {
-                "Warnings: e.g. a communication point that differs from the FMU's time (the FMU continues from the master's time)."
-            }
+            Category::Warning => "Warnings. Always on.",
             Category::Discard => {
-                "Discarded steps: the response diverged (an unstable operating point); says when."
+                "Discarded steps and unavailable statuses: the response diverged, an output went non-finite or \
+                 the free speed ran away; says when. Always on."
             }
             Category::Error => {
                 "Errors: illegal call sequences, values outside their range, unknown value references, \

@@ -195,6 +195,8 @@ struct Slots {
     statistics_start_time: usize,
     input_inertia: usize,
     output_inertia: usize,
+    max_speed: usize,
+    max_internal_steps: usize,
     outputs: Vec<(usize, OutputId)>,
     gearbox_fields: Vec<(usize, &'static str)>,
 }
@@ -258,6 +260,8 @@ impl Slave {
             statistics_start_time: find(Role::Control(Control::StatisticsStartTime)),
             input_inertia: find(Role::Control(Control::InputInertia)),
             output_inertia: find(Role::Control(Control::OutputInertia)),
+            max_speed: find(Role::Control(Control::MaxSpeed)),
+            max_internal_steps: find(Role::Control(Control::MaxInternalSteps)),
             outputs: t
                 .variables
                 .iter()
@@ -516,16 +520,31 @@ impl Slave {
             input_inertia: values[self.slots.input_inertia],
             output_inertia: values[self.slots.output_inertia],
         };
+        let speed_mode = if values[self.slots.speed_mode] == 0.0 {
+            SpeedMode::Prescribed
+        } else {
+            SpeedMode::Free
+        };
         let settings = Settings {
             steps_per_period: values[self.slots.steps_per_period] as usize,
             rho_inf: values[self.slots.rho_inf],
-            speed_mode: if values[self.slots.speed_mode] == 0.0 {
-                SpeedMode::Prescribed
-            } else {
-                SpeedMode::Free
+            speed_mode,
+            // The overspeed limit guards the free speed only.
+            max_input_speed: match speed_mode {
+                SpeedMode::Free => values[self.slots.max_speed],
+                SpeedMode::Prescribed => f64::INFINITY,
             },
+            max_steps: values[self.slots.max_internal_steps] as u64,
             ..Settings::default()
         };
+        if speed_mode == SpeedMode::Free
+            && values[self.slots.initial_speed].abs() > values[self.slots.max_speed]
+        {
+            return Err(SlaveError::Rejected(format!(
+                "initial_speed = {} rad/s is outside the allowed range: |initial_speed| <= max_speed = {} rad/s",
+                values[self.slots.initial_speed], values[self.slots.max_speed]
+            )));
+        }
         Ok((gearbox, config, settings))
     }
 
@@ -618,14 +637,25 @@ impl Slave {
             )));
         }
         let now = self.time();
-        let mut warning = None;
-        if (t - now).abs() > 1e-9 * now.abs().max(h) {
-            warning = Some(format!(
-                "currentCommunicationPoint = {t} s differs from the FMU's time {now} s by {:e} s; \
-                 continuing from the master's time (the mesh angles follow the integrated rotation, not t)",
-                t - now
-            ));
+        // Round-off of a master that adds up its steps stays far below a tenth of a step; a
+        // larger mismatch is a skipped or repeated step (FMI 2.0 §4.2.2: t must be the FMU's time).
+        let tolerance = 0.1 * h + 64.0 * f64::EPSILON * t.abs().max(now.abs());
+        if (t - now).abs() > tolerance {
+            return Err(SlaveError::Rejected(format!(
+                "currentCommunicationPoint = {t} s is outside the allowed range: the FMU's time {now} s \
+                 (within {tolerance:e} s); the step was not taken"
+            )));
         }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + tolerance {
+                return Err(SlaveError::Rejected(format!(
+                    "the step to t = {} s goes beyond stopTime = {stop} s (fmi2SetupExperiment); the step was \
+                     not taken",
+                    t + h
+                )));
+            }
+        }
+        let warning = None;
         let (input_torque, load_torque) = (
             self.values[self.slots.input_torque],
             self.values[self.slots.load_torque],
@@ -636,9 +666,8 @@ impl Slave {
             .run
             .as_mut()
             .ok_or_else(|| SlaveError::Failed("no simulation (internal error)".into()))?;
-        if warning.is_some() {
-            run.time_offset += t - now;
-        }
+        // Continue from the master's time (within the tolerance).
+        run.time_offset += t - now;
         run.sim
             .set_torque_ramps(input_torque, load_torque, input_rate, load_rate)
             .map_err(|e| SlaveError::Rejected(e.to_string()))?;
@@ -714,8 +743,14 @@ impl Slave {
         *step = record;
         match result {
             Ok(()) => {
-                self.last_successful_time = self.time();
                 self.compute_outputs(false);
+                if let Some(name) = self.non_finite_output() {
+                    return Err(SlaveError::Diverged(format!(
+                        "the output {name} is not finite after the step from t = {t} s (the inputs are beyond the \
+                         model's range); the step failed"
+                    )));
+                }
+                self.last_successful_time = self.time();
                 Ok(warning)
             }
             Err(SimError::Diverged { time }) => {
@@ -729,24 +764,47 @@ impl Slave {
                     offset + time
                 )))
             }
-            Err(SimError::StepLimit { time, speed }) => {
+            Err(SimError::StepLimit { time, speed, .. }) => {
                 let good = offset + last_good.time;
                 self.last_successful_time = good;
                 self.compute_outputs(true);
                 Err(SlaveError::Diverged(format!(
-                    "free speed mode: at t = {} s the carrier speed reached {speed} rad/s and the rest of the step \
-                     needs more than {} internal steps (a runaway: the torques are far from balanced); the last \
-                     good internal step ended at t = {good} s",
+                    "free speed mode: at t = {} s the carrier speed reached {speed} rad/s and the step needs more \
+                     than max_internal_steps = {} internal steps (a runaway: the torques are far from balanced); \
+                     the last good internal step ended at t = {good} s",
                     offset + time,
-                    crate::solve::integrator::MAX_STEPS_PER_ADVANCE
+                    self.values[self.slots.max_internal_steps]
                 )))
             }
-            // Refused before any internal step (e.g. too many steps): nothing changed.
-            Err(SimError::Invalid(m)) => Err(SlaveError::Rejected(m)),
+            Err(SimError::Overspeed { time, speed, limit }) => {
+                let good = offset + last_good.time;
+                self.last_successful_time = good;
+                self.compute_outputs(true);
+                Err(SlaveError::Diverged(format!(
+                    "free speed mode: the input speed reached {speed} rad/s at t = {} s, beyond max_speed = {limit} \
+                     rad/s (a runaway: the torques are far from balanced); the last good internal step ended at \
+                     t = {good} s and the outputs hold its values",
+                    offset + time
+                )))
+            }
+            // Refused before any internal step (too many steps): nothing changed.
+            Err(SimError::Invalid(m)) => Err(SlaveError::Rejected(format!(
+                "{m} (max_internal_steps = {}): use a shorter communication step or raise max_internal_steps",
+                self.values[self.slots.max_internal_steps]
+            ))),
             Err(e) => Err(SlaveError::Failed(format!(
                 "the step from t = {t} s failed: {e}"
             ))),
         }
+    }
+
+    /// The first output that is NaN or infinite, if any.
+    fn non_finite_output(&self) -> Option<&str> {
+        self.slots
+            .outputs
+            .iter()
+            .find(|(i, _)| !self.values[*i].is_finite())
+            .map(|(i, _)| self.desc.table.variables[*i].name.as_str())
     }
 
     /// Fills every output from the simulator (or from the last good step).
@@ -775,6 +833,13 @@ impl Slave {
                 OutputId::OutputTorque => o.output_torque,
                 OutputId::InputPower => o.input_power,
                 OutputId::OutputPower => o.output_torque * o.output_speed,
+                OutputId::LoadSharing(k)
+                    if input_torque.abs() < DEVIATION_MIN_LOAD * rated_input_torque() =>
+                {
+                    // No load, no sharing (the description's 0).
+                    let _ = k;
+                    0.0
+                }
                 OutputId::LoadSharing(k) => load_sharing(sys, view.forces, k),
                 OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
                 OutputId::MeshForce(j) => view.forces[j],
@@ -821,11 +886,45 @@ impl Slave {
             )));
         }
         for (v, &x) in self.desc.table.variables.iter().zip(&s.values) {
-            if !v.is_output() {
+            if v.is_output() {
+                if !x.is_finite() {
+                    return Err(SlaveError::Rejected(format!(
+                        "the FMU state is not valid: the output {} = {x} is not finite",
+                        v.name
+                    )));
+                }
+            } else {
                 v.check(x).map_err(|e| {
                     SlaveError::Rejected(format!("the FMU state is not valid: {e}"))
                 })?;
             }
+        }
+        let stats = &s.stats;
+        let mut numbers: Vec<f64> = vec![
+            s.start_time,
+            s.last_successful_time,
+            stats.start,
+            stats.weight,
+            stats.deviation_weight,
+        ];
+        numbers.extend(s.stop_time);
+        numbers.extend(&s.input_rates);
+        numbers.extend(&stats.sum_sq);
+        numbers.extend(&stats.deviation_sq);
+        if let Some((_, offset, step, origin)) = &s.run {
+            numbers.push(*offset);
+            numbers.extend(origin);
+            numbers.extend(step.mean_speeds.into_iter().flatten());
+            numbers.extend(&step.force_max);
+            numbers.extend(&step.force_min);
+        }
+        if numbers.iter().any(|x| !x.is_finite())
+            || stats.weight < 0.0
+            || stats.deviation_weight < 0.0
+        {
+            return Err(SlaveError::Rejected(
+                "the FMU state is not valid: a time, statistic or step record is NaN, infinite or negative".into(),
+            ));
         }
         let run = match &s.run {
             None => None,

@@ -9,10 +9,22 @@
 //! are unique across types; the fixed-size part (inputs, parameters, scalar outputs) comes first
 //! and keeps its value references whatever N and M are.
 
+use crate::model::params::{
+    CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, STIFFNESS, VISCOSITY,
+};
 use crate::model::{
     Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble, kinematics,
 };
 use crate::solve::metrics::{GROUPS, group_key};
+
+/// Largest input or load torque the FMU accepts [N·m] (ten times the largest marine engines).
+pub const MAX_TORQUE: f64 = 1e9;
+/// Largest attached shaft-line inertia [kg·m²].
+pub const MAX_ATTACHED_INERTIA: f64 = 1e7;
+/// Largest |initial_speed| and max_speed [rad/s] (about 95 000 r/min).
+pub const MAX_SPEED: f64 = 1e4;
+/// Default most internal steps per fmi2DoStep (about 2 µs each: a few seconds of computing).
+pub const DEFAULT_MAX_INTERNAL_STEPS: u64 = 2_000_000;
 
 /// Rated power of the input torque start value [W] (the reference gearbox's 1 MW rating).
 pub const RATED_POWER: f64 = 1.0e6;
@@ -95,6 +107,10 @@ pub enum Control {
     /// Shaft-line inertias attached to the input sun and the output carrier [kg·m²].
     InputInertia,
     OutputInertia,
+    /// Overspeed limit of the free speed mode [rad/s].
+    MaxSpeed,
+    /// Most internal steps per fmi2DoStep.
+    MaxInternalSteps,
 }
 
 /// Calculated parameters: constants of the gearbox file.
@@ -384,7 +400,7 @@ pub fn default_operating_point(gb: &Gearbox) -> OperatingPoint {
 
 /// The variable table of a gearbox.
 pub fn table(gb: &Gearbox) -> Result<Table, String> {
-    use Bound::{Exclusive as Ex, Inclusive as In, Unbounded as Un};
+    use Bound::{Inclusive as In, Unbounded as Un};
     let sys = reference_system(gb)?;
     let op = default_operating_point(gb);
     let ratio = sys.ratios.overall;
@@ -406,6 +422,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                 DEFAULT_SPEED_RPM
             ),
         )
+        .range(In(-MAX_TORQUE), In(MAX_TORQUE))
         .start(op.input_torque),
     );
     rows.push(
@@ -418,6 +435,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                  T_L = i*T_D with the overall ratio i = {ratio:.6}."
             ),
         )
+        .range(In(-MAX_TORQUE), In(MAX_TORQUE))
         .start(op.load_torque),
     );
 
@@ -456,7 +474,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                      (gearbox file: {stage}.planet_bearing.eccentricity).{mode_note}"
                 ),
             )
-            .range(Ex(0.0), Ex(1.0))
+            .range(In(ECCENTRICITY.min), In(ECCENTRICITY.max))
             .start(p.eccentricity),
         );
         rows.push(
@@ -472,7 +490,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                      fraction (0.001 = 1 per mille)."
                 ),
             )
-            .range(Ex(0.0), Ex(0.1))
+            .range(In(CLEARANCE_RATIO.min), In(CLEARANCE_RATIO.max))
             .start(p.clearance_ratio),
         );
         rows.push(
@@ -487,7 +505,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                     "Dynamic viscosity mu of the oil in the {stage}-stage planet journal bearings."
                 ),
             )
-            .range(Ex(0.0), Un)
+            .range(In(VISCOSITY.min), In(VISCOSITY.max))
             .start(p.viscosity),
         );
     }
@@ -498,7 +516,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             Role::GearboxField("model.planet_spring_stiffness"),
             "Isotropic planet support stiffness of the comparison model (planet_bearing_model = 1).".into(),
         )
-        .range(Ex(0.0), Un)
+        .range(In(STIFFNESS.min), In(STIFFNESS.max))
         .start(gb.model.planet_spring_stiffness),
     );
     rows.push(
@@ -508,7 +526,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             Role::GearboxField("model.mesh_damping_ratio"),
             "Damping ratio zeta of every gear mesh, c = 2*zeta*sqrt(k0*m_a*m_b/(m_a+m_b)).".into(),
         )
-        .range(In(0.0), Ex(1.0))
+        .range(In(0.0), In(MAX_DAMPING_RATIO))
         .start(gb.model.mesh_damping_ratio),
     );
     for (stage, s) in [("differential", &gb.differential), ("encased", &gb.encased)] {
@@ -524,7 +542,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                     "Transmission-error amplitude E of every {stage}-stage mesh, e = E*cos(beta_b)*sin(mesh angle + phi0)."
                 ),
             )
-            .range(In(0.0), Ex(1e-3))
+            .range(In(0.0), In(MAX_ERROR_AMPLITUDE))
             .start(s.error_amplitude),
         );
     }
@@ -562,7 +580,38 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                 .into(),
         )
         .rpm()
+        .range(In(-MAX_SPEED), In(MAX_SPEED))
         .start(kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM)),
+    );
+    rows.push(
+        Row::real(
+            "max_speed",
+            "rad/s",
+            Role::Control(Control::MaxSpeed),
+            "Overspeed limit of the free speed mode: a step in which |input speed| exceeds it ends with \
+             fmi2Discard (a runaway: the torques far from balanced). Default three times the rated \
+             3000 r/min."
+                .into(),
+        )
+        .rpm()
+        .range(In(1.0), In(MAX_SPEED))
+        .start(3.0 * kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM))
+        .not_initial(),
+    );
+    rows.push(
+        Row::integer(
+            "max_internal_steps",
+            Role::Control(Control::MaxInternalSteps),
+            format!(
+                "Most internal integrator steps one fmi2DoStep may take: a longer communication step is \
+                 refused with fmi2Error before it starts (about {} s of computing at the default), a \
+                 free-speed step that would need more ends with fmi2Discard.",
+                DEFAULT_MAX_INTERNAL_STEPS / 500_000
+            ),
+        )
+        .range(In(1.0), In(1e8))
+        .start(DEFAULT_MAX_INTERNAL_STEPS as f64)
+        .not_initial(),
     );
     rows.push(
         Row::integer(
@@ -606,7 +655,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
     ] {
         rows.push(
             Row::real(name, "kg.m2", Role::Control(id), text.into())
-                .range(In(0.0), Un)
+                .range(In(0.0), In(MAX_ATTACHED_INERTIA))
                 .start(0.0),
         );
     }
@@ -893,12 +942,12 @@ mod tests {
     fn ranges_are_checked_strictly_and_named() {
         let t = table(&Gearbox::reference()).unwrap();
         let eps = t.by_name("differential_eccentricity").unwrap();
-        assert_eq!(eps.range_text(), "0 < value < 1");
+        assert_eq!(eps.range_text(), "0.001 <= value <= 0.999");
         assert!(eps.check(0.5).is_ok());
         for bad in [0.0, 1.0, 1.5, f64::NAN] {
             let e = eps.check(bad).unwrap_err();
             assert!(
-                e.contains("differential_eccentricity") && e.contains("0 < value < 1"),
+                e.contains("differential_eccentricity") && e.contains("0.001 <= value <= 0.999"),
                 "{e}"
             );
         }
@@ -906,8 +955,16 @@ mod tests {
         assert!(mu.check(-0.01).unwrap_err().contains("[Pa.s]"));
         assert_eq!(
             t.by_name("input_torque").unwrap().range_text(),
-            "a finite value"
+            "-1000000000 <= value <= 1000000000"
         );
+        // The XML's inclusive bounds are what is accepted (no exclusive bound is left).
+        for v in &t.variables {
+            assert!(
+                !matches!(v.min, Bound::Exclusive(_)) && !matches!(v.max, Bound::Exclusive(_)),
+                "{}",
+                v.name
+            );
+        }
         assert_eq!(
             t.by_name("steps_per_period").unwrap().range_text(),
             "2 <= value <= 10000"

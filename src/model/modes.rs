@@ -48,7 +48,7 @@ pub struct ModalAnalysis {
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModalError {
-    #[error("eigenvalue iteration did not converge")]
+    #[error("eigenvalue iteration did not converge (or the matrices are not finite)")]
     NoConvergence,
     #[error("the mass matrix is not positive definite")]
     MassNotPositive,
@@ -69,6 +69,11 @@ pub fn orthogonal_complement(v: &DVector<f64>) -> DMatrix<f64> {
 pub fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
     let n = a.nrows();
     let mut d = vec![1.0; n];
+    // A non-finite matrix cannot be balanced (the scaling loops would not end); the eigenvalue
+    // iteration that follows reports it.
+    if a.iter().any(|x| !x.is_finite()) {
+        return d;
+    }
     for _sweep in 0..200 {
         let mut converged = true;
         for i in 0..n {
@@ -80,12 +85,19 @@ pub fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
             let mut f = 1.0;
             let (mut cc, mut rr) = (c, r);
             let s = c + r;
-            while cc < rr / 2.0 {
+            // At most the exponent range of f64 in either direction.
+            for _ in 0..2100 {
+                if cc >= rr / 2.0 {
+                    break;
+                }
                 f *= 2.0;
                 cc *= 2.0;
                 rr /= 2.0;
             }
-            while cc >= rr * 2.0 {
+            for _ in 0..2100 {
+                if cc < rr * 2.0 {
+                    break;
+                }
                 f /= 2.0;
                 cc /= 2.0;
                 rr *= 2.0;
@@ -112,6 +124,9 @@ pub fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
 /// a few tolerances are tried, then the reversed coordinate order (a permutation similarity,
 /// the same eigenvalues).
 fn eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<Complex64>, ModalError> {
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(ModalError::NoConvergence);
+    }
     balance(&mut a);
     let n = a.nrows();
     let reversed = DMatrix::from_fn(n, n, |i, j| a[(n - 1 - i, n - 1 - j)]);

@@ -263,6 +263,15 @@ impl Gearbox {
 
     /// Reads a parameter file, applies overrides, validates.
     pub fn load(path: &Path, overrides: &[String]) -> Result<Gearbox, ParamError> {
+        // A regular file only: reading a FIFO of that name would block.
+        if let Ok(m) = std::fs::metadata(path) {
+            if !m.is_file() {
+                return Err(ParamError::Io {
+                    path: path.display().to_string(),
+                    reason: "not a regular file".into(),
+                });
+            }
+        }
         let text = std::fs::read_to_string(path).map_err(|e| ParamError::Io {
             path: path.display().to_string(),
             reason: e.to_string(),
@@ -278,20 +287,20 @@ impl Gearbox {
     /// Checks every field against its physical range.
     pub fn validate(&self) -> Result<(), ParamError> {
         let m = &self.model;
-        check_range(
-            "model.mesh_damping_ratio",
-            m.mesh_damping_ratio,
-            0.0,
-            1.0,
-            "0 <= value < 1",
-        )?;
-        check_range(
-            "model.support_damping_ratio",
-            m.support_damping_ratio,
-            0.0,
-            1.0,
-            "0 <= value < 1",
-        )?;
+        for (name, v) in [
+            ("model.mesh_damping_ratio", m.mesh_damping_ratio),
+            ("model.support_damping_ratio", m.support_damping_ratio),
+        ] {
+            bounded(
+                name,
+                v,
+                Range {
+                    min: 0.0,
+                    max: MAX_DAMPING_RATIO,
+                    unit: "",
+                },
+            )?;
+        }
         if !(1..=50).contains(&m.stiffness_harmonics) {
             return Err(out_of_range(
                 "model.stiffness_harmonics",
@@ -299,9 +308,21 @@ impl Gearbox {
                 "1..=50",
             ));
         }
-        positive("model.planet_spring_stiffness", m.planet_spring_stiffness)?;
-        positive("model.carrier_spring_stiffness", m.carrier_spring_stiffness)?;
-        positive("model.min_journal_speed", m.min_journal_speed)?;
+        bounded(
+            "model.planet_spring_stiffness",
+            m.planet_spring_stiffness,
+            STIFFNESS,
+        )?;
+        bounded(
+            "model.carrier_spring_stiffness",
+            m.carrier_spring_stiffness,
+            STIFFNESS,
+        )?;
+        bounded(
+            "model.min_journal_speed",
+            m.min_journal_speed,
+            JOURNAL_SPEED,
+        )?;
         if !(m.max_eccentricity > 0.0 && m.max_eccentricity < 1.0) {
             return Err(out_of_range(
                 "model.max_eccentricity",
@@ -311,19 +332,27 @@ impl Gearbox {
         }
         self.differential.validate("differential")?;
         self.encased.validate("encased")?;
-        positive("carrier.mass", self.carrier.mass)?;
-        positive("carrier.inertia", self.carrier.inertia)?;
+        bounded("carrier.mass", self.carrier.mass, MASS)?;
+        bounded("carrier.inertia", self.carrier.inertia, INERTIA)?;
         validate_journal("carrier.bearing", &self.carrier.bearing)?;
         let c = &self.couplings;
-        for (name, v) in [
-            ("couplings.g1_inertia", c.g1_inertia),
-            ("couplings.f1_inertia", c.f1_inertia),
-            ("couplings.g2_inertia", c.g2_inertia),
-            ("couplings.f2_inertia", c.f2_inertia),
-            ("couplings.f1_s2_shaft_stiffness", c.f1_s2_shaft_stiffness),
-            ("couplings.f2_h_shaft_stiffness", c.f2_h_shaft_stiffness),
+        for (name, v, range) in [
+            ("couplings.g1_inertia", c.g1_inertia, INERTIA),
+            ("couplings.f1_inertia", c.f1_inertia, INERTIA),
+            ("couplings.g2_inertia", c.g2_inertia, INERTIA),
+            ("couplings.f2_inertia", c.f2_inertia, INERTIA),
+            (
+                "couplings.f1_s2_shaft_stiffness",
+                c.f1_s2_shaft_stiffness,
+                TORSIONAL_STIFFNESS,
+            ),
+            (
+                "couplings.f2_h_shaft_stiffness",
+                c.f2_h_shaft_stiffness,
+                TORSIONAL_STIFFNESS,
+            ),
         ] {
-            positive(name, v)?;
+            bounded(name, v, range)?;
         }
         for (name, t) in [
             ("couplings.r1_g1", c.r1_g1),
@@ -331,21 +360,99 @@ impl Gearbox {
             ("couplings.r2_g2", c.r2_g2),
             ("couplings.g2_f2", c.g2_f2),
         ] {
-            positive(
+            bounded(
                 &format!("{name}.tangential_stiffness"),
                 t.tangential_stiffness,
+                STIFFNESS,
             )?;
-            positive(&format!("{name}.radius"), t.radius)?;
+            bounded(&format!("{name}.radius"), t.radius, LENGTH)?;
         }
         Ok(())
     }
 }
 
-fn positive(field: &str, v: f64) -> Result<(), ParamError> {
-    if v.is_finite() && v > 0.0 {
+/// A physically meaningful range (inclusive) and its unit: far beyond any marine gearbox, but
+/// finite, so that no product or ratio of parameters overflows or underflows in the assembly.
+#[derive(Debug, Clone, Copy)]
+pub struct Range {
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
+}
+
+pub const MASS: Range = Range {
+    min: 1e-3,
+    max: 1e5,
+    unit: "kg",
+};
+pub const INERTIA: Range = Range {
+    min: 1e-6,
+    max: 1e5,
+    unit: "kg·m²",
+};
+/// Translational stiffness: supports, springs, meshes, couplings [N/m].
+pub const STIFFNESS: Range = Range {
+    min: 1e3,
+    max: 1e13,
+    unit: "N/m",
+};
+pub const TORSIONAL_STIFFNESS: Range = Range {
+    min: 1e2,
+    max: 1e12,
+    unit: "N·m/rad",
+};
+/// Lengths: radii, bearing diameters and widths, face widths [m].
+pub const LENGTH: Range = Range {
+    min: 1e-3,
+    max: 10.0,
+    unit: "m",
+};
+pub const MODULE: Range = Range {
+    min: 1e-4,
+    max: 0.1,
+    unit: "m",
+};
+pub const VISCOSITY: Range = Range {
+    min: 1e-4,
+    max: 10.0,
+    unit: "Pa·s",
+};
+pub const CLEARANCE_RATIO: Range = Range {
+    min: 1e-5,
+    max: 0.05,
+    unit: "(a fraction: 0.001 = 1 per mille)",
+};
+pub const ECCENTRICITY: Range = Range {
+    min: 1e-3,
+    max: 0.999,
+    unit: "",
+};
+pub const JOURNAL_SPEED: Range = Range {
+    min: 1e-3,
+    max: 1e3,
+    unit: "rad/s",
+};
+/// Largest mesh and support damping ratio (critically damped is 1; beyond 0.5 is no gear).
+pub const MAX_DAMPING_RATIO: f64 = 0.5;
+/// Largest transmission-error amplitude [m].
+pub const MAX_ERROR_AMPLITUDE: f64 = 1e-3;
+
+fn bounded(field: &str, v: f64, r: Range) -> Result<(), ParamError> {
+    if v.is_finite() && v >= r.min && v <= r.max {
         Ok(())
     } else {
-        Err(out_of_range(field, v, "finite value > 0"))
+        let number = |x: f64| {
+            if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+                format!("{x}")
+            } else {
+                format!("{x:e}")
+            }
+        };
+        Err(out_of_range(
+            field,
+            v,
+            format!("{} <= value <= {} {}", number(r.min), number(r.max), r.unit).trim_end(),
+        ))
     }
 }
 
@@ -358,25 +465,19 @@ fn check_range(field: &str, v: f64, lo: f64, hi: f64, text: &str) -> Result<(), 
 }
 
 fn validate_journal(prefix: &str, j: &JournalParams) -> Result<(), ParamError> {
-    positive(&format!("{prefix}.diameter"), j.diameter)?;
-    positive(&format!("{prefix}.width"), j.width)?;
-    positive(&format!("{prefix}.viscosity"), j.viscosity)?;
-    positive(&format!("{prefix}.clearance_ratio"), j.clearance_ratio)?;
-    if j.clearance_ratio >= 0.1 {
-        return Err(out_of_range(
-            &format!("{prefix}.clearance_ratio"),
-            j.clearance_ratio,
-            "0 < value < 0.1 (a fraction: 0.001 = 1 per mille)",
-        ));
-    }
-    if !(j.eccentricity > 0.0 && j.eccentricity < 1.0) {
-        return Err(out_of_range(
-            &format!("{prefix}.eccentricity"),
-            j.eccentricity,
-            "0 < value < 1",
-        ));
-    }
-    Ok(())
+    bounded(&format!("{prefix}.diameter"), j.diameter, LENGTH)?;
+    bounded(&format!("{prefix}.width"), j.width, LENGTH)?;
+    bounded(&format!("{prefix}.viscosity"), j.viscosity, VISCOSITY)?;
+    bounded(
+        &format!("{prefix}.clearance_ratio"),
+        j.clearance_ratio,
+        CLEARANCE_RATIO,
+    )?;
+    bounded(
+        &format!("{prefix}.eccentricity"),
+        j.eccentricity,
+        ECCENTRICITY,
+    )
 }
 
 impl StageParams {
@@ -434,7 +535,7 @@ impl StageParams {
                 ));
             }
         }
-        positive(&f("normal_module"), self.normal_module)?;
+        bounded(&f("normal_module"), self.normal_module, MODULE)?;
         if !(self.normal_pressure_angle_deg > 5.0 && self.normal_pressure_angle_deg < 45.0) {
             return Err(out_of_range(
                 &f("normal_pressure_angle_deg"),
@@ -449,7 +550,11 @@ impl StageParams {
                 "0 <= value < 45 deg",
             ));
         }
-        positive(&f("face_width_per_helix"), self.face_width_per_helix)?;
+        bounded(
+            &f("face_width_per_helix"),
+            self.face_width_per_helix,
+            LENGTH,
+        )?;
         check_range(
             &f("apex_stagger"),
             self.apex_stagger,
@@ -457,14 +562,24 @@ impl StageParams {
             1.0,
             "0 <= value < 1",
         )?;
-        positive(&f("sun_planet_stiffness"), self.sun_planet_stiffness)?;
-        positive(&f("ring_planet_stiffness"), self.ring_planet_stiffness)?;
-        check_range(
+        bounded(
+            &f("sun_planet_stiffness"),
+            self.sun_planet_stiffness,
+            STIFFNESS,
+        )?;
+        bounded(
+            &f("ring_planet_stiffness"),
+            self.ring_planet_stiffness,
+            STIFFNESS,
+        )?;
+        bounded(
             &f("error_amplitude"),
             self.error_amplitude,
-            0.0,
-            1e-3,
-            "0 <= value < 1e-3 m",
+            Range {
+                min: 0.0,
+                max: MAX_ERROR_AMPLITUDE,
+                unit: "m",
+            },
         )?;
         if !self.error_phase_deg.is_finite() {
             return Err(out_of_range(
@@ -474,15 +589,16 @@ impl StageParams {
             ));
         }
         for (name, b) in [("sun", self.sun), ("ring", self.ring)] {
-            positive(&f(&format!("{name}.mass")), b.mass)?;
-            positive(&f(&format!("{name}.inertia")), b.inertia)?;
-            positive(
+            bounded(&f(&format!("{name}.mass")), b.mass, MASS)?;
+            bounded(&f(&format!("{name}.inertia")), b.inertia, INERTIA)?;
+            bounded(
                 &f(&format!("{name}.support_stiffness")),
                 b.support_stiffness,
+                STIFFNESS,
             )?;
         }
-        positive(&f("planet.mass"), self.planet.mass)?;
-        positive(&f("planet.inertia"), self.planet.inertia)?;
+        bounded(&f("planet.mass"), self.planet.mass, MASS)?;
+        bounded(&f("planet.inertia"), self.planet.inertia, INERTIA)?;
         validate_journal(&f("planet_bearing"), &self.planet_bearing)
     }
 }

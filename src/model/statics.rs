@@ -49,6 +49,10 @@ pub enum StaticError {
         "the mean stiffness matrix is singular beyond the rigid-body rotation: the gearbox is not supported"
     )]
     Singular,
+    #[error(
+        "the static solution is not finite: the loads (largest generalized force {0:e}) are beyond the model's range"
+    )]
+    Overflow(f64),
 }
 
 /// Solves K̄ q + M r λ = f subject to (M r)ᵀ q = 0: the elastic deflection under a generalized
@@ -65,9 +69,17 @@ fn constrained(sys: &System, f: &DVector<f64>) -> Result<(DVector<f64>, f64), St
     }
     let mut rhs = DVector::zeros(n + 1);
     rhs.rows_mut(0, n).copy_from(f);
+    let largest = f.amax();
+    if !largest.is_finite() {
+        return Err(StaticError::Overflow(largest));
+    }
     let x = a.lu().solve(&rhs).ok_or(StaticError::Singular)?;
     if x.iter().any(|v| !v.is_finite()) {
-        return Err(StaticError::Singular);
+        return Err(if largest > 1e12 {
+            StaticError::Overflow(largest)
+        } else {
+            StaticError::Singular
+        });
     }
     Ok((x.rows(0, n).into_owned(), x[n] * scale * mr.norm()))
 }

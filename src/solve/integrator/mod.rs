@@ -50,6 +50,11 @@ pub struct Settings {
     /// Change of a planet-bearing load that triggers a re-assembly: its direction in rad, and
     /// (self-consistent bearings) its magnitude relative to the larger of old and new.
     pub load_tolerance: f64,
+    /// Overspeed limit: a free-speed step beyond this |input speed| [rad/s] ends the advance with
+    /// `SimError::Overspeed`.
+    pub max_input_speed: f64,
+    /// Most internal steps one `advance` may take.
+    pub max_steps: u64,
 }
 
 impl Default for Settings {
@@ -60,6 +65,8 @@ impl Default for Settings {
             speed_mode: SpeedMode::Prescribed,
             speed_tolerance: 0.005,
             load_tolerance: 0.01,
+            max_input_speed: f64::INFINITY,
+            max_steps: MAX_STEPS_PER_ADVANCE,
         }
     }
 }
@@ -88,6 +95,17 @@ impl Settings {
                 )));
             }
         }
+        if !(self.max_input_speed > 0.0) {
+            return Err(SimError::Invalid(format!(
+                "max input speed = {} is outside the allowed range: > 0 rad/s",
+                self.max_input_speed
+            )));
+        }
+        if self.max_steps == 0 {
+            return Err(SimError::Invalid(
+                "max steps = 0 is outside the allowed range: at least 1".into(),
+            ));
+        }
         Ok(())
     }
 }
@@ -100,10 +118,16 @@ pub enum SimError {
     Diverged { time: f64 },
     /// A re-plan inside an interval needs more internal steps than allowed: the speed ran away.
     #[error(
-        "at t = {time} s the carrier speed reached {speed} rad/s and the rest of the interval needs more than \
-         {MAX_STEPS_PER_ADVANCE} internal steps (a runaway: the torques are far from balanced)"
+        "at t = {time} s the carrier speed reached {speed} rad/s and the interval needs more than {limit} \
+         internal steps (a runaway: the torques are far from balanced)"
     )]
-    StepLimit { time: f64, speed: f64 },
+    StepLimit { time: f64, speed: f64, limit: u64 },
+    /// The input speed went beyond `Settings::max_input_speed` in free speed mode.
+    #[error(
+        "the input speed reached {speed} rad/s at t = {time} s, beyond the limit of {limit} rad/s (a runaway: \
+         the torques are far from balanced)"
+    )]
+    Overspeed { time: f64, speed: f64, limit: f64 },
     #[error("{0}")]
     Invalid(String),
     #[error("model: {0}")]
@@ -340,9 +364,35 @@ impl Simulator {
                 state.d.len()
             )));
         }
-        if state.natural_frequencies.iter().any(|f| !f.is_finite()) {
+        let scalars = [
+            state.time,
+            state.carrier_angle,
+            state.carrier_speed,
+            state.input_torque,
+            state.load_torque,
+            state.input_torque_rate,
+            state.load_torque_rate,
+            state.torque_time,
+            state.assembled_speed,
+            state.assembled_input_speed,
+            state.assembled_input_torque,
+            state.assembled_load_torque,
+            state.modal_speed,
+        ];
+        let vectors = [
+            &state.d,
+            &state.v,
+            &state.a,
+            &state.history,
+            &state.natural_frequencies,
+        ];
+        if scalars
+            .iter()
+            .chain(vectors.into_iter().flatten())
+            .any(|x| !x.is_finite())
+        {
             return Err(SimError::Invalid(
-                "saved state has non-finite natural frequencies".into(),
+                "saved state has a value that is NaN or infinite".into(),
             ));
         }
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
@@ -585,11 +635,12 @@ impl Simulator {
         }
     }
 
-    fn checked_plan(&self, duration: f64) -> Result<(u64, f64), SimError> {
+    fn checked_plan(&self, duration: f64, taken: u64) -> Result<(u64, f64), SimError> {
         let (steps, h) = self.step_plan(duration);
-        if steps > MAX_STEPS_PER_ADVANCE || !(h > 0.0) {
+        let limit = self.settings.max_steps;
+        if steps.saturating_add(taken) > limit || !(h > 0.0) {
             return Err(SimError::Invalid(format!(
-                "the interval of {duration} s needs {steps} internal steps (more than {MAX_STEPS_PER_ADVANCE}); \
+                "the interval of {duration} s needs {steps} internal steps (more than {limit}); \
                  advance in shorter intervals"
             )));
         }
@@ -610,9 +661,10 @@ impl Simulator {
         }
         let t_end = self.state.time + duration;
         // Refused before anything changes if the interval needs too many steps.
-        self.checked_plan(duration)?;
+        self.checked_plan(duration, 0)?;
         let mut reassembled = self.maybe_reassemble()?;
-        let (mut steps, mut h) = self.checked_plan(duration)?;
+        let (mut steps, mut h) = self.checked_plan(duration, 0)?;
+        let mut taken = 0;
         let mut plan_start = self.state.time;
         let mut k = 0;
         loop {
@@ -623,6 +675,7 @@ impl Simulator {
                 plan_start + k as f64 * h
             };
             self.step_to(t, h)?;
+            taken += 1;
             observe(&StepView {
                 time: t,
                 mesh_forces: self.core.mesh_forces(),
@@ -645,12 +698,13 @@ impl Simulator {
                 reassembled = true;
                 plan_start = t;
                 k = 0;
-                (steps, h) = self
-                    .checked_plan(t_end - t)
-                    .map_err(|_| SimError::StepLimit {
-                        time: t,
-                        speed: self.state.carrier_speed,
-                    })?;
+                (steps, h) =
+                    self.checked_plan(t_end - t, taken)
+                        .map_err(|_| SimError::StepLimit {
+                            time: t,
+                            speed: self.state.carrier_speed,
+                            limit: self.settings.max_steps,
+                        })?;
             }
         }
     }
@@ -676,6 +730,14 @@ impl Simulator {
         self.state.carrier_speed = omega1;
         if stepped.is_err() || !omega1.is_finite() || !phi1.is_finite() {
             return Err(SimError::Diverged { time: t });
+        }
+        let input_speed = omega1 * self.sys.ratios.overall;
+        if input_speed.abs() > self.settings.max_input_speed {
+            return Err(SimError::Overspeed {
+                time: t,
+                speed: input_speed,
+                limit: self.settings.max_input_speed,
+            });
         }
         Ok(())
     }
