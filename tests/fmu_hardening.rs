@@ -1,0 +1,119 @@
+//! Hostile inputs that once hung the FMU or let NaN pass behind fmi2OK (through the `fmi`
+//! importer and the library): extreme parameter files, a FIFO as the parameter file, a runaway
+//! free speed, a communication step that needs too many internal steps, a subnormal initial
+//! speed.
+
+mod importer;
+
+use edgt::model::Gearbox;
+use edgt::model::params::REFERENCE_TOML;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiInstance;
+use importer::*;
+use std::time::{Duration, Instant};
+
+/// Extreme values that overflowed or hung the modal balancing are refused by the parameter
+/// ranges at once, with the field and the range.
+#[test]
+fn extreme_parameter_files_are_refused_quickly() {
+    for (field, value) in [
+        ("differential.sun.mass", "1e-300"),
+        ("carrier.inertia", "1e-300"),
+        ("differential.sun_planet_stiffness", "1e300"),
+        ("encased.planet_bearing.viscosity", "1e-30"),
+        ("couplings.f1_s2_shaft_stiffness", "1e30"),
+    ] {
+        let started = Instant::now();
+        let e = Gearbox::from_toml_str(REFERENCE_TOML, &[format!("{field}={value}")])
+            .unwrap_err()
+            .to_string();
+        assert!(started.elapsed() < Duration::from_secs(1));
+        assert!(e.contains(field) && e.contains("<= value <="), "{e}");
+    }
+}
+
+/// A FIFO named gearbox.toml would block a reader forever: refused as "not a regular file".
+#[test]
+fn a_fifo_as_the_parameter_file_is_refused() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fifo-resources");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("gearbox.toml");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("SKIPPED: mkfifo is not available");
+        return;
+    }
+    let started = Instant::now();
+    let e = edgt::fmi2::instance::load_model(&format!("file://{}", dir.display())).unwrap_err();
+    assert!(started.elapsed() < Duration::from_secs(1));
+    assert!(e.contains("not a regular file"), "{e}");
+    let e = Gearbox::load(&fifo, &[]).unwrap_err().to_string();
+    assert!(e.contains("not a regular file"), "{e}");
+}
+
+/// Free speed without load runs away: the step ends with fmi2Discard at max_speed, with the
+/// time of the last good internal step, and the outputs stay finite.
+#[test]
+fn a_runaway_ends_at_max_speed_with_discard() {
+    let name = "runaway";
+    let mut inst = new_instance(name);
+    inst.set_integer(&[vr("speed_mode")], &[1]).unwrap();
+    set(&mut inst, "load_torque", 0.0).unwrap();
+    init(&mut inst);
+    let max = get(&mut inst, "max_speed");
+    let result = inst.do_step(0.0, 1.0, true);
+    assert!(
+        matches!(result, Err(fmi::fmi2::Fmi2Error::Discard)),
+        "{result:?}"
+    );
+    let m = last_message(name);
+    assert!(m.contains("max_speed"), "{m}");
+    let last = inst.last_successful_time().unwrap();
+    assert!(last > 0.0 && last < 1.0, "{last}");
+    let w = get(&mut inst, "input_speed");
+    assert!(
+        w.is_finite() && w <= max * 1.001 && w > 0.9 * max,
+        "{w} vs {max}"
+    );
+}
+
+/// A communication step that needs more internal steps than max_internal_steps is refused
+/// before it starts (fmi2Error, the instance unchanged and usable).
+#[test]
+fn too_long_a_step_is_refused_before_it_starts() {
+    let name = "too-long";
+    let mut inst = new_instance(name);
+    init(&mut inst);
+    let before = get(&mut inst, "mesh_force_differential_external_1");
+    let started = Instant::now();
+    assert!(is_error(inst.do_step(0.0, 100.0, true)));
+    assert!(started.elapsed() < Duration::from_secs(2));
+    let m = last_message(name);
+    assert!(m.contains("max_internal_steps"), "{m}");
+    assert_eq!(get(&mut inst, "mesh_force_differential_external_1"), before);
+    inst.do_step(0.0, 1e-3, true).unwrap();
+}
+
+/// The smallest positive initial speed starts and steps with finite outputs.
+#[test]
+fn a_subnormal_initial_speed_runs() {
+    let mut inst = new_instance("subnormal");
+    set(&mut inst, "initial_speed", 5e-324).unwrap();
+    init(&mut inst);
+    let mut t = 0.0;
+    for _ in 0..3 {
+        inst.do_step(t, 1e-3, true).unwrap();
+        t += 1e-3;
+    }
+    let names = [
+        "input_speed",
+        "mesh_force_differential_external_1",
+        "bearing_force_differential_1_radial",
+        "output_torque",
+    ];
+    for n in names {
+        assert!(get(&mut inst, n).is_finite(), "{n}");
+    }
+    FmiInstance::terminate(&mut inst).unwrap();
+}
