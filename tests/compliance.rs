@@ -1,0 +1,99 @@
+//! The FMI Compliance Checker (the Modelica Association's fmuCheck) on every packaged variant:
+//! the reference gearbox, self-consistent planet bearings, and other planet counts (N = 2,
+//! M = 3), each with an input file that steps the torques. Every run must report 0 warnings and
+//! 0 errors from the checker and from the FMU, and write finite outputs.
+//!
+//! The checker comes from the environment variable FMUCHECK, or from the team's prebuilt copy at
+//! ../shared/tools/fmucheck/fmuCheck.linux64 next to the repository; without either the test says
+//! so and skips.
+
+mod importer;
+
+use edgt::model::params::REFERENCE_TOML;
+use importer::package;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn checker() -> Option<PathBuf> {
+    if let Ok(p) = std::env::var("FMUCHECK") {
+        return Some(PathBuf::from(p));
+    }
+    let shared =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/fmucheck/fmuCheck.linux64");
+    shared.exists().then_some(shared)
+}
+
+#[test]
+fn the_compliance_checker_passes_every_variant() {
+    let Some(fmucheck) = checker() else {
+        eprintln!(
+            "SKIPPED: no FMI Compliance Checker (set FMUCHECK or provide \
+             ../shared/tools/fmucheck/fmuCheck.linux64)"
+        );
+        return;
+    };
+    let variants = [
+        ("reference", REFERENCE_TOML.to_string()),
+        (
+            "self-consistent",
+            REFERENCE_TOML.replacen("mode = \"paper\"", "mode = \"self-consistent\"", 2),
+        ),
+        (
+            "n2-m3",
+            REFERENCE_TOML
+                .replacen("planets = 3 ", "planets = 2 ", 1)
+                .replacen("planets = 5 ", "planets = 3 ", 1),
+        ),
+    ];
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compliance");
+    std::fs::create_dir_all(&dir).unwrap();
+    // Rated torques, then a +10 % input torque step (the checker re-applies them every step).
+    let td = edgt::fmi2::variables::rated_input_torque();
+    let tl = edgt::model::kinematics::Ratios::new(&edgt::model::Gearbox::reference()).overall * td;
+    let inputs = dir.join("inputs.csv");
+    std::fs::write(
+        &inputs,
+        format!(
+            "time,input_torque,load_torque\n0,{td},{tl}\n0.02,{td},{tl}\n0.021,{},{tl}\n0.05,{},{tl}\n",
+            1.1 * td,
+            1.1 * td
+        ),
+    )
+    .unwrap();
+    for (tag, toml) in variants {
+        assert_ne!(
+            tag == "reference",
+            toml != REFERENCE_TOML,
+            "{tag} is a variant"
+        );
+        let fmu = package(&format!("compliance-{tag}"), &toml);
+        let (log, csv) = (
+            dir.join(format!("{tag}.log")),
+            dir.join(format!("{tag}.csv")),
+        );
+        let out = Command::new(&fmucheck)
+            .args(["-k", "cs", "-h", "1e-3", "-s", "0.05", "-l", "3", "-i"])
+            .arg(&inputs)
+            .arg("-e")
+            .arg(&log)
+            .arg("-o")
+            .arg(&csv)
+            .arg(&fmu)
+            .output()
+            .expect("run fmuCheck");
+        let text = std::fs::read_to_string(&log).unwrap_or_default();
+        assert!(out.status.success(), "{tag}: fmuCheck failed\n{text}");
+        for wanted in ["0 Warning(s)", "0 Error(s)", "0 warning(s) and error(s)"] {
+            assert!(text.contains(wanted), "{tag}: '{wanted}' missing\n{text}");
+        }
+        let table = std::fs::read_to_string(&csv).unwrap();
+        let rows: Vec<&str> = table.lines().collect();
+        assert_eq!(rows.len(), 52, "{tag}: header and 51 rows");
+        for row in &rows[1..] {
+            for cell in row.split(',') {
+                let v: f64 = cell.parse().unwrap_or(f64::NAN);
+                assert!(v.is_finite(), "{tag}: '{cell}' in {row}");
+            }
+        }
+    }
+}
