@@ -67,6 +67,23 @@ pub fn package(
 ) -> Result<PathBuf, PackageError> {
     let (gb, desc) = describe_gearbox(gearbox_toml)?;
     let so = read_library(library)?;
+    // The library must render the same interface: its GUID for this file equals ours.
+    let theirs = crate::fmi2::smoke::library_guid(library, gearbox_toml).map_err(|reason| {
+        PackageError::Library {
+            path: library.display().to_string(),
+            reason,
+        }
+    })?;
+    if theirs != desc.guid {
+        return Err(PackageError::Library {
+            path: library.display().to_string(),
+            reason: format!(
+                "it computes the GUID {theirs} for this parameter file, this packager {}: it was built from \
+                 other sources (rebuild both with cargo build --release)",
+                desc.guid
+            ),
+        });
+    }
     let io = |path: &Path, e: &dyn std::fmt::Display| PackageError::Io {
         path: path.display().to_string(),
         reason: e.to_string(),

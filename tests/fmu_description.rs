@@ -435,8 +435,10 @@ fn exported_symbols(path: &Path) -> BTreeSet<String> {
 #[test]
 fn the_library_exports_exactly_the_34_fmi2_functions() {
     let exported = exported_symbols(&library());
-    let expected: BTreeSet<String> = EXPORTED.iter().map(|s| s.to_string()).collect();
+    let mut expected: BTreeSet<String> = EXPORTED.iter().map(|s| s.to_string()).collect();
     assert_eq!(expected.len(), 34);
+    // And the packager's GUID check (not an FMI function).
+    expected.insert("edgt_guid".to_string());
     assert_eq!(exported, expected);
     // Cross-check with binutils where it is installed.
     if let Ok(out) = std::process::Command::new("nm")

@@ -117,3 +117,22 @@ fn a_subnormal_initial_speed_runs() {
     }
     FmiInstance::terminate(&mut inst).unwrap();
 }
+
+/// The packager asks the library it ships for the GUID of the parameter file
+/// (`edgt_guid`): the test run's library agrees; a library without it is named as such.
+#[test]
+fn the_packager_checks_the_library_it_ships() {
+    let (_, desc) = edgt::package::describe_gearbox(REFERENCE_TOML).unwrap();
+    assert_eq!(
+        edgt::fmi2::smoke::library_guid(&library(), REFERENCE_TOML).unwrap(),
+        desc.guid
+    );
+    let libm = std::path::Path::new("/lib/x86_64-linux-gnu/libm.so.6");
+    if libm.exists() {
+        let e = edgt::fmi2::smoke::library_guid(libm, REFERENCE_TOML).unwrap_err();
+        assert!(e.contains("does not export edgt_guid"), "{e}");
+    }
+    let e = edgt::fmi2::smoke::library_guid(std::path::Path::new("/nonexistent.so"), REFERENCE_TOML)
+        .unwrap_err();
+    assert!(e.contains("cannot load it"), "{e}");
+}

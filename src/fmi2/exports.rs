@@ -539,3 +539,43 @@ pub const EXPORTED: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+/// Not an FMI function: the GUID this binary computes for a gearbox parameter text (the
+/// packager calls it on the library it is about to ship, so that an FMU never pairs a
+/// description with a binary built from other sources). Writes the NUL-terminated GUID into
+/// `out` (`len` bytes) and returns its length, or −1 for a NULL argument, an invalid gearbox or
+/// too small a buffer.
+///
+/// # Safety
+/// `toml` must be a NUL-terminated string and `out` point to `len` writable bytes (or be NULL).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn edgt_guid(
+    toml: *const std::ffi::c_char,
+    out: *mut std::ffi::c_char,
+    len: usize,
+) -> i32 {
+    catch_unwind(|| {
+        if toml.is_null() || out.is_null() {
+            return -1;
+        }
+        // SAFETY: per the contract.
+        let text = unsafe { std::ffi::CStr::from_ptr(toml) }.to_string_lossy();
+        let Ok(gb) = crate::model::Gearbox::from_toml_str(&text, &[]) else {
+            return -1;
+        };
+        let Ok(desc) = super::description::describe(&gb) else {
+            return -1;
+        };
+        let bytes = desc.guid.as_bytes();
+        if bytes.len() + 1 > len {
+            return -1;
+        }
+        // SAFETY: `out` has `len` bytes, checked above.
+        unsafe {
+            std::ptr::copy_nonoverlapping(bytes.as_ptr(), out as *mut u8, bytes.len());
+            *out.add(bytes.len()) = 0;
+        }
+        bytes.len() as i32
+    })
+    .unwrap_or(-1)
+}

@@ -18,6 +18,7 @@ pub mod fmustate;
 pub mod instance;
 pub mod logger;
 pub mod simulation;
+pub mod smoke;
 pub mod types;
 pub mod variables;
 

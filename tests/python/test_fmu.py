@@ -157,3 +157,23 @@ def test_libcosim_runs_two_coupled_instances(fmu):
     assert abs(speed_a - OMEGA_3000) < 1e-3 * OMEGA_3000
     assert math.isfinite(torque_a) and torque_a > 0
     assert math.isfinite(load_b) and load_b > 0
+
+
+def test_the_shipped_binary_runs_on_old_glibc(fmu, tmp_path):
+    """The .so needs no glibc symbol newer than EDGT_GLIBC_FLOOR (build/test sets 2.17 for the
+    library build/fmu-binary makes); read with binutils' objdump -T."""
+    import os
+    import re
+    import zipfile
+
+    floor = os.environ.get("EDGT_GLIBC_FLOOR")
+    if not floor:
+        pytest.skip("EDGT_GLIBC_FLOOR is not set: the FMU under test is a host build")
+    so = tmp_path / "lib.so"
+    with zipfile.ZipFile(fmu) as z:
+        so.write_bytes(z.read(f"binaries/linux64/{MODEL_IDENTIFIER}.so"))
+    out = subprocess.run(["objdump", "-T", str(so)], capture_output=True, text=True, check=True)
+    versions = {tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_([0-9.]+)", out.stdout)}
+    assert versions, out.stdout[:500]
+    wanted = tuple(int(x) for x in floor.split("."))
+    assert max(versions) <= wanted, f"needs GLIBC_{'.'.join(map(str, max(versions)))}"
