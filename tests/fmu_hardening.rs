@@ -132,7 +132,8 @@ fn the_packager_checks_the_library_it_ships() {
         let e = edgt::fmi2::smoke::library_guid(libm, REFERENCE_TOML).unwrap_err();
         assert!(e.contains("does not export edgt_guid"), "{e}");
     }
-    let e = edgt::fmi2::smoke::library_guid(std::path::Path::new("/nonexistent.so"), REFERENCE_TOML)
-        .unwrap_err();
+    let e =
+        edgt::fmi2::smoke::library_guid(std::path::Path::new("/nonexistent.so"), REFERENCE_TOML)
+            .unwrap_err();
     assert!(e.contains("cannot load it"), "{e}");
 }

@@ -12,7 +12,8 @@ type GuidFn = unsafe extern "C" fn(*const c_char, *mut c_char, usize) -> c_int;
 pub fn library_guid(library: &Path, gearbox_toml: &str) -> Result<String, String> {
     let path = CString::new(library.as_os_str().as_encoded_bytes())
         .map_err(|_| "the library path contains a NUL byte".to_string())?;
-    let toml = CString::new(gearbox_toml).map_err(|_| "the parameter text contains a NUL byte".to_string())?;
+    let toml = CString::new(gearbox_toml)
+        .map_err(|_| "the parameter text contains a NUL byte".to_string())?;
     // SAFETY: dlopen/dlsym/dlclose with valid C strings; the symbol is called with the
     // signature `edgt_guid` is exported with, and the handle outlives the call.
     unsafe {
@@ -36,7 +37,9 @@ pub fn library_guid(library: &Path, gearbox_toml: &str) -> Result<String, String
             if n < 0 {
                 Err("its edgt_guid refused the parameter file".to_string())
             } else {
-                Ok(CStr::from_ptr(buffer.as_ptr()).to_string_lossy().into_owned())
+                Ok(CStr::from_ptr(buffer.as_ptr())
+                    .to_string_lossy()
+                    .into_owned())
             }
         };
         libc::dlclose(handle);

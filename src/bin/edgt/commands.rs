@@ -182,6 +182,20 @@ pub struct Prepared {
     pub system: System,
 }
 
+/// Bounds of the command line (as the FMU's): far beyond any marine gearbox, but finite.
+const MAX_SPEED_RPM: f64 = 1e5;
+const MAX_POWER_KW: f64 = 1e6;
+const MAX_TORQUE: f64 = 1e9;
+
+/// A number as a person reads it: plain in the usual range, with an exponent beyond.
+fn number(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e9).contains(&v.abs()) || !v.is_finite() {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 pub fn prepare(a: &ModelArgs) -> Result<Prepared, Failure> {
     finite_positive("speed", a.speed)?;
     prepare_at(a, None)
@@ -195,11 +209,27 @@ pub fn prepare_at(a: &ModelArgs, torques: Option<(f64, f64)>) -> Result<Prepared
     } else {
         Gearbox::load(&a.config, &a.set)?
     };
-    if !a.speed.is_finite() {
+    if !(a.speed.is_finite() && a.speed.abs() <= MAX_SPEED_RPM) {
         return Err(fail(format!(
-            "--speed = {} is outside the allowed range: a finite value",
-            a.speed
+            "--speed = {} is outside the allowed range -{MAX_SPEED_RPM} <= value <= {MAX_SPEED_RPM} r/min",
+            number(a.speed)
         )));
+    }
+    if !(a.power.abs() <= MAX_POWER_KW) {
+        return Err(fail(format!(
+            "--power = {} is outside the allowed range: at most {MAX_POWER_KW} kW",
+            number(a.power)
+        )));
+    }
+    if let Some((td, tl)) = torques {
+        for (name, v) in [("input torque", td), ("load torque", tl)] {
+            if !(v.abs() <= MAX_TORQUE) {
+                return Err(fail(format!(
+                    "{name} = {} N·m is outside the allowed range -{MAX_TORQUE:e} <= value <= {MAX_TORQUE:e}",
+                    number(v)
+                )));
+            }
+        }
     }
     for (name, v) in [
         ("input-inertia", a.input_inertia),
