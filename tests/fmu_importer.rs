@@ -595,7 +595,7 @@ fn fmu_state_round_trip_continues_bit_identically() {
     let mut fresh = new_instance("state-fresh");
     let early = fresh.get_fmu_state().unwrap();
     init(&mut fresh);
-    assert!(is_error(fresh.set_fmu_state(&early)));
+    assert!(is_error(fresh.set_fmu_state(&early).ok()));
     assert!(last_message("state-fresh").contains("cannot be restored after it"));
     fresh.do_step(0.0, 1e-3, true).unwrap();
 }
