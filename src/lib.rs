@@ -6,5 +6,6 @@
 pub mod fmi2;
 pub mod model;
 pub mod package;
+pub mod propulsion;
 pub mod solve;
 pub mod study;

@@ -255,17 +255,21 @@ fn serialized_states_are_checked_byte_by_byte() {
         );
         let bytes: Vec<u8> = buf.iter().map(|&b| b as u8).collect();
         let guid = describe(&Gearbox::reference()).unwrap().guid;
-        FmuState::decode(&bytes, &guid).unwrap();
+        // The layout word is the header's bytes 12..20 (magic, version, layout).
+        let layout = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
+        FmuState::decode(&bytes, &guid, layout).unwrap();
+        let e = FmuState::decode(&bytes, &guid, layout ^ 1).unwrap_err();
+        assert!(e.contains("another data layout"), "{e}");
         // Every single-byte change anywhere is caught.
         for i in (0..bytes.len()).step_by(7) {
             let mut b = bytes.clone();
             b[i] ^= 0x01;
-            assert!(FmuState::decode(&b, &guid).is_err(), "byte {i}");
+            assert!(FmuState::decode(&b, &guid, layout).is_err(), "byte {i}");
         }
         // Another GUID.
         let other = "{00000000-0000-8000-8000-000000000000}";
         assert!(
-            FmuState::decode(&bytes, other)
+            FmuState::decode(&bytes, other, layout)
                 .unwrap_err()
                 .contains("another model")
         );

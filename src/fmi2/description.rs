@@ -95,7 +95,7 @@ pub fn real(v: f64) -> String {
     }
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(crate) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -104,7 +104,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
@@ -120,7 +120,7 @@ fn initial(i: Initial) -> &'static str {
     }
 }
 
-fn scalar_variable(x: &mut String, v: &Variable) {
+pub(crate) fn scalar_variable(x: &mut String, v: &Variable) {
     let _ = write!(
         x,
         "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
@@ -185,7 +185,7 @@ fn scalar_variable(x: &mut String, v: &Variable) {
     x.push_str("    </ScalarVariable>\n");
 }
 
-fn unknown(x: &mut String, index: usize, deps: &[usize]) {
+pub(crate) fn unknown(x: &mut String, index: usize, deps: &[usize]) {
     let list: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
     let kinds = vec!["dependent"; deps.len()];
     let _ = writeln!(
@@ -194,6 +194,44 @@ fn unknown(x: &mut String, index: usize, deps: &[usize]) {
         list.join(" "),
         kinds.join(" ")
     );
+}
+
+/// <UnitDefinitions> with the units of `UNITS` that `used` accepts.
+pub(crate) fn unit_definitions(x: &mut String, used: impl Fn(&str) -> bool) {
+    x.push_str("  <UnitDefinitions>\n");
+    for (name, [kg, m, s, rad], displays) in UNITS.iter().filter(|u| used(u.0)) {
+        let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(name));
+        for (label, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+            if *e != 0 {
+                let _ = write!(x, " {label}=\"{e}\"");
+            }
+        }
+        x.push_str("/>\n");
+        for (d, factor) in displays.iter() {
+            let _ = writeln!(
+                x,
+                "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
+                escape(d),
+                real(*factor)
+            );
+        }
+        x.push_str("    </Unit>\n");
+    }
+    x.push_str("  </UnitDefinitions>\n");
+}
+
+/// <LogCategories> of the shared FMI layer.
+pub(crate) fn log_categories(x: &mut String) {
+    x.push_str("  <LogCategories>\n");
+    for c in CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            c.name(),
+            escape(c.description())
+        );
+    }
+    x.push_str("  </LogCategories>\n");
 }
 
 /// The model description text for a table (with the given GUID, empty for hashing).
@@ -229,37 +267,8 @@ pub fn render(table: &Table, gb: &Gearbox, guid: &str) -> String {
          canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
     );
 
-    x.push_str("  <UnitDefinitions>\n");
-    for (name, [kg, m, s, rad], displays) in UNITS {
-        let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(name));
-        for (label, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
-            if *e != 0 {
-                let _ = write!(x, " {label}=\"{e}\"");
-            }
-        }
-        x.push_str("/>\n");
-        for (d, factor) in displays.iter() {
-            let _ = writeln!(
-                x,
-                "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
-                escape(d),
-                real(*factor)
-            );
-        }
-        x.push_str("    </Unit>\n");
-    }
-    x.push_str("  </UnitDefinitions>\n");
-
-    x.push_str("  <LogCategories>\n");
-    for c in CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            c.name(),
-            escape(c.description())
-        );
-    }
-    x.push_str("  </LogCategories>\n");
+    unit_definitions(&mut x, |u| vars.iter().any(|v| v.unit == Some(u)));
+    log_categories(&mut x);
     let _ = writeln!(
         x,
         "  <DefaultExperiment startTime=\"0\" stopTime=\"{}\" stepSize=\"{}\"/>",

@@ -6,8 +6,9 @@
 //! magic "EDGTFMUS" | format version u32 | layout u64 | GUID length u32 | GUID bytes |
 //! payload length u64 | payload (postcard: mode + Snapshot) | SHA-256 of everything before
 //!
-//! The layout word is a hash of the sources that define the saved types, so a state written by
-//! a build with another data layout is refused by name rather than misread.
+//! The layout word is the model's (`Model::layout`, a hash of the sources that define its saved
+//! types), so a state written by a build with another data layout is refused by name rather
+//! than misread.
 //! ```
 //!
 //! postcard writes every f64 as its 8 bytes, so a state round-trips bit for bit and stepping on
@@ -15,7 +16,6 @@
 //! format version, or with a wrong checksum is refused with a message.
 
 use super::instance::Mode;
-use super::simulation::Snapshot;
 use super::types::fmi2FMUstate;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -23,38 +23,26 @@ use sha2::{Digest, Sha256};
 const MAGIC: &[u8; 8] = b"EDGTFMUS";
 pub const FORMAT_VERSION: u32 = 3;
 
-/// First 8 bytes of SHA-256 over the sources of the saved types (this file, the FMU's model
-/// side, the integrator state).
-pub fn layout() -> u64 {
-    let mut h = Sha256::new();
-    for source in [
-        include_str!("fmustate.rs"),
-        include_str!("simulation.rs"),
-        include_str!("../solve/integrator/mod.rs"),
-    ] {
-        h.update(source.as_bytes());
-    }
-    u64::from_le_bytes(h.finalize()[..8].try_into().expect("8 bytes"))
-}
-
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Payload {
     mode: Mode,
-    snapshot: Snapshot,
+    snapshot: Vec<u8>,
 }
 
-/// The object an `fmi2FMUstate` points to.
+/// The object an `fmi2FMUstate` points to: the instance mode and the model's encoded snapshot.
 #[derive(Debug, Clone)]
 pub struct FmuState {
     pub guid: String,
+    pub layout: u64,
     pub mode: Mode,
-    pub snapshot: Snapshot,
+    pub snapshot: Vec<u8>,
 }
 
 impl FmuState {
-    pub fn new(guid: &str, mode: Mode, snapshot: Snapshot) -> FmuState {
+    pub fn new(guid: &str, layout: u64, mode: Mode, snapshot: Vec<u8>) -> FmuState {
         FmuState {
             guid: guid.to_string(),
+            layout,
             mode,
             snapshot,
         }
@@ -69,7 +57,7 @@ impl FmuState {
         let mut out = Vec::with_capacity(payload.len() + self.guid.len() + 64);
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        out.extend_from_slice(&layout().to_le_bytes());
+        out.extend_from_slice(&self.layout.to_le_bytes());
         out.extend_from_slice(&(self.guid.len() as u32).to_le_bytes());
         out.extend_from_slice(self.guid.as_bytes());
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -79,8 +67,8 @@ impl FmuState {
         out
     }
 
-    /// Reads a serialized state of the model with this GUID.
-    pub fn decode(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
+    /// Reads a serialized state of the model with this GUID and layout word.
+    pub fn decode(bytes: &[u8], guid: &str, layout: u64) -> Result<FmuState, String> {
         const HEAD: usize = 8 + 4 + 8 + 4;
         let corrupted = |why: &str| {
             format!("the serialized FMU state is corrupted or not from this FMU: {why}")
@@ -103,11 +91,10 @@ impl FmuState {
             ));
         }
         let theirs = u64::from_le_bytes(body[12..20].try_into().expect("8 bytes"));
-        if theirs != layout() {
+        if theirs != layout {
             return Err(format!(
                 "the serialized FMU state was written by a build with another data layout ({theirs:016x}; this \
-                 binary has {:016x})",
-                layout()
+                 binary has {layout:016x})"
             ));
         }
         let guid_len = u32_at(20) as usize;
@@ -132,7 +119,7 @@ impl FmuState {
         if matches!(p.mode, Mode::Error | Mode::Fatal) {
             return Err(corrupted("it records an error state"));
         }
-        Ok(FmuState::new(guid, p.mode, p.snapshot))
+        Ok(FmuState::new(guid, layout, p.mode, p.snapshot))
     }
 }
 

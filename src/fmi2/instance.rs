@@ -13,7 +13,8 @@
 use super::description::{Description, describe};
 use super::fmustate::{self, FmuState};
 use super::logger::{self, CATEGORIES, Category, Switches};
-use super::simulation::{Slave, SlaveError};
+use super::model::{Model, SlaveError};
+use super::simulation::Slave;
 use super::types::*;
 use super::variables::VarType;
 use crate::model::Gearbox;
@@ -272,7 +273,7 @@ pub struct Instance {
     callbacks: fmi2CallbackFunctions,
     log: Switches,
     mode: Mode,
-    slave: Slave,
+    slave: Box<dyn Model>,
     /// The FMU states this instance handed out (freed with it).
     states: fmustate::Registry,
 }
@@ -283,7 +284,7 @@ impl Instance {
     }
 
     pub fn guid(&self) -> &str {
-        &self.slave.desc.guid
+        self.slave.guid()
     }
 
     /// Every non-OK status is reported (as the LogCategories descriptions say): a master sees
@@ -471,10 +472,9 @@ impl Instance {
     pub fn no_variables_of(&self, type_name: &str, vrs: &[u32]) -> Outcome {
         match vrs.first() {
             None => Ok(Done::Ok),
-            Some(&vr) => Err(FmiError::Rejected(match self.slave.desc.table.by_vr(vr) {
-                Some(v) => format!(
-                    "{} (value reference {vr}) is not a {type_name} variable (this model has no {type_name} variables)",
-                    v.name
+            Some(&vr) => Err(FmiError::Rejected(match self.slave.variable_name(vr) {
+                Some(name) => format!(
+                    "{name} (value reference {vr}) is not a {type_name} variable (this model has no {type_name} variables)"
                 ),
                 None => {
                     format!("unknown value reference {vr}: this model has no {type_name} variables")
@@ -507,7 +507,12 @@ impl Instance {
     }
 
     pub fn get_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
-        let state = FmuState::new(self.guid(), self.mode, self.slave.snapshot());
+        let state = FmuState::new(
+            self.guid(),
+            self.slave.layout(),
+            self.mode,
+            self.slave.snapshot(),
+        );
         self.states.store(slot, state).map_err(FmiError::Rejected)?;
         Ok(Done::Ok)
     }
@@ -565,7 +570,8 @@ impl Instance {
     }
 
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> Outcome {
-        let state = FmuState::decode(bytes, self.guid()).map_err(FmiError::Rejected)?;
+        let state = FmuState::decode(bytes, self.guid(), self.slave.layout())
+            .map_err(FmiError::Rejected)?;
         // Its fit to this model (sizes, ranges, integrator state) is checked by fmi2SetFMUstate.
         // Deserialize always constructs a new state: the incoming *FMUstate may be uninitialised.
         *slot = std::ptr::null_mut();
@@ -775,6 +781,18 @@ pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
 pub const GEARBOX_FILE: &str = "gearbox.toml";
 
 /// Reads `resources/gearbox.toml` and renders the interface it implies.
+/// The model of an FMU's resources: a propulsion partner if they hold `partner.toml`, the
+/// gearbox of `gearbox.toml` otherwise.
+pub fn load_slave(resource_location: &str) -> Result<Box<dyn Model>, String> {
+    let dir = resource_directory(resource_location)?;
+    if dir.join(super::partner::PARTNER_FILE).exists() {
+        return Ok(Box::new(super::partner::load(&dir)?));
+    }
+    let (toml, desc) = load_model(resource_location)?;
+    Ok(Box::new(Slave::new(desc, toml)))
+}
+
+/// The gearbox parameter file of an FMU's resources and its rendered interface.
 pub fn load_model(resource_location: &str) -> Result<(String, Description), String> {
     let dir = resource_directory(resource_location)?;
     let path = dir.join(GEARBOX_FILE);
@@ -858,15 +876,15 @@ pub unsafe fn instantiate(
     let Some(location) = c_text(resource_location) else {
         return refuse("fmuResourceLocation is NULL; the FMU needs resources/gearbox.toml".into());
     };
-    let (toml, desc) = match load_model(&location) {
+    let slave = match load_slave(&location) {
         Ok(x) => x,
         Err(e) => return refuse(e),
     };
-    if guid != desc.guid {
+    if guid != slave.guid() {
         return refuse(format!(
-            "fmuGUID = {guid} does not match this binary and its resources/gearbox.toml (GUID {}): \
+            "fmuGUID = {guid} does not match this binary and its resources (GUID {}): \
              the modelDescription.xml belongs to another build or parameter file",
-            desc.guid
+            slave.guid()
         ));
     }
     let inst = Box::new(Instance {
@@ -875,7 +893,7 @@ pub unsafe fn instantiate(
         callbacks,
         log: Switches::initial(logging_on),
         mode: Mode::Instantiated,
-        slave: Slave::new(desc, toml),
+        slave,
         states: fmustate::Registry::default(),
     });
     inst.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));

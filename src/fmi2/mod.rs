@@ -17,6 +17,8 @@ pub mod exports;
 pub mod fmustate;
 pub mod instance;
 pub mod logger;
+pub mod model;
+pub mod partner;
 pub mod simulation;
 pub mod smoke;
 pub mod types;

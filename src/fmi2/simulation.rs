@@ -3,6 +3,8 @@
 //! here knows the FMI state machine or C; `instance.rs` calls it after the call-sequence check.
 
 use super::description::Description;
+pub use super::model::SlaveError;
+use super::model::{Model, layout_of};
 use super::variables::{Control, InputId, OutputId, Role, VarType, Variable, rated_input_torque};
 use crate::model::assembly::loaded_flank;
 use crate::model::dofs::THETA;
@@ -37,17 +39,6 @@ impl StepRecord {
             contact_loss: false,
         }
     }
-}
-
-/// Why a value or a step was refused.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SlaveError {
-    /// The request was refused; nothing changed.
-    Rejected(String),
-    /// The step diverged: the outputs hold the last good internal step.
-    Diverged(String),
-    /// The model failed half-way; the instance cannot go on.
-    Failed(String),
 }
 
 /// Running statistics over the internal steps since `start` (time-weighted by step length).
@@ -1046,5 +1037,77 @@ mod tests {
             assert!(text.contains(['.', 'e']), "{text}");
             assert_eq!(text.parse::<f64>().unwrap().to_bits(), v.to_bits());
         }
+    }
+}
+
+impl Model for Slave {
+    fn guid(&self) -> &str {
+        &self.desc.guid
+    }
+
+    fn variable_name(&self, vr: u32) -> Option<&str> {
+        self.desc.table.by_vr(vr).map(|v| v.name.as_str())
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), SlaveError> {
+        Slave::setup_experiment(self, start, stop)
+    }
+
+    fn start(&mut self) -> Result<(), SlaveError> {
+        Slave::start(self)
+    }
+
+    fn reset(&mut self) {
+        Slave::reset(self)
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        Slave::last_successful_time(self)
+    }
+
+    fn get(&mut self, vrs: &[u32], out: &mut [f64], ty: VarType) -> Result<(), SlaveError> {
+        Slave::get(self, vrs, out, ty)
+    }
+
+    fn set(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        ty: VarType,
+        before_run: bool,
+        state: &str,
+    ) -> Result<(), SlaveError> {
+        Slave::set(self, vrs, values, ty, before_run, state)
+    }
+
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), SlaveError> {
+        Slave::set_input_derivatives(self, vrs, orders, values)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError> {
+        Slave::do_step(self, t, h)
+    }
+
+    fn snapshot(&self) -> Vec<u8> {
+        postcard::to_stdvec(&Slave::snapshot(self)).expect("postcard encodes plain data")
+    }
+
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
+        let s: Snapshot = postcard::from_bytes(bytes).map_err(|e| {
+            SlaveError::Rejected(format!("the FMU state cannot be decoded ({e})"))
+        })?;
+        Slave::restore(self, &s)
+    }
+
+    fn layout(&self) -> u64 {
+        layout_of(&[
+            include_str!("simulation.rs"),
+            include_str!("../solve/integrator/mod.rs"),
+        ])
     }
 }

@@ -161,6 +161,10 @@ pub enum Role {
     /// A constant of the gearbox file and its value.
     Calculated(CalculatedId, f64),
     Output(OutputId),
+    /// A variable of a propulsion partner (`partner.rs`), by causality.
+    PartnerInput,
+    PartnerParameter,
+    PartnerOutput,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -279,11 +283,11 @@ impl Table {
 }
 
 /// Builder that hands out value references in order.
-struct Rows {
-    variables: Vec<Variable>,
+pub(crate) struct Rows {
+    pub(crate) variables: Vec<Variable>,
 }
 
-struct Row {
+pub(crate) struct Row {
     name: String,
     description: String,
     causality: Causality,
@@ -299,10 +303,10 @@ struct Row {
 }
 
 impl Row {
-    fn real(name: impl Into<String>, unit: &'static str, role: Role, description: String) -> Row {
+    pub(crate) fn real(name: impl Into<String>, unit: &'static str, role: Role, description: String) -> Row {
         let (causality, variability) = match role {
-            Role::Input(_) => (Causality::Input, Variability::Continuous),
-            Role::Output(_) => (Causality::Output, Variability::Continuous),
+            Role::Input(_) | Role::PartnerInput => (Causality::Input, Variability::Continuous),
+            Role::Output(_) | Role::PartnerOutput => (Causality::Output, Variability::Continuous),
             Role::Calculated(..) => (Causality::CalculatedParameter, Variability::Fixed),
             _ => (Causality::Parameter, Variability::Fixed),
         };
@@ -322,7 +326,7 @@ impl Row {
         }
     }
 
-    fn integer(name: &str, role: Role, description: String) -> Row {
+    pub(crate) fn integer(name: &str, role: Role, description: String) -> Row {
         Row {
             var_type: VarType::Integer,
             unit: None,
@@ -330,37 +334,37 @@ impl Row {
         }
     }
 
-    fn range(mut self, min: Bound, max: Bound) -> Row {
+    pub(crate) fn range(mut self, min: Bound, max: Bound) -> Row {
         self.min = min;
         self.max = max;
         self
     }
 
-    fn start(mut self, v: f64) -> Row {
+    pub(crate) fn start(mut self, v: f64) -> Row {
         self.start = Some(v);
         self
     }
 
-    fn rpm(mut self) -> Row {
+    pub(crate) fn rpm(mut self) -> Row {
         self.display_unit = Some("rpm");
         self
     }
 
-    fn variability(mut self, v: Variability) -> Row {
+    pub(crate) fn variability(mut self, v: Variability) -> Row {
         self.variability = v;
         self
     }
 
     /// Parameters that only steer the integration or the statistics: the initial outputs (the
     /// static solution at t = 0) do not depend on them.
-    fn not_initial(mut self) -> Row {
+    pub(crate) fn not_initial(mut self) -> Row {
         self.affects_initial_outputs = false;
         self
     }
 }
 
 impl Rows {
-    fn push(&mut self, r: Row) {
+    pub(crate) fn push(&mut self, r: Row) {
         let initial = match r.causality {
             Causality::Input => None,
             Causality::Parameter => Some(Initial::Exact),
@@ -932,6 +936,10 @@ pub const UNITS: &[UnitDefinition] = &[
     ("W", [1, 2, -3, 0], &[]),
     ("Pa.s", [1, -1, -1, 0], &[]),
     ("kg.m2", [1, 2, 0, 0], &[]),
+    ("kg", [1, 0, 0, 0], &[]),
+    ("m/s", [0, 1, -1, 0], &[]),
+    ("kg/m3", [1, -3, 0, 0], &[]),
+    ("N.m.s/rad", [1, 2, -1, -1], &[]),
 ];
 
 #[cfg(test)]
