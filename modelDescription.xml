@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{f23d861e-7e30-8e2f-afb3-66b0b79527e7}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{847c8b49-f937-81eb-8265-54939f7601a2}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0" stopTime="0.2" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="edgt">
-      <Gearbox file="resources/gearbox.toml" sha256="97135c37caba70c78ea8c18ff6c84bb37203479a958d56f533e2a863de04a201"/>
+      <Gearbox file="resources/gearbox.toml" sha256="b02c5d86a32d80b9a431fd31c946583ba97c22df45b5ae10c6ab746663f7cadd"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -60,7 +60,7 @@
       <Real unit="N.m" min="-1000000000" max="1000000000" start="31396.929682673894"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="planet_bearing_model" valueReference="2" description="Planet supports of both stages: 0 = oil-film journal bearings (4 stiffness and 4 damping coefficients, short-bearing theory), 1 = isotropic springs (planet_spring_stiffness)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet_bearing_model" valueReference="2" description="Planet supports of both stages: 0 = oil-film journal bearings (4 stiffness and 4 damping coefficients, short-bearing theory), 1 = isotropic springs (planet_spring_stiffness); the start value is the gearbox file&apos;s model.planet_support." causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->

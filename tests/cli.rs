@@ -97,6 +97,15 @@ fn modes_contract() {
     assert!(j["unstable"].is_boolean());
     let (code, j, _) = edgt(&["modes", "--gyroscopic", "--bearing", "spring", "--json"]);
     assert_eq!(code, 0, "{j}");
+    // Without --bearing the gearbox file's model.planet_support decides; --bearing overrides it.
+    let spring_file = ["modes", "--set", "model.planet_support=spring", "--json"];
+    let (_, by_file, _) = edgt(&spring_file);
+    let (_, by_flag, _) = edgt(&["modes", "--bearing", "spring", "--json"]);
+    assert_eq!(by_file["frequencies_hz"], by_flag["frequencies_hz"]);
+    let (_, journal, _) = edgt(&[&spring_file[..3], &["--bearing", "journal", "--json"]].concat());
+    let (_, reference, _) = edgt(&["modes", "--json"]);
+    assert_eq!(journal["frequencies_hz"], reference["frequencies_hz"]);
+    assert_ne!(journal["frequencies_hz"], by_file["frequencies_hz"]);
 }
 
 /// Re-solving the statics from the exported matrices alone (K, M, F, r, and each mesh's w, k0,

@@ -1,5 +1,5 @@
 //! The FMI Compliance Checker (the Modelica Association's fmuCheck) on every packaged variant:
-//! the reference gearbox, self-consistent planet bearings, and other planet counts (N = 2,
+//! the reference gearbox, self-consistent planet bearings, spring-supported planets, and other planet counts (N = 2,
 //! M = 3), each with an input file that steps the torques. Every run must report 0 warnings and
 //! 0 errors from the checker and from the FMU, and write finite outputs.
 //!
@@ -37,6 +37,14 @@ fn the_compliance_checker_passes_every_variant() {
         (
             "self-consistent",
             REFERENCE_TOML.replacen("mode = \"paper\"", "mode = \"self-consistent\"", 2),
+        ),
+        (
+            "spring",
+            REFERENCE_TOML.replacen(
+                "planet_support = \"journal\"",
+                "planet_support = \"spring\"",
+                1,
+            ),
         ),
         (
             "n2-m3",

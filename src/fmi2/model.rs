@@ -21,8 +21,11 @@ pub trait Model: Send {
     fn guid(&self) -> &str;
     /// The name of the variable with this value reference (for messages).
     fn variable_name(&self, vr: u32) -> Option<&str>;
-    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>)
-    -> Result<(), SlaveError>;
+    fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), SlaveError>;
     /// fmi2ExitInitializationMode.
     fn start(&mut self) -> Result<(), SlaveError>;
     /// fmi2Reset: start values and start time.

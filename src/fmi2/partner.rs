@@ -4,7 +4,9 @@
 //! `"hull"`); its variables, modelDescription.xml and GUID come from here.
 
 use super::MODEL_IDENTIFIER;
-use super::description::{escape, guid_of, log_categories, real, scalar_variable, unit_definitions, unknown};
+use super::description::{
+    escape, guid_of, log_categories, real, scalar_variable, unit_definitions, unknown,
+};
 use super::model::{Model, SlaveError, layout_of};
 use super::variables::{Bound, Causality, Role, Row, Rows, VarType, Variability, Variable};
 use crate::propulsion::engine::{EngineParams, EngineState};
@@ -91,7 +93,8 @@ pub fn load(dir: &Path) -> Result<PartnerSlave, String> {
     if !std::fs::metadata(&path).is_ok_and(|m| m.is_file()) {
         return Err(format!("{} is not a regular file", path.display()));
     }
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     Ok(PartnerSlave::new(parse_kind(&text)?))
 }
 
@@ -147,61 +150,313 @@ fn table(kind: Kind) -> Vec<Variable> {
     let mut rows = Rows {
         variables: Vec::new(),
     };
-    let input = |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerInput, text.into());
-    let output = |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerOutput, text.into());
-    let parameter = |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerParameter, text.into());
+    let input =
+        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerInput, text.into());
+    let output =
+        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerOutput, text.into());
+    let parameter =
+        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerParameter, text.into());
     match kind {
         Kind::Engine => {
             let t_rated = RATED_POWER / RATED_SPEED;
-            rows.push(input("shaft_speed", "rad/s", "Speed of the engine shaft (feed back the gearbox's input_speed_mean).").rpm().range(In(-1e4), In(1e4)).start(RATED_SPEED));
-            rows.push(input("speed_set_point", "rad/s", "Governor speed set-point; negative: astern through the reversing gear.").rpm().range(In(-1e4), In(1e4)).start(RATED_SPEED));
-            rows.push(Row::integer("run", Role::PartnerInput, "1 = fuel on (the starter cranks below the firing speed), 0 = stopped.".into()).variability(Variability::Discrete).range(In(0.0), In(1.0)).start(1.0));
-            rows.push(output("torque", "N.m", "Torque the engine delivers to the shaft (positive ahead).").variability(Variability::Continuous));
+            rows.push(
+                input(
+                    "shaft_speed",
+                    "rad/s",
+                    "Speed of the engine shaft (feed back the gearbox's input_speed_mean).",
+                )
+                .rpm()
+                .range(In(-1e4), In(1e4))
+                .start(RATED_SPEED),
+            );
+            rows.push(
+                input(
+                    "speed_set_point",
+                    "rad/s",
+                    "Governor speed set-point; negative: astern through the reversing gear.",
+                )
+                .rpm()
+                .range(In(-1e4), In(1e4))
+                .start(RATED_SPEED),
+            );
+            rows.push(
+                Row::integer(
+                    "run",
+                    Role::PartnerInput,
+                    "1 = fuel on (the starter cranks below the firing speed), 0 = stopped.".into(),
+                )
+                .variability(Variability::Discrete)
+                .range(In(0.0), In(1.0))
+                .start(1.0),
+            );
+            rows.push(
+                output(
+                    "torque",
+                    "N.m",
+                    "Torque the engine delivers to the shaft (positive ahead).",
+                )
+                .variability(Variability::Continuous),
+            );
             rows.push(output("power", "W", "torque * shaft_speed."));
-            rows.push(output("torque_limit", "N.m", "Smoke/torque limit at the current shaft speed."));
-            rows.push(output("governor_integral", "N.m", "The governor's integral term."));
-            rows.push(parameter("rated_power", "W", "Rated power.").range(In(1e3), In(1e8)).start(RATED_POWER));
-            rows.push(parameter("rated_speed", "rad/s", "Rated speed.").rpm().range(In(1.0), In(1e4)).start(RATED_SPEED));
-            rows.push(parameter("governor_gain", "N.m.s/rad", "Proportional gain K_p of the PI governor.").range(In(0.0), In(1e8)).start(200.0));
-            rows.push(parameter("governor_integral_time", "s", "Integral time T_i of the PI governor.").range(In(1e-3), In(1e3)).start(0.75));
-            rows.push(parameter("rack_time_constant", "s", "Fuel-rack (torque build-up) time constant.").range(In(1e-4), In(10.0)).start(0.05));
-            rows.push(parameter("torque_limit_standstill", "1", "Torque limit at zero speed as a fraction of the rated torque.").range(In(0.0), In(3.0)).start(0.4));
-            rows.push(parameter("torque_limit_60", "1", "Torque limit at 60 % of the rated speed, fraction of the rated torque.").range(In(0.0), In(3.0)).start(1.0));
-            rows.push(parameter("torque_limit_rated", "1", "Torque limit at and above the rated speed, fraction of the rated torque.").range(In(0.0), In(3.0)).start(1.1));
-            rows.push(parameter("starter_torque", "N.m", "Starter-motor torque below the firing speed.").range(In(0.0), In(1e7)).start(0.3 * t_rated));
-            rows.push(parameter("firing_speed", "rad/s", "Speed above which the engine fires.").rpm().range(In(0.0), In(1e4)).start(0.12 * RATED_SPEED));
+            rows.push(output(
+                "torque_limit",
+                "N.m",
+                "Smoke/torque limit at the current shaft speed.",
+            ));
+            rows.push(output(
+                "governor_integral",
+                "N.m",
+                "The governor's integral term.",
+            ));
+            rows.push(
+                parameter("rated_power", "W", "Rated power.")
+                    .range(In(1e3), In(1e8))
+                    .start(RATED_POWER),
+            );
+            rows.push(
+                parameter("rated_speed", "rad/s", "Rated speed.")
+                    .rpm()
+                    .range(In(1.0), In(1e4))
+                    .start(RATED_SPEED),
+            );
+            rows.push(
+                parameter(
+                    "governor_gain",
+                    "N.m.s/rad",
+                    "Proportional gain K_p of the PI governor.",
+                )
+                .range(In(0.0), In(1e8))
+                .start(200.0),
+            );
+            rows.push(
+                parameter(
+                    "governor_integral_time",
+                    "s",
+                    "Integral time T_i of the PI governor.",
+                )
+                .range(In(1e-3), In(1e3))
+                .start(0.75),
+            );
+            rows.push(
+                parameter(
+                    "rack_time_constant",
+                    "s",
+                    "Fuel-rack (torque build-up) time constant.",
+                )
+                .range(In(1e-4), In(10.0))
+                .start(0.05),
+            );
+            rows.push(
+                parameter(
+                    "torque_limit_standstill",
+                    "1",
+                    "Torque limit at zero speed as a fraction of the rated torque.",
+                )
+                .range(In(0.0), In(3.0))
+                .start(0.4),
+            );
+            rows.push(
+                parameter(
+                    "torque_limit_60",
+                    "1",
+                    "Torque limit at 60 % of the rated speed, fraction of the rated torque.",
+                )
+                .range(In(0.0), In(3.0))
+                .start(1.0),
+            );
+            rows.push(
+                parameter(
+                    "torque_limit_rated",
+                    "1",
+                    "Torque limit at and above the rated speed, fraction of the rated torque.",
+                )
+                .range(In(0.0), In(3.0))
+                .start(1.1),
+            );
+            rows.push(
+                parameter(
+                    "starter_torque",
+                    "N.m",
+                    "Starter-motor torque below the firing speed.",
+                )
+                .range(In(0.0), In(1e7))
+                .start(0.3 * t_rated),
+            );
+            rows.push(
+                parameter(
+                    "firing_speed",
+                    "rad/s",
+                    "Speed above which the engine fires.",
+                )
+                .rpm()
+                .range(In(0.0), In(1e4))
+                .start(0.12 * RATED_SPEED),
+            );
         }
         Kind::Propeller => {
             let p = propeller_defaults();
-            rows.push(input("shaft_speed", "rad/s", "Propeller shaft speed (feed back the gearbox's output_speed_mean).").rpm().range(In(-1e4), In(1e4)).start(RATED_SPEED / REFERENCE_RATIO));
-            rows.push(input("ship_speed", "m/s", "Ship speed through the water.").range(In(-100.0), In(100.0)).start(design_point().0));
-            rows.push(input("immersion", "1", "Immersed fraction: 1 fully immersed, 0 out of the water (emergence in waves).").range(In(0.0), In(1.0)).start(1.0));
-            rows.push(output("torque", "N.m", "Torque the propeller takes from the shaft (positive against ahead rotation)."));
+            rows.push(
+                input(
+                    "shaft_speed",
+                    "rad/s",
+                    "Propeller shaft speed (feed back the gearbox's output_speed_mean).",
+                )
+                .rpm()
+                .range(In(-1e4), In(1e4))
+                .start(RATED_SPEED / REFERENCE_RATIO),
+            );
+            rows.push(
+                input("ship_speed", "m/s", "Ship speed through the water.")
+                    .range(In(-100.0), In(100.0))
+                    .start(design_point().0),
+            );
+            rows.push(
+                input(
+                    "immersion",
+                    "1",
+                    "Immersed fraction: 1 fully immersed, 0 out of the water (emergence in waves).",
+                )
+                .range(In(0.0), In(1.0))
+                .start(1.0),
+            );
+            rows.push(output(
+                "torque",
+                "N.m",
+                "Torque the propeller takes from the shaft (positive against ahead rotation).",
+            ));
             rows.push(output("thrust", "N", "Propeller thrust (positive ahead)."));
-            rows.push(output("hull_thrust", "N", "Thrust the hull sees, thrust*(1 - thrust_deduction)."));
+            rows.push(output(
+                "hull_thrust",
+                "N",
+                "Thrust the hull sees, thrust*(1 - thrust_deduction).",
+            ));
             rows.push(output("advance_ratio", "1", "Advance ratio J = V_a/(n D)."));
             rows.push(output("power", "W", "torque * shaft_speed."));
-            rows.push(parameter("diameter", "m", "Propeller diameter D.").range(In(0.1), In(20.0)).start(p.diameter));
-            rows.push(parameter("pitch_ratio", "1", "Pitch ratio P/D (B-series regression: 0.5 to 1.4).").range(In(0.5), In(1.4)).start(p.series.pitch_ratio));
-            rows.push(parameter("blade_area_ratio", "1", "Expanded blade-area ratio A_E/A_0 (0.30 to 1.05).").range(In(0.3), In(1.05)).start(p.series.blade_area_ratio));
-            rows.push(Row::integer("blades", Role::PartnerParameter, "Number of blades Z (2 to 7).".into()).range(In(2.0), In(7.0)).start(p.series.blades));
-            rows.push(parameter("wake_fraction", "1", "Taylor wake fraction w: V_a = V (1 - w).").range(In(0.0), In(0.6)).start(p.wake_fraction));
-            rows.push(parameter("thrust_deduction", "1", "Thrust deduction fraction t.").range(In(0.0), In(0.5)).start(p.thrust_deduction));
-            rows.push(parameter("relative_rotative_efficiency", "1", "Relative rotative efficiency eta_R (torque = open-water torque / eta_R).").range(In(0.8), In(1.2)).start(p.relative_rotative_efficiency));
-            rows.push(parameter("water_density", "kg/m3", "Density of the water.").range(In(900.0), In(1100.0)).start(p.water_density));
-            rows.push(parameter("astern_thrust", "1", "Bollard thrust astern as a fraction of ahead.").range(In(0.0), In(1.0)).start(p.astern_thrust));
-            rows.push(parameter("astern_torque", "1", "Bollard torque astern as a fraction of ahead.").range(In(0.0), In(1.0)).start(p.astern_torque));
+            rows.push(
+                parameter("diameter", "m", "Propeller diameter D.")
+                    .range(In(0.1), In(20.0))
+                    .start(p.diameter),
+            );
+            rows.push(
+                parameter(
+                    "pitch_ratio",
+                    "1",
+                    "Pitch ratio P/D (B-series regression: 0.5 to 1.4).",
+                )
+                .range(In(0.5), In(1.4))
+                .start(p.series.pitch_ratio),
+            );
+            rows.push(
+                parameter(
+                    "blade_area_ratio",
+                    "1",
+                    "Expanded blade-area ratio A_E/A_0 (0.30 to 1.05).",
+                )
+                .range(In(0.3), In(1.05))
+                .start(p.series.blade_area_ratio),
+            );
+            rows.push(
+                Row::integer(
+                    "blades",
+                    Role::PartnerParameter,
+                    "Number of blades Z (2 to 7).".into(),
+                )
+                .range(In(2.0), In(7.0))
+                .start(p.series.blades),
+            );
+            rows.push(
+                parameter(
+                    "wake_fraction",
+                    "1",
+                    "Taylor wake fraction w: V_a = V (1 - w).",
+                )
+                .range(In(0.0), In(0.6))
+                .start(p.wake_fraction),
+            );
+            rows.push(
+                parameter("thrust_deduction", "1", "Thrust deduction fraction t.")
+                    .range(In(0.0), In(0.5))
+                    .start(p.thrust_deduction),
+            );
+            rows.push(
+                parameter(
+                    "relative_rotative_efficiency",
+                    "1",
+                    "Relative rotative efficiency eta_R (torque = open-water torque / eta_R).",
+                )
+                .range(In(0.8), In(1.2))
+                .start(p.relative_rotative_efficiency),
+            );
+            rows.push(
+                parameter("water_density", "kg/m3", "Density of the water.")
+                    .range(In(900.0), In(1100.0))
+                    .start(p.water_density),
+            );
+            rows.push(
+                parameter(
+                    "astern_thrust",
+                    "1",
+                    "Bollard thrust astern as a fraction of ahead.",
+                )
+                .range(In(0.0), In(1.0))
+                .start(p.astern_thrust),
+            );
+            rows.push(
+                parameter(
+                    "astern_torque",
+                    "1",
+                    "Bollard torque astern as a fraction of ahead.",
+                )
+                .range(In(0.0), In(1.0))
+                .start(p.astern_torque),
+            );
         }
         Kind::Hull => {
             let (v, r) = design_point();
-            rows.push(input("thrust", "N", "Thrust on the hull (connect the propeller's hull_thrust).").range(In(-1e8), In(1e8)).start(r));
+            rows.push(
+                input(
+                    "thrust",
+                    "N",
+                    "Thrust on the hull (connect the propeller's hull_thrust).",
+                )
+                .range(In(-1e8), In(1e8))
+                .start(r),
+            );
             rows.push(output("ship_speed", "m/s", "Ship speed through the water."));
             rows.push(output("resistance", "N", "Calm-water resistance c V|V|."));
-            rows.push(parameter("mass", "kg", "Displacement mass.").range(In(1e3), In(1e10)).start(1.0e6));
-            rows.push(parameter("added_mass_fraction", "1", "Added mass in surge as a fraction of the mass.").range(In(0.0), In(1.0)).start(0.07));
-            rows.push(parameter("design_speed", "m/s", "Speed of the resistance design point.").range(In(0.1), In(100.0)).start(v));
-            rows.push(parameter("design_resistance", "N", "Resistance at the design speed.").range(In(1.0), In(1e9)).start(r));
-            rows.push(parameter("initial_ship_speed", "m/s", "Ship speed at the start.").range(In(-100.0), In(100.0)).start(v));
+            rows.push(
+                parameter("mass", "kg", "Displacement mass.")
+                    .range(In(1e3), In(1e10))
+                    .start(1.0e6),
+            );
+            rows.push(
+                parameter(
+                    "added_mass_fraction",
+                    "1",
+                    "Added mass in surge as a fraction of the mass.",
+                )
+                .range(In(0.0), In(1.0))
+                .start(0.07),
+            );
+            rows.push(
+                parameter(
+                    "design_speed",
+                    "m/s",
+                    "Speed of the resistance design point.",
+                )
+                .range(In(0.1), In(100.0))
+                .start(v),
+            );
+            rows.push(
+                parameter("design_resistance", "N", "Resistance at the design speed.")
+                    .range(In(1.0), In(1e9))
+                    .start(r),
+            );
+            rows.push(
+                parameter("initial_ship_speed", "m/s", "Ship speed at the start.")
+                    .range(In(-100.0), In(100.0))
+                    .start(v),
+            );
         }
     }
     let _ = Un;
@@ -491,7 +746,12 @@ impl Model for PartnerSlave {
         Ok(())
     }
 
-    fn set_input_derivatives(&mut self, vrs: &[u32], _: &[i32], _: &[f64]) -> Result<(), SlaveError> {
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        _: &[i32],
+        _: &[f64],
+    ) -> Result<(), SlaveError> {
         match vrs.first() {
             None => Ok(()),
             Some(_) => Err(SlaveError::Rejected(
@@ -544,7 +804,12 @@ impl Model for PartnerSlave {
         }
         self.time = t + h;
         self.update_outputs();
-        if let Some(v) = self.vars.iter().zip(&self.values).find(|(_, x)| !x.is_finite()) {
+        if let Some(v) = self
+            .vars
+            .iter()
+            .zip(&self.values)
+            .find(|(_, x)| !x.is_finite())
+        {
             return Err(SlaveError::Diverged(format!(
                 "{} is not finite after the step from t = {t} s",
                 v.0.name
@@ -571,15 +836,27 @@ impl Model for PartnerSlave {
     fn restore(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
         let s: Snapshot = postcard::from_bytes(bytes)
             .map_err(|e| SlaveError::Rejected(format!("the FMU state cannot be decoded ({e})")))?;
-        let numbers = [s.engine.integral, s.engine.torque, s.ship_speed, s.time, s.start_time, s.last_successful_time];
-        if s.values.len() != self.vars.len() || numbers.iter().chain(&s.values).any(|x| !x.is_finite()) {
+        let numbers = [
+            s.engine.integral,
+            s.engine.torque,
+            s.ship_speed,
+            s.time,
+            s.start_time,
+            s.last_successful_time,
+        ];
+        if s.values.len() != self.vars.len()
+            || numbers.iter().chain(&s.values).any(|x| !x.is_finite())
+        {
             return Err(SlaveError::Rejected(
-                "the FMU state does not fit this model (its size or a value that is not finite)".into(),
+                "the FMU state does not fit this model (its size or a value that is not finite)"
+                    .into(),
             ));
         }
         for (v, &x) in self.vars.iter().zip(&s.values) {
             if v.causality != Causality::Output {
-                v.check(x).map_err(|e| SlaveError::Rejected(format!("the FMU state is not valid: {e}")))?;
+                v.check(x).map_err(|e| {
+                    SlaveError::Rejected(format!("the FMU state is not valid: {e}"))
+                })?;
             }
         }
         self.values = s.values;
@@ -594,7 +871,10 @@ impl Model for PartnerSlave {
     }
 
     fn layout(&self) -> u64 {
-        layout_of(&[include_str!("partner.rs"), include_str!("../propulsion/engine.rs")])
+        layout_of(&[
+            include_str!("partner.rs"),
+            include_str!("../propulsion/engine.rs"),
+        ])
     }
 }
 
@@ -647,13 +927,21 @@ fn render(kind: Kind, guid: &str) -> String {
         scalar_variable(&mut x, v);
     }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    let position = |name: &str| vars.iter().position(|v| v.name == name).expect("own variable") + 1;
+    let position = |name: &str| {
+        vars.iter()
+            .position(|v| v.name == name)
+            .expect("own variable")
+            + 1
+    };
     let knowns: Vec<usize> = (0..vars.len())
         .filter(|&i| matches!(vars[i].causality, Causality::Input | Causality::Parameter))
         .map(|i| i + 1)
         .collect();
     for (i, v) in vars.iter().enumerate().filter(|(_, v)| v.is_output()) {
-        let deps: Vec<usize> = feedthrough(kind, &v.name).iter().map(|n| position(n)).collect();
+        let deps: Vec<usize> = feedthrough(kind, &v.name)
+            .iter()
+            .map(|n| position(n))
+            .collect();
         unknown(&mut x, i + 1, &deps);
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
@@ -683,7 +971,11 @@ pub fn documentation_html(kind: Kind, guid: &str) -> String {
             super::description::causality(v.causality),
             v.unit.unwrap_or(""),
             v.start.map(real).unwrap_or_default(),
-            if v.is_output() { String::new() } else { escape(&v.range_text()) },
+            if v.is_output() {
+                String::new()
+            } else {
+                escape(&v.range_text())
+            },
             escape(&v.description)
         );
     }

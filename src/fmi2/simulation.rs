@@ -1098,9 +1098,8 @@ impl Model for Slave {
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
-        let s: Snapshot = postcard::from_bytes(bytes).map_err(|e| {
-            SlaveError::Rejected(format!("the FMU state cannot be decoded ({e})"))
-        })?;
+        let s: Snapshot = postcard::from_bytes(bytes)
+            .map_err(|e| SlaveError::Rejected(format!("the FMU state cannot be decoded ({e})")))?;
         Slave::restore(self, &s)
     }
 

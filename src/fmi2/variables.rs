@@ -10,7 +10,8 @@
 //! and keeps its value references whatever N and M are.
 
 use crate::model::params::{
-    CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, STIFFNESS, VISCOSITY,
+    CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, PlanetSupport,
+    STIFFNESS, VISCOSITY,
 };
 use crate::model::{
     Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble, kinematics,
@@ -303,7 +304,12 @@ pub(crate) struct Row {
 }
 
 impl Row {
-    pub(crate) fn real(name: impl Into<String>, unit: &'static str, role: Role, description: String) -> Row {
+    pub(crate) fn real(
+        name: impl Into<String>,
+        unit: &'static str,
+        role: Role,
+        description: String,
+    ) -> Row {
         let (causality, variability) = match role {
             Role::Input(_) | Role::PartnerInput => (Causality::Input, Variability::Continuous),
             Role::Output(_) | Role::PartnerOutput => (Causality::Output, Variability::Continuous),
@@ -449,11 +455,15 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
             "planet_bearing_model",
             Role::Control(Control::PlanetBearingModel),
             "Planet supports of both stages: 0 = oil-film journal bearings (4 stiffness and 4 damping \
-             coefficients, short-bearing theory), 1 = isotropic springs (planet_spring_stiffness)."
+             coefficients, short-bearing theory), 1 = isotropic springs (planet_spring_stiffness); \
+             the start value is the gearbox file's model.planet_support."
                 .into(),
         )
         .range(In(0.0), In(1.0))
-        .start(0.0),
+        .start(match gb.model.planet_support {
+            PlanetSupport::Journal => 0.0,
+            PlanetSupport::Spring => 1.0,
+        }),
     );
     for (stage, p) in [
         ("differential", &gb.differential.planet_bearing),
@@ -984,5 +994,35 @@ mod tests {
                 v.check(s).unwrap();
             }
         }
+    }
+
+    #[test]
+    fn the_gearbox_file_chooses_the_planet_support_start_value() {
+        let start = |toml: &str| {
+            let gb = Gearbox::from_toml_str(toml, &[]).unwrap();
+            table(&gb)
+                .unwrap()
+                .by_name("planet_bearing_model")
+                .unwrap()
+                .start
+        };
+        let reference = crate::model::params::REFERENCE_TOML;
+        assert_eq!(start(reference), Some(0.0));
+        let spring = reference.replacen(
+            "planet_support = \"journal\"",
+            "planet_support = \"spring\"",
+            1,
+        );
+        assert_eq!(start(&spring), Some(1.0));
+        // Optional: a file without the key keeps journal bearings.
+        let line = reference
+            .lines()
+            .find(|l| l.starts_with("planet_support"))
+            .unwrap();
+        assert_eq!(start(&reference.replacen(line, "", 1)), Some(0.0));
+        assert!(
+            Gearbox::from_toml_str(&reference.replacen("\"journal\"", "\"roller\"", 1), &[])
+                .is_err()
+        );
     }
 }

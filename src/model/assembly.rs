@@ -17,14 +17,7 @@ use super::params::{BearingMode, Gearbox, JournalParams, StageParams};
 use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
 use std::f64::consts::PI;
 
-/// Planet support of both stages.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PlanetSupport {
-    /// Oil-film journal bearings, 4 stiffness and 4 damping coefficients (the paper's model).
-    Journal,
-    /// Isotropic springs (`model.planet_spring_stiffness`, the paper's comparison model).
-    Spring,
-}
+pub use super::params::PlanetSupport;
 
 /// Support of the output carrier H (bearing No. 15).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

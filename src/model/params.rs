@@ -44,6 +44,17 @@ pub enum BearingMode {
     SelfConsistent,
 }
 
+/// Planet support of both stages.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlanetSupport {
+    /// Oil-film journal bearings, 4 stiffness and 4 damping coefficients (the paper's model).
+    #[default]
+    Journal,
+    /// Isotropic springs (`model.planet_spring_stiffness`, the paper's comparison model).
+    Spring,
+}
+
 /// Planet or carrier journal bearing.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -180,6 +191,10 @@ pub struct ModelOptions {
     pub min_journal_speed: f64,
     /// Upper bound of the eccentricity ratio in self-consistent mode [-].
     pub max_eccentricity: f64,
+    /// Planet support a simulation (the FMU's `planet_bearing_model` start value, `edgt
+    /// simulate` without `--bearing`) starts from; optional, journal bearings by default.
+    #[serde(default)]
+    pub planet_support: PlanetSupport,
 }
 
 /// The whole gearbox parameter set.

@@ -55,7 +55,14 @@ impl EngineParams {
 
     /// Advances the engine over `dt` at shaft speed ω toward the set-point; returns the state
     /// at the end (its `torque` is what the shaft gets).
-    pub fn step(&self, s: EngineState, omega: f64, set_point: f64, running: bool, dt: f64) -> EngineState {
+    pub fn step(
+        &self,
+        s: EngineState,
+        omega: f64,
+        set_point: f64,
+        running: bool,
+        dt: f64,
+    ) -> EngineState {
         if !running {
             return EngineState::default();
         }

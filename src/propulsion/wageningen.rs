@@ -115,10 +115,7 @@ fn evaluate(terms: &[(f64, i32, i32, i32, i32)], p: &BSeries, j: f64) -> f64 {
     terms
         .iter()
         .map(|&(c, s, t, u, v)| {
-            c * j.powi(s)
-                * p.pitch_ratio.powi(t)
-                * p.blade_area_ratio.powi(u)
-                * p.blades.powi(v)
+            c * j.powi(s) * p.pitch_ratio.powi(t) * p.blade_area_ratio.powi(u) * p.blades.powi(v)
         })
         .sum()
 }

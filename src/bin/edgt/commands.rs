@@ -243,8 +243,9 @@ pub fn prepare_at(a: &ModelArgs, torques: Option<(f64, f64)>) -> Result<Prepared
     }
     let config = ModelConfig {
         planet_support: match a.bearing {
-            SupportArg::Journal => PlanetSupport::Journal,
-            SupportArg::Spring => PlanetSupport::Spring,
+            Some(SupportArg::Journal) => PlanetSupport::Journal,
+            Some(SupportArg::Spring) => PlanetSupport::Spring,
+            None => gearbox.model.planet_support,
         },
         carrier_support: match a.carrier_bearing {
             SupportArg::Journal => CarrierSupport::Journal,

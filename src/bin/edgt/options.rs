@@ -109,9 +109,9 @@ pub struct ModelArgs {
         allow_negative_numbers = true
     )]
     pub power: f64,
-    /// Planet bearings of both stages: oil-film journal bearings or isotropic springs (model.planet_spring_stiffness)
-    #[arg(long, value_enum, default_value_t = SupportArg::Journal)]
-    pub bearing: SupportArg,
+    /// Planet bearings of both stages: oil-film journal bearings or isotropic springs (model.planet_spring_stiffness) [default: the gearbox file's model.planet_support, journal when absent]
+    #[arg(long, value_enum)]
+    pub bearing: Option<SupportArg>,
     /// Carrier bearing: journal bearing or isotropic spring (model.carrier_spring_stiffness, for symmetry checks)
     #[arg(long = "carrier-bearing", value_enum, default_value_t = SupportArg::Journal)]
     pub carrier_bearing: SupportArg,
