@@ -7,12 +7,18 @@
 //! resources/gearbox.toml                           (the parameter file, verbatim)
 //! ```
 //!
+//! and beside it `EncasedDifferentialGearbox_OspModelDescription.xml` (OSP-IS ports). The
+//! propulsion partners (`Engine.fmu`, `Propeller.fmu`, `Hull.fmu`) are the same library under
+//! their own model identifier with `resources/partner.toml` naming the model.
+//!
 //! Deterministic: the same gearbox text and library give the same bytes (fixed entry order,
 //! timestamps 1980-01-01 00:00, permissions 0644/0755, deflate).
 
 use crate::fmi2::MODEL_IDENTIFIER;
 use crate::fmi2::description::{Description, describe, documentation_html};
 use crate::fmi2::instance::GEARBOX_FILE;
+use crate::fmi2::osp;
+use crate::fmi2::partner::{self, Kind, PARTNER_FILE};
 use crate::model::Gearbox;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -59,7 +65,67 @@ fn read_library(library: &Path) -> Result<Vec<u8>, PackageError> {
     Ok(bytes)
 }
 
-/// Writes `out_dir/EncasedDifferentialGearbox.fmu` and returns its path.
+/// The library must render the same interface: the GUID it computes for this resource text
+/// (a gearbox file or a partner file) equals ours.
+fn check_library_guid(library: &Path, text: &str, guid: &str) -> Result<(), PackageError> {
+    let err = |reason: String| PackageError::Library {
+        path: library.display().to_string(),
+        reason,
+    };
+    let theirs = crate::fmi2::smoke::library_guid(library, text).map_err(err)?;
+    if theirs != guid {
+        return Err(err(format!(
+            "it computes the GUID {theirs} for this resource file, this packager {guid}: it was built from \
+             other sources (rebuild both with cargo build --release)"
+        )));
+    }
+    Ok(())
+}
+
+fn io_error(path: &Path, e: &dyn std::fmt::Display) -> PackageError {
+    PackageError::Io {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
+}
+
+/// Writes `out_dir/<model_identifier>.fmu` (through a `.partial` file, renamed when complete)
+/// and the OSP-IS description beside it.
+fn write_fmu(
+    out_dir: &Path,
+    model_identifier: &str,
+    entries: &[(String, &[u8], u32)],
+    osp_text: &str,
+) -> Result<PathBuf, PackageError> {
+    std::fs::create_dir_all(out_dir).map_err(|e| io_error(out_dir, &e))?;
+    let target = out_dir.join(format!("{model_identifier}.fmu"));
+    let partial = out_dir.join(format!("{model_identifier}.fmu.partial"));
+    let write = || -> Result<(), Box<dyn std::error::Error>> {
+        let file = std::fs::File::create(&partial)?;
+        let mut zip = ZipWriter::new(std::io::BufWriter::new(file));
+        for (name, data, mode) in entries {
+            let options = SimpleFileOptions::default()
+                .compression_method(CompressionMethod::Deflated)
+                .last_modified_time(DateTime::default())
+                .unix_permissions(*mode);
+            zip.start_file(name.as_str(), options)?;
+            zip.write_all(data)?;
+        }
+        zip.finish()?.flush()?;
+        Ok(())
+    };
+    if let Err(e) = write() {
+        let _ = std::fs::remove_file(&partial);
+        return Err(io_error(&target, &e));
+    }
+    std::fs::rename(&partial, &target).map_err(|e| io_error(&target, &e))?;
+    let osp_path = out_dir.join(osp::file_name(model_identifier));
+    std::fs::write(&osp_path, osp_text).map_err(|e| io_error(&osp_path, &e))?;
+    Ok(target)
+}
+
+/// Writes `out_dir/EncasedDifferentialGearbox.fmu` and its
+/// `EncasedDifferentialGearbox_OspModelDescription.xml`; returns the path of the `.fmu`.
 pub fn package(
     gearbox_toml: &str,
     library: &Path,
@@ -67,30 +133,7 @@ pub fn package(
 ) -> Result<PathBuf, PackageError> {
     let (gb, desc) = describe_gearbox(gearbox_toml)?;
     let so = read_library(library)?;
-    // The library must render the same interface: its GUID for this file equals ours.
-    let theirs = crate::fmi2::smoke::library_guid(library, gearbox_toml).map_err(|reason| {
-        PackageError::Library {
-            path: library.display().to_string(),
-            reason,
-        }
-    })?;
-    if theirs != desc.guid {
-        return Err(PackageError::Library {
-            path: library.display().to_string(),
-            reason: format!(
-                "it computes the GUID {theirs} for this parameter file, this packager {}: it was built from \
-                 other sources (rebuild both with cargo build --release)",
-                desc.guid
-            ),
-        });
-    }
-    let io = |path: &Path, e: &dyn std::fmt::Display| PackageError::Io {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    };
-    std::fs::create_dir_all(out_dir).map_err(|e| io(out_dir, &e))?;
-    let target = out_dir.join(FMU_FILE);
-    let partial = out_dir.join(format!("{FMU_FILE}.partial"));
+    check_library_guid(library, gearbox_toml, &desc.guid)?;
     let doc = documentation_html(&desc, &gb);
     let entries: [(String, &[u8], u32); 4] = [
         ("modelDescription.xml".into(), desc.xml.as_bytes(), 0o644),
@@ -106,24 +149,37 @@ pub fn package(
             0o644,
         ),
     ];
-    let write = || -> Result<(), Box<dyn std::error::Error>> {
-        let file = std::fs::File::create(&partial)?;
-        let mut zip = ZipWriter::new(std::io::BufWriter::new(file));
-        for (name, data, mode) in &entries {
-            let options = SimpleFileOptions::default()
-                .compression_method(CompressionMethod::Deflated)
-                .last_modified_time(DateTime::default())
-                .unix_permissions(*mode);
-            zip.start_file(name.as_str(), options)?;
-            zip.write_all(data)?;
-        }
-        zip.finish()?.flush()?;
-        Ok(())
-    };
-    if let Err(e) = write() {
-        let _ = std::fs::remove_file(&partial);
-        return Err(io(&target, &e));
-    }
-    std::fs::rename(&partial, &target).map_err(|e| io(&target, &e))?;
-    Ok(target)
+    write_fmu(
+        out_dir,
+        MODEL_IDENTIFIER,
+        &entries,
+        &osp::render(&osp::GEARBOX_PORTS),
+    )
+}
+
+/// Writes the propulsion partner `out_dir/<Engine|Propeller|Hull>.fmu` and its OSP-IS
+/// description; returns the path of the `.fmu`.
+pub fn package_partner(
+    kind: Kind,
+    library: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, PackageError> {
+    let so = read_library(library)?;
+    let text = kind.resource_text();
+    let (xml, guid) = partner::describe(kind);
+    check_library_guid(library, &text, &guid)?;
+    let id = kind.model_identifier();
+    let doc = partner::documentation_html(kind, &guid);
+    let entries: [(String, &[u8], u32); 4] = [
+        ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
+        (format!("binaries/linux64/{id}.so"), &so, 0o755),
+        ("documentation/index.html".into(), doc.as_bytes(), 0o644),
+        (format!("resources/{PARTNER_FILE}"), text.as_bytes(), 0o644),
+    ];
+    write_fmu(
+        out_dir,
+        id,
+        &entries,
+        &osp::render(osp::partner_ports(kind)),
+    )
 }

@@ -540,10 +540,10 @@ pub const EXPORTED: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-/// Not an FMI function: the GUID this binary computes for a gearbox parameter text (the
+/// Not an FMI function: the GUID this binary computes for a resource text (a gearbox parameter file or a partner file) (the
 /// packager calls it on the library it is about to ship, so that an FMU never pairs a
 /// description with a binary built from other sources). Writes the NUL-terminated GUID into
-/// `out` (`len` bytes) and returns its length, or −1 for a NULL argument, an invalid gearbox or
+/// `out` (`len` bytes) and returns its length, or −1 for a NULL argument, an invalid text or
 /// too small a buffer.
 ///
 /// # Safety
@@ -560,13 +560,18 @@ pub unsafe extern "C" fn edgt_guid(
         }
         // SAFETY: per the contract.
         let text = unsafe { std::ffi::CStr::from_ptr(toml) }.to_string_lossy();
-        let Ok(gb) = crate::model::Gearbox::from_toml_str(&text, &[]) else {
-            return -1;
+        let guid = if let Ok(kind) = super::partner::parse_kind(&text) {
+            super::partner::describe(kind).1
+        } else {
+            let Ok(gb) = crate::model::Gearbox::from_toml_str(&text, &[]) else {
+                return -1;
+            };
+            let Ok(desc) = super::description::describe(&gb) else {
+                return -1;
+            };
+            desc.guid
         };
-        let Ok(desc) = super::description::describe(&gb) else {
-            return -1;
-        };
-        let bytes = desc.guid.as_bytes();
+        let bytes = guid.as_bytes();
         if bytes.len() + 1 > len {
             return -1;
         }

@@ -18,6 +18,7 @@ pub mod fmustate;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod osp;
 pub mod partner;
 pub mod simulation;
 pub mod smoke;

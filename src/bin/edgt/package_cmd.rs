@@ -1,13 +1,17 @@
-//! `edgt package`: writes the FMI 2.0 Co-Simulation FMU `EncasedDifferentialGearbox.fmu`, or
-//! with `--description-only` just its `modelDescription.xml` (how the checked-in design card at
-//! the top of the repository is regenerated: `edgt package --description-only --out .`).
+//! `edgt package`: writes the FMI 2.0 Co-Simulation FMU `EncasedDifferentialGearbox.fmu` and
+//! its OSP-IS `EncasedDifferentialGearbox_OspModelDescription.xml`, with `--partners` also the
+//! propulsion partners `Engine.fmu`, `Propeller.fmu`, `Hull.fmu` (each with its OSP file), or
+//! with `--description-only` just `modelDescription.xml` (how the checked-in design card at the
+//! top of the repository is regenerated: `edgt package --description-only --out .`).
 
 use crate::Failure;
 use crate::commands::Output;
 use clap::Args;
 use edgt::fmi2::MODEL_IDENTIFIER;
+use edgt::fmi2::osp;
+use edgt::fmi2::partner::Kind;
 use edgt::model::params::REFERENCE_TOML;
-use edgt::package::{describe_gearbox, package as write_fmu};
+use edgt::package::{describe_gearbox, package as write_fmu, package_partner};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -27,6 +31,9 @@ pub struct PackageArgs {
     /// Write only DIR/modelDescription.xml (no library needed)
     #[arg(long)]
     pub description_only: bool,
+    /// Also write the propulsion partners Engine.fmu, Propeller.fmu and Hull.fmu (the same library; examples/propulsion)
+    #[arg(long, conflicts_with = "description_only")]
+    pub partners: bool,
     /// Print one JSON object on stdout
     #[arg(long)]
     pub json: bool,
@@ -90,12 +97,35 @@ pub fn package(a: &PackageArgs) -> Result<Output, Failure> {
         )));
     }
     let fmu = write_fmu(&toml, &library, &a.out)?;
+    let osp_of = |fmu: &Path, id: &str| fmu.with_file_name(osp::file_name(id));
+    let mut text = format!(
+        "{}\n{}\n",
+        fmu.display(),
+        osp_of(&fmu, MODEL_IDENTIFIER).display()
+    );
+    let mut partners = Vec::new();
+    if a.partners {
+        for kind in Kind::ALL {
+            let id = kind.model_identifier();
+            let path = package_partner(kind, &library, &a.out)?;
+            let osp_path = osp_of(&path, id);
+            text.push_str(&format!("{}\n{}\n", path.display(), osp_path.display()));
+            partners.push(json!({
+                "fmu": path.display().to_string(),
+                "osp_model_description": osp_path.display().to_string(),
+                "guid": edgt::fmi2::partner::describe(kind).1,
+                "model_identifier": id,
+            }));
+        }
+    }
     Ok(Output {
-        text: format!("{}\n", fmu.display()),
+        text,
         json: json!({
             "fmu": fmu.display().to_string(),
+            "osp_model_description": osp_of(&fmu, MODEL_IDENTIFIER).display().to_string(),
             "guid": desc.guid,
             "model_identifier": MODEL_IDENTIFIER,
+            "partners": partners,
         }),
         notes: vec![],
         status: 0,

@@ -1,0 +1,145 @@
+//! The propulsion partners (`crate::propulsion`) as FMUs on the gearbox's FMI layer: the same
+//! binary, state machine, checks, logging and FMU states, with a model side of their own. An
+//! FMU is a partner when its resources hold `partner.toml` (`kind = "engine"`, `"propeller"` or
+//! `"hull"`); its variables, modelDescription.xml and GUID come from here.
+
+mod describe;
+mod slave;
+mod table;
+
+pub use describe::{describe, documentation_html, variable_names};
+pub use slave::PartnerSlave;
+
+use super::MODEL_IDENTIFIER;
+use crate::propulsion::propeller::PropellerParams;
+use crate::propulsion::wageningen::BSeries;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::path::Path;
+
+/// The file in an FMU's resources that makes it a partner.
+pub const PARTNER_FILE: &str = "partner.toml";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    Engine,
+    Propeller,
+    Hull,
+}
+
+impl Kind {
+    pub const ALL: [Kind; 3] = [Kind::Engine, Kind::Propeller, Kind::Hull];
+
+    pub fn model_identifier(self) -> &'static str {
+        match self {
+            Kind::Engine => "Engine",
+            Kind::Propeller => "Propeller",
+            Kind::Hull => "Hull",
+        }
+    }
+
+    /// The text of `resources/partner.toml`.
+    pub fn resource_text(self) -> String {
+        format!(
+            "# Propulsion partner of the {MODEL_IDENTIFIER} FMU: which model this binary runs.\nkind = \"{}\"\n",
+            self.key()
+        )
+    }
+
+    fn key(self) -> &'static str {
+        match self {
+            Kind::Engine => "engine",
+            Kind::Propeller => "propeller",
+            Kind::Hull => "hull",
+        }
+    }
+
+    fn summary(self) -> &'static str {
+        match self {
+            Kind::Engine => {
+                "Four-stroke high-speed marine diesel with PI speed governor (anti-windup), smoke/torque limiter, \
+                 fuel-rack lag and starter; a torque source on the shaft (1 MW at 3000 r/min by default)."
+            }
+            Kind::Propeller => {
+                "Fixed-pitch Wageningen B-series propeller behind a hull: open-water KT/KQ polynomials \
+                 (Oosterveld and van Oossanen 1975), wake fraction, thrust deduction, relative rotative \
+                 efficiency, bilinear four-quadrant extension, immersion factor."
+            }
+            Kind::Hull => {
+                "Ship in surge: (m + m_a) dV/dt = T(1 - t) - c V|V|, resistance through a design point."
+            }
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartnerFile {
+    kind: Kind,
+}
+
+/// Parses `partner.toml` text.
+pub fn parse_kind(text: &str) -> Result<Kind, String> {
+    toml::from_str::<PartnerFile>(text)
+        .map(|f| f.kind)
+        .map_err(|e| format!("{PARTNER_FILE} is not valid: {e}"))
+}
+
+/// The partner of an FMU's resources directory.
+pub fn load(dir: &Path) -> Result<PartnerSlave, String> {
+    let path = dir.join(PARTNER_FILE);
+    if !std::fs::metadata(&path).is_ok_and(|m| m.is_file()) {
+        return Err(format!("{} is not a regular file", path.display()));
+    }
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    Ok(PartnerSlave::new(parse_kind(&text)?))
+}
+
+const RATED_POWER: f64 = 1.0e6;
+const RATED_SPEED: f64 = 3000.0 * PI / 30.0;
+/// The overall ratio of the reference gearbox: the partners are sized for it (the propeller's
+/// design speed is the rated input speed over it).
+pub fn reference_ratio() -> f64 {
+    crate::model::kinematics::Ratios::new(&crate::model::Gearbox::reference()).overall
+}
+
+/// Design point of the default propeller and hull: the B4-55 at P/D 0.9, D = 2.2 m, absorbs
+/// the rated 1 MW at 3000/i r/min; the hull's resistance there is T(1 − t) at that ship speed.
+fn propeller_defaults() -> PropellerParams {
+    PropellerParams {
+        diameter: 2.2,
+        series: BSeries {
+            pitch_ratio: 0.9,
+            blade_area_ratio: 0.55,
+            blades: 4.0,
+        },
+        wake_fraction: 0.2,
+        thrust_deduction: 0.15,
+        relative_rotative_efficiency: 1.0,
+        water_density: 1025.0,
+        astern_thrust: 0.65,
+        astern_torque: 0.7,
+    }
+}
+
+/// (ship speed, hull thrust) where the default propeller absorbs the rated torque at the rated
+/// propeller speed.
+pub fn design_point() -> (f64, f64) {
+    let p = propeller_defaults();
+    let omega = RATED_SPEED / reference_ratio();
+    let torque = RATED_POWER / omega;
+    let (mut lo, mut hi) = (0.0, 30.0);
+    for _ in 0..80 {
+        let v = 0.5 * (lo + hi);
+        // More ship speed, less torque.
+        if p.forces(omega, v, 1.0).torque > torque {
+            lo = v;
+        } else {
+            hi = v;
+        }
+    }
+    let v = 0.5 * (lo + hi);
+    (v, p.forces(omega, v, 1.0).hull_thrust)
+}

@@ -1,0 +1,424 @@
+//! The model side of a partner FMU: state, stepping, FMU states.
+
+use super::Kind;
+use super::describe::describe;
+use super::table::table;
+use crate::fmi2::model::{Model, SlaveError, layout_of};
+use crate::fmi2::variables::{Causality, VarType, Variable};
+use crate::propulsion::engine::{EngineParams, EngineState};
+use crate::propulsion::hull::HullParams;
+use crate::propulsion::propeller::PropellerParams;
+use crate::propulsion::wageningen::BSeries;
+use serde::{Deserialize, Serialize};
+
+/// What an FMU state holds of a partner.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Snapshot {
+    values: Vec<f64>,
+    engine: EngineState,
+    ship_speed: f64,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    running: bool,
+}
+
+pub struct PartnerSlave {
+    kind: Kind,
+    vars: Vec<Variable>,
+    guid: String,
+    values: Vec<f64>,
+    engine: EngineState,
+    ship_speed: f64,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    /// After fmi2ExitInitializationMode.
+    running: bool,
+}
+
+/// The largest internal step of the engine and hull integration [s].
+const MAX_SUBSTEP: f64 = 1e-3;
+
+impl PartnerSlave {
+    pub fn new(kind: Kind) -> PartnerSlave {
+        let vars = table(kind);
+        let (xml, guid) = describe(kind);
+        let _ = xml;
+        let values = vars.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+        let mut s = PartnerSlave {
+            kind,
+            vars,
+            guid,
+            values,
+            engine: EngineState::default(),
+            ship_speed: 0.0,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            running: false,
+        };
+        s.initial_state();
+        s.update_outputs();
+        s
+    }
+
+    fn index(&self, name: &str) -> usize {
+        self.vars
+            .iter()
+            .position(|v| v.name == name)
+            .expect("the partner's own variable")
+    }
+
+    fn value(&self, name: &str) -> f64 {
+        self.values[self.index(name)]
+    }
+
+    fn set_value(&mut self, name: &str, v: f64) {
+        let i = self.index(name);
+        self.values[i] = v;
+    }
+
+    /// The state at the start: the engine delivering the torque of its set-point at rated
+    /// running (a steady start), the hull at its initial speed.
+    fn initial_state(&mut self) {
+        match self.kind {
+            Kind::Engine => {
+                let p = self.engine_params();
+                let running = self.value("run") != 0.0;
+                let omega = self.value("shaft_speed");
+                // Start in equilibrium with a propeller at the set-point if turning, else at rest.
+                let torque = if running && omega.abs() >= p.firing_speed {
+                    let load = p.rated_torque() * (omega / p.rated_speed).powi(2) * omega.signum();
+                    load.clamp(-p.torque_limit(omega), p.torque_limit(omega))
+                } else {
+                    0.0
+                };
+                self.engine = EngineState {
+                    integral: torque,
+                    torque,
+                };
+            }
+            Kind::Hull => self.ship_speed = self.value("initial_ship_speed"),
+            Kind::Propeller => {}
+        }
+    }
+
+    fn engine_params(&self) -> EngineParams {
+        EngineParams {
+            rated_power: self.value("rated_power"),
+            rated_speed: self.value("rated_speed"),
+            gain: self.value("governor_gain"),
+            integral_time: self.value("governor_integral_time"),
+            rack_time_constant: self.value("rack_time_constant"),
+            torque_limit: vec![
+                (0.0, self.value("torque_limit_standstill")),
+                (0.6, self.value("torque_limit_60")),
+                (1.0, self.value("torque_limit_rated")),
+            ],
+            starter_torque: self.value("starter_torque"),
+            firing_speed: self.value("firing_speed"),
+        }
+    }
+
+    fn propeller_params(&self) -> PropellerParams {
+        PropellerParams {
+            diameter: self.value("diameter"),
+            series: BSeries {
+                pitch_ratio: self.value("pitch_ratio"),
+                blade_area_ratio: self.value("blade_area_ratio"),
+                blades: self.value("blades"),
+            },
+            wake_fraction: self.value("wake_fraction"),
+            thrust_deduction: self.value("thrust_deduction"),
+            relative_rotative_efficiency: self.value("relative_rotative_efficiency"),
+            water_density: self.value("water_density"),
+            astern_thrust: self.value("astern_thrust"),
+            astern_torque: self.value("astern_torque"),
+        }
+    }
+
+    fn hull_params(&self) -> HullParams {
+        HullParams {
+            mass: self.value("mass"),
+            added_mass_fraction: self.value("added_mass_fraction"),
+            design_speed: self.value("design_speed"),
+            design_resistance: self.value("design_resistance"),
+        }
+    }
+
+    /// Outputs from the state and the current inputs (the propeller is algebraic: its outputs
+    /// follow the inputs at once).
+    fn update_outputs(&mut self) {
+        match self.kind {
+            Kind::Engine => {
+                let p = self.engine_params();
+                let omega = self.value("shaft_speed");
+                let t = self.engine.torque;
+                self.set_value("torque", t);
+                self.set_value("power", t * omega);
+                self.set_value("torque_limit", p.torque_limit(omega));
+                self.set_value("governor_integral", self.engine.integral);
+            }
+            Kind::Propeller => {
+                let f = self.propeller_params().forces(
+                    self.value("shaft_speed"),
+                    self.value("ship_speed"),
+                    self.value("immersion"),
+                );
+                self.set_value("torque", f.torque);
+                self.set_value("thrust", f.thrust);
+                self.set_value("hull_thrust", f.hull_thrust);
+                self.set_value("advance_ratio", f.advance_ratio);
+                self.set_value("power", f.torque * self.value("shaft_speed"));
+            }
+            Kind::Hull => {
+                let v = self.ship_speed;
+                self.set_value("ship_speed", v);
+                self.set_value("resistance", self.hull_params().resistance(v));
+            }
+        }
+    }
+
+    fn variable(&self, vr: u32, ty: VarType) -> Result<&Variable, SlaveError> {
+        let v = self.vars.get(vr as usize).ok_or_else(|| {
+            SlaveError::Rejected(format!(
+                "unknown value reference {vr}: this model has value references 0 to {}",
+                self.vars.len() - 1
+            ))
+        })?;
+        if v.var_type != ty {
+            return Err(SlaveError::Rejected(format!(
+                "{} (value reference {vr}) is {} variable",
+                v.name,
+                match v.var_type {
+                    VarType::Real => "a Real",
+                    VarType::Integer => "an Integer",
+                }
+            )));
+        }
+        Ok(v)
+    }
+}
+
+impl Model for PartnerSlave {
+    fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    fn variable_name(&self, vr: u32) -> Option<&str> {
+        self.vars.get(vr as usize).map(|v| v.name.as_str())
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), SlaveError> {
+        if !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start)) {
+            return Err(SlaveError::Rejected(format!(
+                "startTime = {start}, stopTime = {stop:?} are outside the allowed range: finite, stopTime >= startTime"
+            )));
+        }
+        self.start_time = start;
+        self.time = start;
+        self.stop_time = stop;
+        self.last_successful_time = start;
+        Ok(())
+    }
+
+    fn start(&mut self) -> Result<(), SlaveError> {
+        self.initial_state();
+        self.update_outputs();
+        self.time = self.start_time;
+        self.last_successful_time = self.start_time;
+        self.running = true;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        *self = PartnerSlave::new(self.kind);
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    fn get(&mut self, vrs: &[u32], out: &mut [f64], ty: VarType) -> Result<(), SlaveError> {
+        for &vr in vrs {
+            self.variable(vr, ty)?;
+        }
+        if !self.running {
+            self.initial_state();
+        }
+        self.update_outputs();
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.values[vr as usize];
+        }
+        Ok(())
+    }
+
+    fn set(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        ty: VarType,
+        before_run: bool,
+        state: &str,
+    ) -> Result<(), SlaveError> {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.variable(vr, ty)?;
+            match v.causality {
+                Causality::Output | Causality::CalculatedParameter => {
+                    return Err(SlaveError::Rejected(format!(
+                        "{} (value reference {vr}) is an output and cannot be set",
+                        v.name
+                    )));
+                }
+                Causality::Parameter if !before_run => {
+                    return Err(SlaveError::Rejected(format!(
+                        "{} (value reference {vr}) is a fixed parameter: it can only be set before \
+                         fmi2ExitInitializationMode (the instance is in state {state}); the value was not applied",
+                        v.name
+                    )));
+                }
+                _ => {}
+            }
+            v.check(value).map_err(SlaveError::Rejected)?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.values[vr as usize] = value;
+        }
+        Ok(())
+    }
+
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        _: &[i32],
+        _: &[f64],
+    ) -> Result<(), SlaveError> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(_) => Err(SlaveError::Rejected(
+                "this partner does not interpolate inputs (canInterpolateInputs = false)".into(),
+            )),
+        }
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError> {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return Err(SlaveError::Rejected(format!(
+                "currentCommunicationPoint = {t}, communicationStepSize = {h} are outside the allowed range: finite, h > 0"
+            )));
+        }
+        let tolerance = 0.1 * h + 64.0 * f64::EPSILON * t.abs().max(self.time.abs());
+        if (t - self.time).abs() > tolerance {
+            return Err(SlaveError::Rejected(format!(
+                "currentCommunicationPoint = {t} s is outside the allowed range: the FMU's time {} s (within \
+                 {tolerance:e} s); the step was not taken",
+                self.time
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + tolerance {
+                return Err(SlaveError::Rejected(format!(
+                    "the step to t = {} s goes beyond stopTime = {stop} s; the step was not taken",
+                    t + h
+                )));
+            }
+        }
+        let substeps = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
+        let dt = h / substeps as f64;
+        match self.kind {
+            Kind::Engine => {
+                let p = self.engine_params();
+                let (omega, set_point) = (self.value("shaft_speed"), self.value("speed_set_point"));
+                let running = self.value("run") != 0.0;
+                for _ in 0..substeps {
+                    self.engine = p.step(self.engine, omega, set_point, running, dt);
+                }
+            }
+            Kind::Hull => {
+                let p = self.hull_params();
+                let thrust = self.value("thrust");
+                for _ in 0..substeps {
+                    self.ship_speed = p.step(self.ship_speed, thrust, dt);
+                }
+            }
+            Kind::Propeller => {}
+        }
+        self.time = t + h;
+        self.update_outputs();
+        if let Some(v) = self
+            .vars
+            .iter()
+            .zip(&self.values)
+            .find(|(_, x)| !x.is_finite())
+        {
+            return Err(SlaveError::Diverged(format!(
+                "{} is not finite after the step from t = {t} s",
+                v.0.name
+            )));
+        }
+        self.last_successful_time = self.time;
+        Ok(None)
+    }
+
+    fn snapshot(&self) -> Vec<u8> {
+        postcard::to_stdvec(&Snapshot {
+            values: self.values.clone(),
+            engine: self.engine,
+            ship_speed: self.ship_speed,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            running: self.running,
+        })
+        .expect("postcard encodes plain data")
+    }
+
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
+        let s: Snapshot = postcard::from_bytes(bytes)
+            .map_err(|e| SlaveError::Rejected(format!("the FMU state cannot be decoded ({e})")))?;
+        let numbers = [
+            s.engine.integral,
+            s.engine.torque,
+            s.ship_speed,
+            s.time,
+            s.start_time,
+            s.last_successful_time,
+        ];
+        if s.values.len() != self.vars.len()
+            || numbers.iter().chain(&s.values).any(|x| !x.is_finite())
+        {
+            return Err(SlaveError::Rejected(
+                "the FMU state does not fit this model (its size or a value that is not finite)"
+                    .into(),
+            ));
+        }
+        for (v, &x) in self.vars.iter().zip(&s.values) {
+            if v.causality != Causality::Output {
+                v.check(x).map_err(|e| {
+                    SlaveError::Rejected(format!("the FMU state is not valid: {e}"))
+                })?;
+            }
+        }
+        self.values = s.values;
+        self.engine = s.engine;
+        self.ship_speed = s.ship_speed;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.last_successful_time = s.last_successful_time;
+        self.running = s.running;
+        Ok(())
+    }
+
+    fn layout(&self) -> u64 {
+        layout_of(&[
+            include_str!("slave.rs"),
+            include_str!("../../propulsion/engine.rs"),
+        ])
+    }
+}

@@ -1,0 +1,327 @@
+//! The propulsion partners as plain physics (`edgt::propulsion`): literature values of the
+//! B-series, closed forms of the hull and the engine's governor, limiter and rack, and the
+//! continuity of the four-quadrant propeller. Each test names where its expected values come
+//! from.
+
+use edgt::fmi2::partner::design_point;
+use edgt::model::Gearbox;
+use edgt::model::kinematics::Ratios;
+use edgt::propulsion::engine::{EngineParams, EngineState};
+use edgt::propulsion::hull::HullParams;
+use edgt::propulsion::propeller::PropellerParams;
+use edgt::propulsion::wageningen::BSeries;
+use std::f64::consts::PI;
+
+fn b4_55(pitch_ratio: f64) -> BSeries {
+    BSeries {
+        pitch_ratio,
+        blade_area_ratio: 0.55,
+        blades: 4.0,
+    }
+}
+
+/// Literature: G. Kuiper, "The Wageningen Propeller Series", MARIN publication 92-001 (1992),
+/// §9.3, worked optimisation example: a B4-55 at P/D = 1.0 works at J = 0.699 with
+/// K_T = 0.181, K_Q = 0.0310, η_0 = 0.651 (values given to three digits: half a unit of the last
+/// digit is the tolerance).
+#[test]
+fn b_series_matches_kuipers_worked_example() {
+    let p = b4_55(1.0);
+    let j = 0.699;
+    assert!((p.kt(j) - 0.181).abs() <= 0.0005, "KT = {}", p.kt(j));
+    assert!((p.kq(j) - 0.0310).abs() <= 0.00005, "KQ = {}", p.kq(j));
+    assert!(
+        (p.efficiency(j) - 0.651).abs() <= 0.0005,
+        "eta = {}",
+        p.efficiency(j)
+    );
+}
+
+/// Closed-form properties of the regression: K_T falls with J through zero at J_0 (a root
+/// found by bisection), more pitch gives more thrust and torque at the same J, and the
+/// efficiency has its maximum inside (0, J_0) — the shape of every open-water diagram.
+#[test]
+fn b_series_open_water_curves_have_their_shape() {
+    for pd in [0.6, 0.9, 1.2] {
+        let p = b4_55(pd);
+        let j0 = p.zero_thrust_advance();
+        assert!(p.kt(j0).abs() < 1e-12, "KT(J0) = {}", p.kt(j0));
+        let js: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0 * j0).collect();
+        assert!(js.windows(2).all(|w| p.kt(w[1]) < p.kt(w[0])), "KT falls");
+        assert!(js.windows(2).all(|w| p.kq(w[1]) < p.kq(w[0])), "KQ falls");
+        let best = js
+            .iter()
+            .copied()
+            .max_by(|a, b| p.efficiency(*a).total_cmp(&p.efficiency(*b)))
+            .unwrap();
+        assert!(
+            best > 0.5 * j0 && best < j0,
+            "eta peaks at {best} of J0 = {j0}"
+        );
+        let q = b4_55(pd + 0.1);
+        assert!(q.kt(0.3) > p.kt(0.3) && q.kq(0.3) > p.kq(0.3));
+    }
+}
+
+fn propeller() -> PropellerParams {
+    PropellerParams {
+        diameter: 2.2,
+        series: b4_55(0.9),
+        wake_fraction: 0.2,
+        thrust_deduction: 0.15,
+        relative_rotative_efficiency: 1.0,
+        water_density: 1025.0,
+        astern_thrust: 0.65,
+        astern_torque: 0.7,
+    }
+}
+
+/// First quadrant: T = ρn²D⁴K_T(J), Q = ρn²D⁵K_Q(J)/η_R with J = V(1 − w)/(nD), the hull sees
+/// T(1 − t) (the definitions of the open-water test and the thrust deduction).
+#[test]
+fn first_quadrant_is_the_open_water_definition() {
+    let mut p = propeller();
+    p.relative_rotative_efficiency = 1.02;
+    let (omega, v) = (30.0, 8.0);
+    let n = omega / (2.0 * PI);
+    let j = v * 0.8 / (n * 2.2);
+    let f = p.forces(omega, v, 1.0);
+    let t = 1025.0 * n * n * 2.2f64.powi(4) * p.series.kt(j);
+    let q = 1025.0 * n * n * 2.2f64.powi(5) * p.series.kq(j) / 1.02;
+    assert!((f.thrust - t).abs() <= 1e-12 * t);
+    assert!((f.torque - q).abs() <= 1e-12 * q);
+    assert!((f.hull_thrust - 0.85 * t).abs() <= 1e-12 * t);
+    assert!((f.advance_ratio - j).abs() < 1e-15);
+    // Emergence scales both.
+    let half = p.forces(omega, v, 0.5);
+    assert!(
+        (half.thrust - 0.5 * f.thrust).abs() < 1e-9 && (half.torque - 0.5 * f.torque).abs() < 1e-9
+    );
+}
+
+/// The four-quadrant extension is continuous through n = 0 and V_a = 0 (module text of
+/// `propeller.rs`), so a crash stop passes the quadrant borders without a jump; its signs are
+/// those of a fixed-pitch propeller: astern rotation gives astern thrust and astern torque.
+#[test]
+fn four_quadrants_are_continuous_and_signed() {
+    let p = propeller();
+    let eps = 1e-7;
+    for v in [-4.0, -1.0, 0.0, 1.0, 4.0, 9.0] {
+        let a = p.forces(-eps, v, 1.0);
+        let b = p.forces(eps, v, 1.0);
+        assert!(
+            (a.thrust - b.thrust).abs() < 1e-3,
+            "n = 0 at V = {v}: {a:?} {b:?}"
+        );
+        assert!((a.torque - b.torque).abs() < 1e-3, "n = 0 at V = {v}");
+    }
+    for omega in [-30.0, -5.0, 5.0, 30.0] {
+        let a = p.forces(omega, -1e-9, 1.0);
+        let b = p.forces(omega, 1e-9, 1.0);
+        let scale = p.forces(omega, 0.0, 1.0).thrust.abs();
+        assert!(
+            (a.thrust - b.thrust).abs() < 1e-6 * scale,
+            "V = 0 at omega = {omega}"
+        );
+        assert!(
+            (a.torque - b.torque).abs() < 1e-6 * scale,
+            "V = 0 at omega = {omega}"
+        );
+    }
+    // Crash stop (ship ahead, propeller astern): braking thrust and a torque against the
+    // astern rotation; astern bollard: 65 % thrust, 70 % torque of ahead (the factors).
+    let crash = p.forces(-30.0, 8.0, 1.0);
+    assert!(crash.thrust < 0.0 && crash.torque < 0.0);
+    let ahead = p.forces(30.0, 0.0, 1.0);
+    let astern = p.forces(-30.0, 0.0, 1.0);
+    assert!((astern.thrust + 0.65 * ahead.thrust).abs() < 1e-9 * ahead.thrust);
+    assert!((astern.torque + 0.7 * ahead.torque).abs() < 1e-9 * ahead.torque);
+    // Beyond zero thrust the first quadrant is held at J_0 (no windmilling).
+    let light = p.forces(1.0, 9.0, 1.0);
+    assert!(light.thrust.abs() < 1e-9 && light.torque > 0.0);
+}
+
+fn hull() -> HullParams {
+    HullParams {
+        mass: 1.0e6,
+        added_mass_fraction: 0.07,
+        design_speed: 9.0,
+        design_resistance: 80.0e3,
+    }
+}
+
+/// Closed form: from rest under constant thrust T, m' dV/dt = T − cV² gives
+/// V(t) = V∞ tanh(t √(T c)/m'), V∞ = √(T/c) (separation of variables).
+#[test]
+fn hull_follows_the_tanh_closed_form_and_is_stable_at_any_step() {
+    let h = hull();
+    let (thrust, m): (f64, f64) = (60.0e3, 1.07e6);
+    let c: f64 = 80.0e3 / 81.0;
+    let v_inf = (thrust / c).sqrt();
+    assert!((h.equilibrium_speed(thrust) - v_inf).abs() < 1e-12);
+    assert!((h.resistance(v_inf) - thrust).abs() < 1e-6);
+    let dt = 1e-3;
+    let mut v = 0.0;
+    for k in 1..=60_000 {
+        v = h.step(v, thrust, dt);
+        if k % 10_000 == 0 {
+            let t = k as f64 * dt;
+            let exact = v_inf * (t * (thrust * c).sqrt() / m).tanh();
+            assert!((v - exact).abs() < 1e-4 * v_inf, "t = {t}: {v} vs {exact}");
+        }
+    }
+    // A 100 s step neither overshoots nor oscillates.
+    let mut v = 0.0;
+    for _ in 0..20 {
+        let next = h.step(v, thrust, 100.0);
+        assert!(next >= v && next <= v_inf * (1.0 + 1e-12));
+        v = next;
+    }
+    assert!((v - v_inf).abs() < 1e-6 * v_inf);
+    // Astern thrust moves the ship astern, symmetric resistance.
+    assert!((h.equilibrium_speed(-thrust) + v_inf).abs() < 1e-12);
+}
+
+fn engine() -> EngineParams {
+    let rated_speed = 3000.0 * PI / 30.0;
+    EngineParams {
+        rated_power: 1.0e6,
+        rated_speed,
+        gain: 200.0,
+        integral_time: 0.75,
+        rack_time_constant: 0.05,
+        torque_limit: vec![(0.0, 0.4), (0.6, 1.0), (1.0, 1.1)],
+        starter_torque: 0.3 * 1.0e6 / rated_speed,
+        firing_speed: 0.12 * rated_speed,
+    }
+}
+
+/// The limiter is the piecewise-linear curve through its points, held beyond the last
+/// (definition), the same for astern rotation.
+#[test]
+fn torque_limit_interpolates_its_curve() {
+    let e = engine();
+    let tr = e.rated_torque();
+    for (x, f) in [
+        (0.0, 0.4),
+        (0.3, 0.7),
+        (0.6, 1.0),
+        (0.8, 1.05),
+        (1.0, 1.1),
+        (1.3, 1.1),
+    ] {
+        let w = x * e.rated_speed;
+        assert!((e.torque_limit(w) - f * tr).abs() < 1e-9 * tr, "x = {x}");
+        assert!((e.torque_limit(-w) - f * tr).abs() < 1e-9 * tr);
+    }
+}
+
+/// Rack lag: with the speed on its set-point the demand is the integral I, and the delivered
+/// torque approaches it as I + (T0 − I)e^(−t/τ), exactly at every step (exponential update).
+#[test]
+fn rack_follows_its_first_order_lag() {
+    let e = engine();
+    let w = e.rated_speed;
+    let start = EngineState {
+        integral: 3000.0,
+        torque: 1000.0,
+    };
+    let mut s = start;
+    let dt = 1e-3;
+    for k in 1..=200 {
+        s = e.step(s, w, w, true, dt);
+        let t = k as f64 * dt;
+        let exact = 3000.0 + (1000.0 - 3000.0) * (-t / 0.05).exp();
+        assert!((s.torque - exact).abs() < 1e-9, "t = {t}");
+        assert_eq!(s.integral, 3000.0);
+    }
+}
+
+/// Closed loop with an inertia J and a propeller law Q = k ω² (an integrating plant under PI
+/// control): the integral action removes the speed error (zero steady-state error of a PI on
+/// a type-0 load), and the integral settles at the load torque.
+#[test]
+fn governor_holds_the_set_point_without_offset() {
+    let e = engine();
+    let j = 25.0;
+    let k = e.rated_torque() / (e.rated_speed * e.rated_speed);
+    let set_point = 0.9 * e.rated_speed;
+    let (mut w, mut s) = (0.8 * e.rated_speed, EngineState::default());
+    let dt = 1e-4;
+    for _ in 0..200_000 {
+        s = e.step(s, w, set_point, true, dt);
+        w += dt * (s.torque - k * w * w) / j;
+    }
+    assert!(
+        (w - set_point).abs() < 1e-6 * set_point,
+        "{w} vs {set_point}"
+    );
+    assert!((s.integral - k * set_point * set_point).abs() < 1e-3 * s.integral);
+}
+
+/// Anti-windup (conditional integration): while the demand is limited and the error pushes
+/// further into the limit the integral stands still, so a load far beyond the limit leaves it
+/// where it was and the release does not overshoot by the wound-up amount.
+#[test]
+fn integral_does_not_wind_up_at_the_limit() {
+    let e = engine();
+    let w = 0.5 * e.rated_speed;
+    let limit = e.torque_limit(w);
+    let mut s = EngineState {
+        integral: 0.5 * limit,
+        torque: limit,
+    };
+    // The speed far below the set-point: the demand is clamped.
+    for _ in 0..10_000 {
+        s = e.step(s, w, e.rated_speed, true, 1e-3);
+        assert!(s.torque <= limit * (1.0 + 1e-12));
+    }
+    assert_eq!(s.integral, 0.5 * limit, "the integral held still");
+    // An error back inside the band integrates again.
+    let s2 = e.step(s, e.rated_speed * 1.01, e.rated_speed, true, 1e-3);
+    assert!(s2.integral < s.integral);
+}
+
+/// Start and stop: stopped means no torque; below the firing speed the starter cranks toward
+/// the set-point's sense; above it the governor works.
+#[test]
+fn starter_cranks_and_stop_cuts_the_fuel() {
+    let e = engine();
+    let s = EngineState {
+        integral: 500.0,
+        torque: 500.0,
+    };
+    assert_eq!(
+        e.step(s, 100.0, e.rated_speed, false, 1e-3),
+        EngineState::default()
+    );
+    let crank = e.step(EngineState::default(), 0.0, e.rated_speed, true, 1e-3);
+    assert_eq!(crank.torque, e.starter_torque);
+    let astern = e.step(EngineState::default(), 0.0, -e.rated_speed, true, 1e-3);
+    assert_eq!(astern.torque, -e.starter_torque);
+    let fired = e.step(
+        EngineState::default(),
+        1.1 * e.firing_speed,
+        e.rated_speed,
+        true,
+        1e-3,
+    );
+    assert!(fired.torque > 0.0 && fired.torque < e.starter_torque);
+}
+
+/// The partners' defaults fit the reference gearbox: their propeller speed is the rated input
+/// speed over the gearbox's ratio, and at the design ship speed the default propeller absorbs
+/// the rated torque while the default hull's resistance equals its thrust T(1 − t).
+#[test]
+fn partner_defaults_fit_the_reference_gearbox() {
+    let ratio = Ratios::new(&Gearbox::reference()).overall;
+    let (v, hull_thrust) = design_point();
+    let omega = 3000.0 * PI / 30.0 / ratio;
+    let f = propeller().forces(omega, v, 1.0);
+    assert!(
+        (f.torque * omega - 1.0e6).abs() < 1e-6 * 1.0e6,
+        "{}",
+        f.torque * omega
+    );
+    assert!((f.hull_thrust - hull_thrust).abs() < 1e-9 * hull_thrust);
+}
