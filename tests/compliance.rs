@@ -1,7 +1,9 @@
 //! The FMI Compliance Checker (the Modelica Association's fmuCheck) on every packaged variant:
-//! the reference gearbox, self-consistent planet bearings, spring-supported planets, and other planet counts (N = 2,
-//! M = 3), each with an input file that steps the torques. Every run must report 0 warnings and
-//! 0 errors from the checker and from the FMU, and write finite outputs.
+//! the reference gearbox, self-consistent planet bearings, spring-supported planets, and other
+//! planet counts (N = 2, M = 3), each with an input file that steps the torques; and on the
+//! propulsion partners (engine, propeller, hull), each with an input file that moves its
+//! inputs. Every run must report 0 warnings and 0 errors from the checker and from the FMU, and
+//! write finite outputs.
 //!
 //! The checker comes from the environment variable FMUCHECK, or from the team's prebuilt copy at
 //! ../shared/tools/fmucheck/fmuCheck.linux64 next to the repository; without either the test says
@@ -9,8 +11,10 @@
 
 mod importer;
 
+use edgt::fmi2::partner::Kind;
 use edgt::model::params::REFERENCE_TOML;
-use importer::package;
+use importer::{package, partner_fmu};
+use std::path::Path;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -75,33 +79,78 @@ fn the_compliance_checker_passes_every_variant() {
             "{tag} is a variant"
         );
         let fmu = package(&format!("compliance-{tag}"), &toml);
-        let (log, csv) = (
-            dir.join(format!("{tag}.log")),
-            dir.join(format!("{tag}.csv")),
+        check(&fmucheck, &fmu, &inputs, &dir, tag, 52);
+    }
+}
+
+/// Runs the checker on `fmu` for 0.05 s at 1 ms with `inputs`; 0 warnings, 0 errors, finite
+/// output rows (`rows` including the header).
+fn check(fmucheck: &Path, fmu: &Path, inputs: &Path, dir: &Path, tag: &str, rows: usize) {
+    let (log, csv) = (
+        dir.join(format!("{tag}.log")),
+        dir.join(format!("{tag}.csv")),
+    );
+    let out = Command::new(&fmucheck)
+        .args(["-k", "cs", "-h", "1e-3", "-s", "0.05", "-l", "3", "-i"])
+        .arg(inputs)
+        .arg("-e")
+        .arg(&log)
+        .arg("-o")
+        .arg(&csv)
+        .arg(fmu)
+        .output()
+        .expect("run fmuCheck");
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(out.status.success(), "{tag}: fmuCheck failed\n{text}");
+    for wanted in ["0 Warning(s)", "0 Error(s)", "0 warning(s) and error(s)"] {
+        assert!(text.contains(wanted), "{tag}: '{wanted}' missing\n{text}");
+    }
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(
+        table.lines().count(),
+        rows,
+        "{tag}: header and {} rows",
+        rows - 1
+    );
+    for row in &lines[1..] {
+        for cell in row.split(',') {
+            let v: f64 = cell.parse().unwrap_or(f64::NAN);
+            assert!(v.is_finite(), "{tag}: '{cell}' in {row}");
+        }
+    }
+}
+
+#[test]
+fn the_compliance_checker_passes_the_propulsion_partners() {
+    let Some(fmucheck) = checker() else {
+        eprintln!(
+            "SKIPPED: no FMI Compliance Checker (set FMUCHECK or provide \
+             ../shared/tools/fmucheck/fmuCheck.linux64)"
         );
-        let out = Command::new(&fmucheck)
-            .args(["-k", "cs", "-h", "1e-3", "-s", "0.05", "-l", "3", "-i"])
-            .arg(&inputs)
-            .arg("-e")
-            .arg(&log)
-            .arg("-o")
-            .arg(&csv)
-            .arg(&fmu)
-            .output()
-            .expect("run fmuCheck");
-        let text = std::fs::read_to_string(&log).unwrap_or_default();
-        assert!(out.status.success(), "{tag}: fmuCheck failed\n{text}");
-        for wanted in ["0 Warning(s)", "0 Error(s)", "0 warning(s) and error(s)"] {
-            assert!(text.contains(wanted), "{tag}: '{wanted}' missing\n{text}");
-        }
-        let table = std::fs::read_to_string(&csv).unwrap();
-        let rows: Vec<&str> = table.lines().collect();
-        assert_eq!(rows.len(), 52, "{tag}: header and 51 rows");
-        for row in &rows[1..] {
-            for cell in row.split(',') {
-                let v: f64 = cell.parse().unwrap_or(f64::NAN);
-                assert!(v.is_finite(), "{tag}: '{cell}' in {row}");
-            }
-        }
+        return;
+    };
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compliance-partners");
+    std::fs::create_dir_all(&dir).unwrap();
+    let w = 3000.0 * std::f64::consts::PI / 30.0;
+    let inputs = [
+        (
+            Kind::Engine,
+            format!("time,shaft_speed,speed_set_point\n0,{w},{w}\n0.02,{w},{w}\n0.021,{},{}\n0.05,{},{}\n", 0.95 * w, 0.9 * w, 0.95 * w, 0.9 * w),
+        ),
+        (
+            Kind::Propeller,
+            "time,shaft_speed,ship_speed,immersion\n0,31.85,9.47,1\n0.02,31.85,9.47,1\n0.021,-20,9,0.5\n0.05,-20,9,0.5\n".to_string(),
+        ),
+        (
+            Kind::Hull,
+            "time,thrust\n0,74000\n0.02,74000\n0.021,-50000\n0.05,-50000\n".to_string(),
+        ),
+    ];
+    for (kind, text) in inputs {
+        let tag = kind.model_identifier();
+        let path = dir.join(format!("{tag}-inputs.csv"));
+        std::fs::write(&path, text).unwrap();
+        check(&fmucheck, partner_fmu(kind), &path, &dir, tag, 52);
     }
 }

@@ -88,6 +88,22 @@ pub fn package(tag: &str, toml: &str) -> PathBuf {
     edgt::package::package(toml, &library(), &dir).unwrap()
 }
 
+/// The propulsion partner `kind`, packaged once per test binary into
+/// CARGO_TARGET_TMPDIR/fmu_tests/partners-<binary>/ (test binaries run in parallel).
+pub fn partner_fmu(kind: edgt::fmi2::partner::Kind) -> &'static Path {
+    use edgt::fmi2::partner::Kind;
+    static P: [OnceLock<PathBuf>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    let i = Kind::ALL.iter().position(|&k| k == kind).unwrap();
+    P[i].get_or_init(|| {
+        let exe = std::env::current_exe().unwrap();
+        let binary = exe.file_stem().unwrap().to_string_lossy().into_owned();
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join("fmu_tests")
+            .join(format!("partners-{binary}"));
+        edgt::package::package_partner(kind, &library(), &dir).unwrap()
+    })
+}
+
 pub fn reference_fmu() -> &'static Path {
     static P: OnceLock<PathBuf> = OnceLock::new();
     P.get_or_init(|| package("reference", edgt::model::params::REFERENCE_TOML))
