@@ -31,3 +31,25 @@ def fmu(tmp_path_factory):
     return Path(info["fmu"])
 
 
+
+
+PARTNERS = ("Engine", "Propeller", "Hull")
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu, tmp_path_factory):
+    """A directory with the gearbox and the three propulsion partners (with their OSP files):
+    beside EDGT_FMU when build/test packaged them there (edgt package --partners), else
+    packaged here."""
+    here = Path(fmu).parent
+    if all((here / f"{p}.fmu").exists() for p in PARTNERS):
+        return here
+    subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=ROOT, check=True)
+    out = tmp_path_factory.mktemp("chain")
+    subprocess.run(
+        [str(ROOT / "target/release/edgt"), "package", "--partners", "--out", str(out)],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+    )
+    return out
