@@ -225,6 +225,7 @@ fn rack_follows_its_first_order_lag() {
     let start = EngineState {
         integral: 3000.0,
         torque: 1000.0,
+        fired: true,
     };
     let mut s = start;
     let dt = 1e-3;
@@ -270,6 +271,7 @@ fn integral_does_not_wind_up_at_the_limit() {
     let mut s = EngineState {
         integral: 0.5 * limit,
         torque: limit,
+        fired: true,
     };
     // The speed far below the set-point: the demand is clamped.
     for _ in 0..10_000 {
@@ -282,23 +284,38 @@ fn integral_does_not_wind_up_at_the_limit() {
     assert!(s2.integral < s.integral);
 }
 
-/// Start and stop: stopped means no torque; below the firing speed the starter cranks toward
-/// the set-point's sense; above it the governor works.
+/// Start and stop: stopped means no torque; from a start the starter cranks toward the
+/// set-point's sense below the firing speed, then the engine fires and the governor works; a
+/// running engine passes through zero shaft speed under the governor (reversing gear), without
+/// the starter.
 #[test]
 fn starter_cranks_and_stop_cuts_the_fuel() {
     let e = engine();
-    let s = EngineState {
+    let running = EngineState {
         integral: 500.0,
         torque: 500.0,
+        fired: true,
     };
     assert_eq!(
-        e.step(s, 100.0, e.rated_speed, false, 1e-3),
+        e.step(running, 100.0, e.rated_speed, false, 1e-3),
         EngineState::default()
     );
     let crank = e.step(EngineState::default(), 0.0, e.rated_speed, true, 1e-3);
     assert_eq!(crank.torque, e.starter_torque);
+    assert!(!crank.fired);
     let astern = e.step(EngineState::default(), 0.0, -e.rated_speed, true, 1e-3);
     assert_eq!(astern.torque, -e.starter_torque);
+    let idle = e.step(
+        EngineState::default(),
+        0.0,
+        0.5 * e.firing_speed,
+        true,
+        1e-3,
+    );
+    assert_eq!(
+        idle.torque, 0.0,
+        "no start toward a set-point below the firing speed"
+    );
     let fired = e.step(
         EngineState::default(),
         1.1 * e.firing_speed,
@@ -306,7 +323,17 @@ fn starter_cranks_and_stop_cuts_the_fuel() {
         true,
         1e-3,
     );
-    assert!(fired.torque > 0.0 && fired.torque < e.starter_torque);
+    assert!(fired.fired && fired.torque > 0.0 && fired.torque < e.starter_torque);
+    // Crash stop through zero: the running engine's torque is the governor's, limited by the
+    // curve at standstill (0.4 × rated), not the starter's.
+    let braking = EngineState {
+        integral: -0.4 * e.rated_torque(),
+        torque: -0.4 * e.rated_torque(),
+        fired: true,
+    };
+    let through_zero = e.step(braking, 0.0, -e.rated_speed, true, 1e-3);
+    assert!(through_zero.fired);
+    assert!((through_zero.torque + 0.4 * e.rated_torque()).abs() < 1e-9 * e.rated_torque());
 }
 
 /// The partners' defaults fit the reference gearbox: their propeller speed is the rated input

@@ -5,6 +5,7 @@ from the same communication point with the inputs of the previous one, then outp
 
     python examples/propulsion/chain.py --fmus DIR [--out DIR] [--master fmpy|libcosim|both]
                                         [--scenario NAME ...] [--no-plot]
+    python examples/propulsion/chain.py --fmus DIR --bench SECONDS
 
 DIR holds EncasedDifferentialGearbox.fmu, Engine.fmu, Propeller.fmu and Hull.fmu (with their
 *_OspModelDescription.xml; `edgt package --partners --out DIR` writes them) and, for libcosim, a
@@ -75,7 +76,7 @@ def scenarios() -> dict[str, Scenario]:
         for s in [
             Scenario(
                 "run_up",
-                60.0,
+                90.0,
                 "start from rest in harbour: the starter cranks, the engine fires at 12 % speed, the "
                 "governor runs up to rated on the torque limit while the ship gathers way",
                 initial=rest,
@@ -95,8 +96,8 @@ def scenarios() -> dict[str, Scenario]:
             Scenario(
                 "crash_stop",
                 30.0,
-                "full ahead to full astern: the set-point reverses at t = 2 s (reversing gear lumped "
-                "into the engine torque), the propeller passes through zero speed",
+                "full ahead to full astern: the set-point reverses at t = 2 s, the engine brakes and "
+                "drives the shaft astern through its reversing gear, the propeller passes zero speed",
                 events=[(2.0, "engine", "speed_set_point", -RATED)],
             ),
         ]
@@ -368,7 +369,9 @@ class Result:
         return None
 
 
-def run(fmu_dir: Path, scenario: Scenario, master: str = "fmpy", step: float = STEP, duration=None) -> Result:
+def run(
+    fmu_dir: Path, scenario: Scenario, master: str = "fmpy", step: float = STEP, duration=None, record=True
+) -> Result:
     chain = MASTERS[master](fmu_dir, scenario, step)
     events = sorted(scenario.events)
     end = scenario.duration if duration is None else duration
@@ -381,7 +384,8 @@ def run(fmu_dir: Path, scenario: Scenario, master: str = "fmpy", step: float = S
                 _, model, name, value = events.pop(0)
                 chain.set(model, name, value)
             chain.advance()
-            rows.append(row(chain.time, chain.values(), chain.meshes))
+            if record or not rows:
+                rows.append(row(chain.time, chain.values(), chain.meshes))
             if not gearbox:
                 gearbox = dict(zip(PARAMETERS, chain.read("gearbox", PARAMETERS)))
     finally:
@@ -410,16 +414,28 @@ def plot(result: Result, path: Path):
     ax[0].plot(t, [x * rpm for x in result.column("set_point")], "--", label="governor set-point")
     ax0b = ax[0].twinx()
     ax0b.plot(t, [x * rpm for x in result.column("propeller_speed")], color="C2", label="propeller (gearbox output)")
+    # The right axes are the left ones through the gear ratio: the curves coincide when the
+    # shaft line turns as one rigid body and the torques balance.
+    ratio = result.gearbox["ratio"]
+    lo, hi = ax[0].get_ylim()
+    lo, hi = min(lo, min(result.column("propeller_speed")) * rpm * ratio), max(hi, max(result.column("propeller_speed")) * rpm * ratio)
+    ax[0].set_ylim(lo, hi)
+    ax0b.set_ylim(lo / ratio, hi / ratio)
     ax[0].set_ylabel("engine speed [r/min]")
-    ax0b.set_ylabel("propeller speed [r/min]")
+    ax0b.set_ylabel(f"propeller speed [r/min] (left / {ratio:.3f})")
     ax[0].legend(loc="lower left")
     ax0b.legend(loc="lower right")
     ax[1].plot(t, [x / 1e3 for x in result.column("engine_torque")], label="engine torque")
     ax[1].plot(t, [x / 1e3 for x in result.column("torque_limit")], "--", label="torque limit")
     ax1b = ax[1].twinx()
     ax1b.plot(t, [x / 1e3 for x in result.column("propeller_torque")], color="C2", label="propeller torque")
+    lo, hi = ax[1].get_ylim()
+    q = [x / 1e3 / ratio for x in result.column("propeller_torque")]
+    lo, hi = min(lo, min(q)), max(hi, max(q))
+    ax[1].set_ylim(lo, hi)
+    ax1b.set_ylim(lo * ratio, hi * ratio)
     ax[1].set_ylabel("engine torque [kN m]")
-    ax1b.set_ylabel("propeller torque [kN m]")
+    ax1b.set_ylabel(f"propeller torque [kN m] (left x {ratio:.3f})")
     ax[1].legend(loc="lower left")
     ax1b.legend(loc="lower right")
     ax[2].plot(t, result.column("ship_speed"), label="ship speed")
@@ -459,6 +475,54 @@ def summary(result: Result) -> str:
     return "; ".join(parts)
 
 
+def gearbox_alone(fmu_dir: Path, seconds: float, step: float = STEP) -> float:
+    """Wall seconds of the gearbox FMU alone through fmpy at the design point (free speed,
+    balanced start torques, the chain's inertias and step): the baseline of `bench`."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    ident = MODELS["gearbox"]
+    path = fmu_dir / f"{ident}.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path))
+    refs = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=ident, instanceName="alone")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.setInteger([refs["speed_mode"]], [1])
+    s.setReal([refs["input_inertia"], refs["output_inertia"]], [20.0, 400.0])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    start = time.perf_counter()
+    t = 0.0
+    for k in range(int(round(seconds / step))):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        t = (k + 1) * step
+    wall = time.perf_counter() - start
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(unzipped, ignore_errors=True)
+    return wall
+
+
+def bench(fmu_dir: Path, seconds: float):
+    """The whole chain's run-up from rest against the gearbox alone at the design point, both
+    measured in this run; the FMU's own benchmark (BENCHMARKS.md) has a run-up at 1.18 x a
+    run at constant speed, which predicts the chain's stepping cost."""
+    alone = gearbox_alone(fmu_dir, seconds)
+    print(f"gearbox alone, design point (fmpy)      {alone / seconds:.3f} wall s per simulated s (1.00)")
+    print(f"predicted run-up (x 1.18)               {1.18 * alone / seconds:.3f} wall s per simulated s (1.18)")
+    for master in ("fmpy", "libcosim"):
+        for record in (False, True):
+            r = run(fmu_dir, scenarios()["run_up"], master, duration=seconds, record=record)
+            what = "stepping and recording" if record else "stepping only"
+            print(
+                f"chain run-up from rest, {master:8s} {what:22s} {r.wall / seconds:.3f} wall s per simulated s "
+                f"({r.wall / alone:.2f})",
+                flush=True,
+            )
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--fmus", type=Path, required=True, help="directory with the four FMUs")
@@ -466,7 +530,11 @@ def main(argv=None):
     p.add_argument("--master", choices=["fmpy", "libcosim", "both"], default="fmpy")
     p.add_argument("--scenario", action="append", choices=list(scenarios()), help="default: all")
     p.add_argument("--no-plot", action="store_true")
+    p.add_argument("--bench", type=float, metavar="SECONDS", help="time the chain's run-up against the gearbox alone")
     a = p.parse_args(argv)
+    if a.bench:
+        bench(a.fmus, a.bench)
+        return 0
     out = a.out or a.fmus
     out.mkdir(parents=True, exist_ok=True)
     masters = ["fmpy", "libcosim"] if a.master == "both" else [a.master]

@@ -1,15 +1,18 @@
-//! A four-stroke high-speed diesel with its speed governor, as a torque source on the shaft:
+//! A four-stroke high-speed marine diesel with its speed governor and reversing gear, as a
+//! torque source on the propeller-side shaft:
 //!
 //! * governor: PI on the speed error, demand T_d = K_p·e + I, with anti-windup (the integral
 //!   stops while the demand is limited and the error drives further into the limit);
 //! * torque limiter (smoke limit): |T| ≤ T_lim(ω), a piecewise-linear curve over |ω|/ω_rated;
 //! * fuel-rack lag: the delivered torque follows the limited demand with a first-order lag τ;
-//! * start/stop: stopped, no fuel (zero torque); starting below the firing speed, the starter
-//!   motor turns the shaft with a constant torque; above it the engine fires and the governor
-//!   takes over.
+//! * start/stop: stopped, no fuel (zero torque); a start cranks with the starter motor's
+//!   constant torque until the shaft reaches the firing speed, then the engine fires and the
+//!   governor takes over; it keeps running until stopped.
 //!
-//! A negative set-point reverses the torque (the engine with a reversing gear ahead of the
-//! gearbox, lumped into one torque source): a crash stop is a set-point reversal.
+//! A negative set-point means astern through the reversing gear: a crash stop is a set-point
+//! reversal. The running engine then brakes the shaft and drives it astern through zero speed
+//! with the governor's torque, within the limiter's curve at the shaft speed (the clutch
+//! changeover is lumped into that curve; the engine does not stall).
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct EngineParams {
@@ -26,11 +29,13 @@ pub struct EngineParams {
     pub firing_speed: f64,
 }
 
-/// The engine's state: governor integral and delivered torque (rack) [N·m].
+/// The engine's state: governor integral and delivered torque (rack) [N·m], and whether it
+/// has fired since the last start.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct EngineState {
     pub integral: f64,
     pub torque: f64,
+    pub fired: bool,
 }
 
 impl EngineParams {
@@ -66,11 +71,18 @@ impl EngineParams {
         if !running {
             return EngineState::default();
         }
-        if omega.abs() < self.firing_speed && set_point.abs() > self.firing_speed {
-            // Cranking: the starter turns the shaft toward the set-point's sense.
+        if !s.fired && omega.abs() < self.firing_speed {
+            // Cranking: the starter turns the shaft toward the set-point's sense (no start for
+            // a set-point below the firing speed).
+            let torque = if set_point.abs() > self.firing_speed {
+                self.starter_torque * set_point.signum()
+            } else {
+                0.0
+            };
             return EngineState {
                 integral: 0.0,
-                torque: self.starter_torque * set_point.signum(),
+                torque,
+                fired: false,
             };
         }
         let error = set_point - omega;
@@ -88,6 +100,7 @@ impl EngineParams {
         EngineState {
             integral,
             torque: s.torque + (limited - s.torque) * lag,
+            fired: true,
         }
     }
 }

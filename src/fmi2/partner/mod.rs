@@ -58,7 +58,7 @@ impl Kind {
     fn summary(self) -> &'static str {
         match self {
             Kind::Engine => {
-                "Four-stroke high-speed marine diesel with PI speed governor (anti-windup), smoke/torque limiter, \
+                "Four-stroke high-speed marine diesel with reversing gear: PI speed governor (anti-windup), smoke/torque limiter, \
                  fuel-rack lag and starter; a torque source on the shaft (1 MW at 3000 r/min by default)."
             }
             Kind::Propeller => {

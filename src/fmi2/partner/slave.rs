@@ -100,6 +100,7 @@ impl PartnerSlave {
                 self.engine = EngineState {
                     integral: torque,
                     torque,
+                    fired: running && omega.abs() >= p.firing_speed,
                 };
             }
             Kind::Hull => self.ship_speed = self.value("initial_ship_speed"),

@@ -283,9 +283,14 @@ pub(super) fn table(kind: Kind) -> Vec<Variable> {
             rows.push(output("ship_speed", "m/s", "Ship speed through the water."));
             rows.push(output("resistance", "N", "Calm-water resistance c V|V|."));
             rows.push(
-                parameter("mass", "kg", "Displacement mass.")
-                    .range(In(1e3), In(1e10))
-                    .start(1.0e6),
+                parameter(
+                    "mass",
+                    "kg",
+                    "Displacement mass (default 300 t: a fast patrol or crew vessel that 1 MW drives at \
+                     18 kn).",
+                )
+                .range(In(1e3), In(1e10))
+                .start(3.0e5),
             );
             rows.push(
                 parameter(
