@@ -102,10 +102,78 @@ fn package_with_an_explicit_library_and_config() {
         .arg(&lib)
         .output()
         .unwrap();
+    let stdout = String::from_utf8_lossy(&text.stdout).into_owned();
+    let lines: Vec<&str> = stdout.lines().collect();
     assert_eq!(
-        String::from_utf8_lossy(&text.stdout).trim(),
-        fmu.to_str().unwrap()
+        lines,
+        [
+            fmu.to_str().unwrap(),
+            out.join("fmu/EncasedDifferentialGearbox_OspModelDescription.xml")
+                .to_str()
+                .unwrap()
+        ]
     );
+}
+
+/// `--partners` adds Engine.fmu, Propeller.fmu and Hull.fmu with their OSP files, named in the
+/// JSON with their GUIDs; packaging twice gives the same bytes (deterministic build).
+#[test]
+fn package_with_the_propulsion_partners() {
+    let out = tmp("partners");
+    let lib = library();
+    let args = |dir: &Path| {
+        vec![
+            "package".to_string(),
+            "--partners".into(),
+            "--out".into(),
+            dir.to_str().unwrap().into(),
+            "--library".into(),
+            lib.to_str().unwrap().into(),
+            "--json".into(),
+        ]
+    };
+    let a: Vec<String> = args(&out.join("a"));
+    let (code, j) = run(edgt(), &a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, 0, "{j}");
+    assert!(PathBuf::from(j["osp_model_description"].as_str().unwrap()).exists());
+    let partners = j["partners"].as_array().unwrap();
+    let ids: Vec<&str> = partners
+        .iter()
+        .map(|p| p["model_identifier"].as_str().unwrap())
+        .collect();
+    assert_eq!(ids, ["Engine", "Propeller", "Hull"]);
+    for p in partners {
+        let id = p["model_identifier"].as_str().unwrap();
+        let fmu = PathBuf::from(p["fmu"].as_str().unwrap());
+        assert!(fmu.ends_with(format!("{id}.fmu")) && fmu.exists());
+        assert!(PathBuf::from(p["osp_model_description"].as_str().unwrap()).exists());
+        assert_eq!(p["guid"].as_str().unwrap().len(), 38);
+    }
+    let b: Vec<String> = args(&out.join("b"));
+    let (code, _) = run(edgt(), &b.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, 0);
+    for name in ["EncasedDifferentialGearbox", "Engine", "Propeller", "Hull"] {
+        for file in [
+            format!("{name}.fmu"),
+            format!("{name}_OspModelDescription.xml"),
+        ] {
+            let x = std::fs::read(out.join("a").join(&file)).unwrap();
+            let y = std::fs::read(out.join("b").join(&file)).unwrap();
+            assert!(x == y, "{file} differs between two runs");
+        }
+    }
+    // --partners and --description-only exclude each other.
+    let (code, _) = run(
+        edgt(),
+        &[
+            "package",
+            "--partners",
+            "--description-only",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert_ne!(code, 0);
 }
 
 #[test]
