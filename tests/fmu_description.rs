@@ -332,9 +332,16 @@ fn package_is_deterministic_and_complete() {
         std::fs::read(&b).unwrap(),
         "same inputs, same bytes"
     );
-    // Exactly one file in the output directory.
-    let files: Vec<_> = std::fs::read_dir(a.parent().unwrap()).unwrap().collect();
-    assert_eq!(files.len(), 1);
+    // The .fmu and its OSP-IS description, nothing else (no partial file left).
+    let mut files: Vec<String> = std::fs::read_dir(a.parent().unwrap())
+        .unwrap()
+        .map(|f| f.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(
+        files,
+        [FMU_FILE, "EncasedDifferentialGearbox_OspModelDescription.xml"]
+    );
     let e = entries(&a);
     let names: Vec<&str> = e.iter().map(|x| x.0.as_str()).collect();
     assert_eq!(
