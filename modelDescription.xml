@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{847c8b49-f937-81eb-8265-54939f7601a2}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{735871f6-f68d-8547-9e4a-e939777edc96}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -208,19 +208,19 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="39" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_differential_external" valueReference="39" description="Dynamic deviation S of the differential sun-planet meshes (rms definition of the theory manual documentation/model.md, section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="40" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_differential_internal" valueReference="40" description="Dynamic deviation S of the differential ring-planet meshes (rms definition of the theory manual documentation/model.md, section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="41" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_encased_external" valueReference="41" description="Dynamic deviation S of the encased sun-planet meshes (rms definition of the theory manual documentation/model.md, section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="42" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of physics.md section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dynamic_deviation_encased_internal" valueReference="42" description="Dynamic deviation S of the encased ring-planet meshes (rms definition of the theory manual documentation/model.md, section 10): sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage at the current input torque, time-weighted over the internal steps since statistics_start_time (0 before)." causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 44 -->

@@ -9,7 +9,7 @@ fn f(v: &Value) -> f64 {
     v.as_f64().expect("number")
 }
 
-/// physics.md §7.3 regression table, ε = 0.37 (derived there from the short-bearing closed forms).
+/// docs/model.md §7.3 regression table, ε = 0.37 (derived there from the short-bearing closed forms).
 #[test]
 fn bearing_dimensionless() {
     let (code, j, _) = edgt(&["bearing", "--eps", "0.37", "--json"]);
@@ -25,7 +25,7 @@ fn bearing_dimensionless() {
     assert!(j["frame"].as_str().unwrap().contains("along the load"));
 }
 
-/// Dimensional mode: the load relation W = μωB³f(ε)/(2ψ²d) (physics.md §7.2) holds for the
+/// Dimensional mode: the load relation W = μωB³f(ε)/(2ψ²d) (docs/model.md §7.2) holds for the
 /// returned ε, and the Sommerfeld number equals (d/B)²/(π f(ε)).
 #[test]
 fn bearing_dimensional_is_consistent() {

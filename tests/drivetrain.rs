@@ -92,7 +92,7 @@ fn propeller_loop(
 }
 
 /// A balanced +0.5 % torque step moves the mean output torque and every mean mesh force by
-/// 0.5 %: the static solution is linear in the torques (F_s = T/(N r_b), physics.md §8), and
+/// 0.5 %: the static solution is linear in the torques (F_s = T/(N r_b), docs/model.md §8), and
 /// the step acts at once, without a re-assembly.
 #[test]
 fn a_small_torque_step_reaches_every_mesh() {
@@ -426,7 +426,7 @@ fn attached_inertias_join_the_rotation_and_lower_the_modes() {
 }
 
 /// The oil-film coefficients pass continuously through a standstill and mirror for reversed
-/// rotation (short-bearing theory: reversing the journal mirrors the film, physics.md §7.5).
+/// rotation (short-bearing theory: reversing the journal mirrors the film, docs/model.md §7.5).
 #[test]
 fn bearing_coefficients_are_continuous_through_zero_and_mirror_astern() {
     let gb = reference();

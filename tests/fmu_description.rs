@@ -340,7 +340,10 @@ fn package_is_deterministic_and_complete() {
     files.sort();
     assert_eq!(
         files,
-        [FMU_FILE, "EncasedDifferentialGearbox_OspModelDescription.xml"]
+        [
+            FMU_FILE,
+            "EncasedDifferentialGearbox_OspModelDescription.xml"
+        ]
     );
     let e = entries(&a);
     let names: Vec<&str> = e.iter().map(|x| x.0.as_str()).collect();

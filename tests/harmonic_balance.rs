@@ -1,9 +1,11 @@
-//! Harmonic-balance steady state (src/solve/harmonic/, physics.md §9, decisions 6 and 10).
+//! Harmonic-balance steady state (src/solve/harmonic/, docs/model.md §9, decisions 6 and 10).
 //!
 //! `mod independent`: checks against results obtained without the solver (closed-form frequency
 //! response by a dense complex solve, the torque balance of the suns, the static solution of
 //! `model::statics`, the time-domain equations evaluated from the matrices and mesh formulas).
 //! `mod structure`: convergence, consistency between paths and outputs, and regression values.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use edgt::model::assembly::{MeshKind, StageId};
 use edgt::model::{
@@ -94,7 +96,7 @@ fn time_residual(
 mod independent {
     use super::*;
 
-    /// Closed form (physics.md §6, §9 with κ_s = 0): with constant stiffness the only excitation is
+    /// Closed form (docs/model.md §6, §9 with κ_s = 0): with constant stiffness the only excitation is
     /// the first error harmonic of each stage, F_e = −Σ_j w_j (k0_j + iω c_j) ê_j e^{iωt} + c.c.,
     /// ê_j = E_j/(2i)·e^{i(φ0 − 2πγ_j)}, and the response is that of the mean system at ±ω1 and
     /// ±ω2 alone: X = [K̄ + iω(C+G) − ω²M]⁻¹ F̂, solved here with nalgebra's dense complex LU of the
@@ -192,7 +194,7 @@ mod independent {
         }
     }
 
-    /// physics.md §13 item 8: the period mean of Σ_i F_sp,i (transverse) equals T_s1/r_bs1 for any
+    /// docs/model.md §13 item 8: the period mean of Σ_i F_sp,i (transverse) equals T_s1/r_bs1 for any
     /// error amplitude. Reason: the sun angle θ_s1 has no stiffness or damping other than its
     /// meshes (its support acts on translations only), so its equation reads
     /// I θ'' + Σ_i r_bs1·F_sp,i(t) = T_s1; the mean of I θ'' over a (quasi-)period is zero, hence
@@ -247,7 +249,7 @@ mod independent {
         }
     }
 
-    /// model::statics (physics.md §8): without stiffness fluctuation and without errors the steady
+    /// model::statics (docs/model.md §8): without stiffness fluctuation and without errors the steady
     /// state is the static solution — every mesh force equals the static one, there is no
     /// fluctuation, and q(t) = q_static.
     #[test]

@@ -303,7 +303,7 @@ mod gearbox {
     }
 
     /// The mean of Σ_i F_sp,i (transverse) over a long Hann window equals T_s1/r_bs1 — the sun's
-    /// torque balance in the mean (physics.md §13 item 8) — with the transmission errors on.
+    /// torque balance in the mean (docs/model.md §13 item 8) — with the transmission errors on.
     #[test]
     fn mean_sun_mesh_force_balances_input_torque() {
         let gb = Gearbox::reference();

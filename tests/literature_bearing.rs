@@ -1,11 +1,13 @@
-//! Checks of the short-bearing module `model::bearing` (physics.md §7).
+//! Checks of the short-bearing module `model::bearing` (docs/model.md §7).
 //!
 //! * `literature`: a published textbook example (Friswell et al. 2010).
 //! * `independent`: an independent numerical solution of the short-bearing Reynolds equation,
 //!   the analytical ε → 0 limits, and the identity with the load-normalised [ROSS] forms.
-//! * `regression`: numbers derived in physics.md (§7.3 table, §11.3 self-consistent ε) and the
+//! * `regression`: numbers derived in docs/model.md (§7.3 table, §11.3 self-consistent ε) and the
 //!   ε → load → ε round trip. These pin the implementation; they are not external evidence.
 //! * `frames` and `errors`: frame transformations (§7.5, decisions 3–4) and input validation.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use edgt::model::bearing::{
     BearingError, Coefficients, JournalBearing, attitude_angle, dimensionless, load_function,
@@ -14,7 +16,7 @@ use edgt::model::bearing::{
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 
-/// Differential planet bearing of physics.md §11.3 (d = 80 mm, B = 60 mm, μ = 0.04 Pa s, ψ = 1‰).
+/// Differential planet bearing of docs/model.md §11.3 (d = 80 mm, B = 60 mm, μ = 0.04 Pa s, ψ = 1‰).
 fn planet_bearing() -> JournalBearing {
     JournalBearing {
         diameter: 0.080,
@@ -321,7 +323,7 @@ mod independent {
             panic!("no equilibrium found for eps {eps}");
         }
 
-        /// k_ij = −∂F_i/∂ξ_j and d_ij = −∂F_i/∂ξ'_j (physics.md §7.1) by central differences
+        /// k_ij = −∂F_i/∂ξ_j and d_ij = −∂F_i/∂ξ'_j (docs/model.md §7.1) by central differences
         /// about the static position.
         fn linearise(&self, pos: Vector2<f64>, extent: Extent) -> Coefficients {
             let dx = 1e-5 * self.clearance;
@@ -492,7 +494,7 @@ mod independent {
         assert!(rel(coeffs.d[(1, 1)], damping) < 1e-10);
     }
 
-    /// K* = f·a and D* = f·b with the load-normalised a_ij, b_ij of physics.md §7.2 (the [ROSS]
+    /// K* = f·a and D* = f·b with the load-normalised a_ij, b_ij of docs/model.md §7.2 (the [ROSS]
     /// `calculate_short_stiffness_matrix` / `calculate_short_damping_matrix` forms, which carry
     /// the 1/ε singularity that the §7.3 forms remove), to 1e-12 relative, and the Sommerfeld
     /// number S = (d/B)²/(πf).
@@ -533,7 +535,7 @@ mod independent {
 mod regression {
     use super::*;
 
-    /// Regression table of physics.md §7.3 [DER], columns K*uu, K*uv, K*vu, K*vv, D*uu, D*uv,
+    /// Regression table of docs/model.md §7.3 [DER], columns K*uu, K*uv, K*vu, K*vv, D*uu, D*uv,
     /// D*vv, f(ε). Derived in the notes, not published: compared to the printed digits (half a
     /// unit of the last digit, i.e. ≤ 5e-5 relative for the 5-digit entries).
     #[test]
@@ -567,7 +569,7 @@ mod regression {
         }
     }
 
-    /// Self-consistent ε of the physics.md §11.3 operating-point table [DER, derived in the
+    /// Self-consistent ε of the docs/model.md §11.3 operating-point table [DER, derived in the
     /// notes, not published]. Speeds: 705.8 rad/s (planet) and 217.8 rad/s (star) at
     /// 6000 r/min, scaled linearly with the input speed for 3000 and 500 r/min (the kinematics
     /// are linear). Tolerance: ±0.01 for the two-decimal entries, ±0.001 for the three-decimal

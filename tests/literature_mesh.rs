@@ -1,13 +1,15 @@
-//! Verification of `model::mesh_stiffness` (physics.md §4, §5, §11.1, §13 items 3–4).
+//! Verification of `model::mesh_stiffness` (docs/model.md §4, §5, §11.1, §13 items 3–4).
 //!
 //! The file is split into three groups, and every test says where its expected values come from:
 //! * **A. Independent checks**: brute-force plane-of-action geometry, closed-form identities derived in
-//!   the comments, the claims printed in physics.md §5 about the series accuracy, Parker & Lin's
+//!   the comments, the claims printed in docs/model.md §5 about the series accuracy, Parker & Lin's
 //!   assembly/phasing relations, and one published textbook-type number.
-//! * **B. Values derived in physics.md §11.1**: proposed (not published) gear data; these check that the
+//! * **B. Values derived in docs/model.md §11.1**: proposed (not published) gear data; these check that the
 //!   code reproduces the notes to the printed digits.
 //! * **C. Regression checks**: numbers measured with this implementation (error levels), so that a
 //!   later change that degrades them is noticed.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use edgt::model::mesh_stiffness::{
     HelicalGeometry, MeshError, StiffnessSeries, contact_length_exact, mesh_phases,
@@ -100,7 +102,7 @@ fn assert_printed(x: f64, printed: f64, decimals: i32, what: &str) {
 /// so its Fourier coefficients decay like 1/k² and the series converges *uniformly*: there is no Gibbs
 /// overshoot, and the maximum norm (kinks included in the grid) is the right metric. A rigorous bound
 /// follows from |C_k| ≤ 2/(π²k²ε_αε_β) and Σ_{k>S} 1/k² < 1/S: |error| < 2/(π² S ε_α ε_β). We check
-/// that bound and the brief's requirement max relative error ≤ 2e-3. (physics.md §5 reports 1.3e-4 for
+/// that bound and the brief's requirement max relative error ≤ 2e-3. (docs/model.md §5 reports 1.3e-4 for
 /// (1.62, 1.37); see the regression test C for the measured values.)
 #[test]
 fn series_matches_brute_force_200_harmonics() {
@@ -271,7 +273,7 @@ fn external_path_of_contact_published_exercise() {
     );
 }
 
-/// Test 6, Parker & Lin [PL04] / physics.md §4: with equally spaced planets and the assembly condition
+/// Test 6, Parker & Lin [PL04] / docs/model.md §4: with equally spaced planets and the assembly condition
 /// (Z_s + Z_r)/N ∈ ℤ, γ_r ≡ γ_s (mod 1); with Z_s/N ∈ ℤ all phases vanish. Deterministic sweep over
 /// N = 1..12, sun teeth 12..=80, three ring tooth numbers per sun satisfying the assembly condition,
 /// both sun directions. Also checks the sweep is not vacuous: without the assembly condition the phases
@@ -519,10 +521,10 @@ fn physical_plane_of_action_clipping() {
 }
 
 // =====================================================================================================
-// B. Values derived in physics.md §11.1 (proposed gear set, not published data)
+// B. Values derived in docs/model.md §11.1 (proposed gear set, not published data)
 // =====================================================================================================
 
-/// Test 5 (§11.1; values derived in physics.md, not published): α_n = 20°, β = 25° give
+/// Test 5 (§11.1; values derived in docs/model.md, not published): α_n = 20°, β = 25° give
 /// α_t = 21.880°, β_b = 23.399°; the differential and encased stages' radii, contact and overlap
 /// ratios as printed in the §11.1 table (mm to 2 decimals, ratios to 3, m_t to 4).
 #[test]
@@ -598,7 +600,7 @@ fn section_11_1_geometry() {
     }
 }
 
-/// Test 6 (§11.1 mesh-phasing row; derived in physics.md from [PL04], not published):
+/// Test 6 (§11.1 mesh-phasing row; derived in docs/model.md from [PL04], not published):
 /// differential Z_s = 35, Z_r = 91, N = 3, sun CCW relative to the carrier → γ = 0, 2/3, 1/3 on both
 /// meshes; encased Z_s = 44, Z_r = 106, M = 5, sun s2 clockwise → γ = 0, 0.2, 0.4, 0.6, 0.8.
 #[test]
@@ -627,7 +629,7 @@ fn section_11_1_mesh_phases() {
 // C. Regression checks (error levels measured with this implementation, 20 000-point grid + kinks)
 // =====================================================================================================
 
-/// Measured: S = 200 max relative error 1.23e-4 for (1.62, 1.37) (physics.md §5 reports 1.3e-4, which
+/// Measured: S = 200 max relative error 1.23e-4 for (1.62, 1.37) (docs/model.md §5 reports 1.3e-4, which
 /// this reproduces) and 8.2e-5 … 9.8e-5 for the §11.1 pairs; S = 5 RMS error 8.0e-4 … 1.7e-3 and max
 /// relative error 2.9e-3 … 7.3e-3. Tolerances are the measured values with a 1.5× margin.
 #[test]

@@ -1,7 +1,9 @@
 //! Assembly, statics and modes of the whole train.
 //!
-//! Independent checks (closed forms of physics.md §1.1/§8, Lin & Parker 1999 structure) are in
+//! Independent checks (closed forms of docs/model.md §1.1/§8, Lin & Parker 1999 structure) are in
 //! `mod independent`; structural and regression checks in `mod structure`.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use edgt::model::assembly::{MeshKind, StageId};
 use edgt::model::dofs::{THETA, X, Y};
@@ -39,7 +41,7 @@ fn asymmetry(k: &DMatrix<f64>) -> f64 {
 mod independent {
     use super::*;
 
-    /// physics.md §1.1: i = 1 + u1(1+u2) = 1 + 2.6·(1 + 106/44) = 9.8636…; §11.1 quotes 9.864 and
+    /// docs/model.md §1.1: i = 1 + u1(1+u2) = 1 + 2.6·(1 + 106/44) = 9.8636…; §11.1 quotes 9.864 and
     /// 36.5 % of the power straight through the carrier.
     #[test]
     fn overall_ratio_and_power_split() {
@@ -51,7 +53,7 @@ mod independent {
         assert!((r.direct_power_fraction() - 0.365).abs() < 5e-4);
     }
 
-    /// physics.md §11.1/§11.3 operating-point table (derived there): mesh frequencies 1572.6 / 537.3 Hz
+    /// docs/model.md §11.1/§11.3 operating-point table (derived there): mesh frequencies 1572.6 / 537.3 Hz
     /// at 3000 r/min, 3145.2 / 1074.7 Hz at 6000; differential planet spin 705.8 rad/s and star
     /// planet spin 217.8 rad/s at 6000 r/min; f_m1/f_m2 = Zr1(Zs2+Zr2)/(Zs2 Zr2) = 2.9267.
     #[test]
@@ -76,7 +78,7 @@ mod independent {
         assert!(rel(s.ring2, s.carrier) < 1e-15);
     }
 
-    /// physics.md §8 and §11.3: F_s1 = T_s1/(N r_bs1) = 14.80 kN, F_s2 = 14.70 kN at 3000 r/min, 1 MW;
+    /// docs/model.md §8 and §11.3: F_s1 = T_s1/(N r_bs1) = 14.80 kN, F_s2 = 14.70 kN at 3000 r/min, 1 MW;
     /// every static mesh force equals its stage's value (cyclic symmetry, no errors, mean stiffness).
     #[test]
     fn static_mesh_forces_equal_closed_form() {
@@ -111,7 +113,7 @@ mod independent {
         }
     }
 
-    /// physics.md §1.1, §13 item 5: output torque i·T_s1, pins carry (1+u1)·T_s1, the f2–H sleeve
+    /// docs/model.md §1.1, §13 item 5: output torque i·T_s1, pins carry (1+u1)·T_s1, the f2–H sleeve
     /// u1·u2·T_s1; planet bearing reactions (M_p r_c ω_H², 2F cos α_t) and (0, −2F cos α_t).
     #[test]
     fn torque_split_and_bearing_reactions() {
@@ -152,7 +154,7 @@ mod independent {
         }
     }
 
-    /// Lin & Parker (1999), eqs. for δ_sn, δ_rn (physics.md §3.1), written out independently of the
+    /// Lin & Parker (1999), eqs. for δ_sn, δ_rn (docs/model.md §3.1), written out independently of the
     /// generic n/ρ construction of the assembly: w = cosβ_b·∂δ/∂q with u = r θ.
     #[test]
     fn differential_mesh_gradients_match_lin_parker() {
@@ -194,7 +196,7 @@ mod independent {
         }
     }
 
-    /// Lin & Parker (1999) carrier–planet bearing blocks with isotropic k_p (physics.md §3.1):
+    /// Lin & Parker (1999) carrier–planet bearing blocks with isotropic k_p (docs/model.md §3.1):
     /// carrier–carrier k_p·T_nᵀT_n and carrier–planet −k_p·T_nᵀ, T_n = [[cosψ, sinψ, 0], [−sinψ, cosψ, r_c]]
     /// (decision 9: r_c because the carrier coordinate is an angle).
     #[test]
@@ -228,7 +230,7 @@ mod independent {
     }
 
     /// Lin & Parker (1999) modal structure with isotropic planet springs, the carrier-spring option
-    /// and no gyroscopic terms (physics.md §13 item 6, decision 12): rotational modes are simple,
+    /// and no gyroscopic terms (docs/model.md §13 item 6, decision 12): rotational modes are simple,
     /// translational modes come in pairs and planet modes have multiplicity N−3 per stage.
     #[test]
     fn modal_multiplicities_follow_lin_parker() {
@@ -324,7 +326,7 @@ mod independent {
 mod structure {
     use super::*;
 
-    /// DOF count 19 + 3(N+M) (physics.md §1).
+    /// DOF count 19 + 3(N+M) (docs/model.md §1).
     #[test]
     fn dof_count() {
         for (n, zs, zr) in [
@@ -473,7 +475,7 @@ mod structure {
     }
 
     /// Journal-bearing model: the damped problem is stable at the reference point, and the
-    /// self-consistent mode gives the eccentricities of physics.md §11.3 (3000 r/min, ψ = 1 ‰: 0.34 / 0.48).
+    /// self-consistent mode gives the eccentricities of docs/model.md §11.3 (3000 r/min, ψ = 1 ‰: 0.34 / 0.48).
     #[test]
     fn damped_roots_and_self_consistent_mode() {
         let gb = with(&[

@@ -24,7 +24,7 @@ fn crosscheck(support: PlanetSupport, rpm: f64) {
         .mesh_stats(&sys);
 
     let mut sim = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
-    // Settling: ten decay times of the slowest damped mode (physics.md §0.1 decision 11).
+    // Settling: ten decay times of the slowest damped mode (docs/model.md §0.1 decision 11).
     let settle = 10.0 / modes::slowest_decay_rate(&modes::analyse(&sys).unwrap());
     sim.advance(settle, |_| {}).unwrap();
     // Window: 200 encased mesh periods, Hann-weighted against slow combination-tone beats.

@@ -7,9 +7,10 @@ pub use super::model::SlaveError;
 use super::model::{Model, layout_of};
 use super::variables::{Control, InputId, OutputId, Role, VarType, Variable, rated_input_torque};
 use crate::model::assembly::loaded_flank;
-use crate::model::dofs::THETA;
 use crate::model::kinematics;
-use crate::model::{CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System};
+use crate::model::{
+    CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
+};
 use crate::solve::integrator::{Settings, SimError, Simulator, SpeedMode, State};
 use crate::solve::metrics::GROUPS;
 use nalgebra::DVector;
@@ -831,12 +832,10 @@ impl Slave {
                     let _ = k;
                     0.0
                 }
-                OutputId::LoadSharing(k) => load_sharing(sys, view.forces, k),
+                OutputId::LoadSharing(k) => sys.load_sharing(view.forces, StageId::ALL[k]),
                 OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
                 OutputId::MeshForce(j) => view.forces[j],
-                OutputId::Dte(j) => {
-                    view.deflections[j] * sys.meshes[j].flank / sys.meshes[j].cos_base_helix
-                }
+                OutputId::Dte(j) => sys.transmission_error(j, view.deflections[j]),
                 OutputId::BearingRadial(b) => bearing_force(sys, &view, b)[0],
                 OutputId::BearingTangential(b) => bearing_force(sys, &view, b)[1],
                 OutputId::MeshForceRms(j) => self.stats.rms(j),
@@ -962,11 +961,7 @@ struct Outputs {
 
 /// Rotation of the input sun and the output carrier since the start [rad].
 fn shaft_angles(sys: &System, view: &View) -> [f64; 2] {
-    let l = &sys.layout;
-    [
-        sys.ratios.overall * view.carrier_angle + view.d[l.sun1 + THETA],
-        view.carrier_angle + view.d[l.carrier + THETA],
-    ]
+    sys.shaft_angles(view.carrier_angle, view.d)
 }
 
 /// rms dynamic deviation of mesh group g (metrics.rs definition), 0 without samples:
@@ -988,11 +983,7 @@ fn bearing_force(sys: &System, view: &View, b: usize) -> [f64; 2] {
 }
 
 fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
-    let ratio = sys.ratios.overall;
-    let l = &sys.layout;
-    let (s1, h) = (l.sun1 + THETA, l.carrier + THETA);
-    let input_speed = ratio * view.carrier_speed + view.v[s1];
-    let output_speed = view.carrier_speed + view.v[h];
+    let [input_speed, output_speed] = sys.shaft_speeds(view.carrier_speed, view.v);
     let [input_angle, output_angle] = shaft_angles(sys, view);
     Outputs {
         input_speed,
@@ -1001,28 +992,6 @@ fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
         output_angle,
         output_torque: sys.output_torque(view.d, view.v),
         input_power: input_torque * input_speed,
-    }
-}
-
-/// max |F| over the stage's meshes / |mean F| (statics.rs: max/mean), 0 without load.
-fn load_sharing(sys: &System, forces: &[f64], stage: usize) -> f64 {
-    let id = [
-        crate::model::StageId::Differential,
-        crate::model::StageId::Encased,
-    ][stage];
-    let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
-    for (m, f) in sys.meshes.iter().zip(forces) {
-        if m.stage == id {
-            sum += f;
-            max = max.max(f.abs());
-            n += 1.0;
-        }
-    }
-    let mean = sum / n;
-    if mean != 0.0 && mean.is_finite() {
-        max / mean.abs()
-    } else {
-        0.0
     }
 }
 

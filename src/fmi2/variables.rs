@@ -783,7 +783,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         OutputId::OutputPower,
         "Power delivered into the carrier: output_torque*output_speed.",
     ));
-    for (k, stage) in [StageId::Differential, StageId::Encased].iter().enumerate() {
+    for (k, stage) in StageId::ALL.iter().enumerate() {
         let planets = if k == 0 { n } else { m };
         rows.push(out(
             &format!("static_mesh_force_{}", stage.as_str()),
@@ -808,7 +808,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
         )
         .variability(Variability::Discrete),
     );
-    for (k, stage) in [StageId::Differential, StageId::Encased].iter().enumerate() {
+    for (k, stage) in StageId::ALL.iter().enumerate() {
         let planets = if k == 0 { n } else { m };
         rows.push(out(
             &format!("load_sharing_{}", stage.as_str()),
@@ -828,7 +828,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, String> {
                 "1",
                 OutputId::DynamicDeviation(g),
                 &format!(
-                    "Dynamic deviation S of the {} {} meshes (rms definition of physics.md section 10): \
+                    "Dynamic deviation S of the {} {} meshes (rms definition of the theory manual documentation/model.md, section 10): \
                      sqrt(mean over planets and time of ((F - F_s)/F_s)^2), F_s = static force of the stage \
                      at the current input torque, time-weighted over the internal steps since \
                      statistics_start_time (0 before).",

@@ -1,5 +1,5 @@
 //! Oil-film stiffness and damping of a plain journal bearing: short-bearing (Ocvirk) theory with
-//! the π-film (Gümbel) cavitation condition, physics.md §7 and decisions 3–4 of §0.1.
+//! the π-film (Gümbel) cavitation condition, docs/model.md §7 and decisions 3–4 of §0.1.
 //!
 //! Sources: F. W. Ocvirk, "Short-bearing approximation for full journal bearings", NACA TN 2808
 //! (1952), for the pressure field and the static load; the eight linearised coefficients in the
@@ -15,6 +15,8 @@
 //! journal and bush and turns from u towards v; clockwise rotation is handled by
 //! [`Coefficients::mirrored`] (decision 3). Linearisation (§7.1): F = F0 − K·ξ − D·ξ′ with ξ the
 //! journal displacement from its static position.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
@@ -75,7 +77,7 @@ fn load_function_derivative(eps: f64) -> f64 {
     q / (s * s) + (16.0 - PI * PI) * e2 / (q * s * s) + 4.0 * e2 * q / (s * s * s)
 }
 
-/// Short-bearing load function of physics.md §7.2, f(ε) = ε·√(π²(1−ε²)+16ε²)/(1−ε²)², so that
+/// Short-bearing load function of docs/model.md §7.2, f(ε) = ε·√(π²(1−ε²)+16ε²)/(1−ε²)², so that
 /// the static load is W = μωB³f/(2ψ²d) (Ocvirk 1952). Strictly increasing from 0 to ∞ on (0, 1).
 pub fn load_function(eps: f64) -> Result<f64, BearingError> {
     check_eps(eps)?;
@@ -83,14 +85,14 @@ pub fn load_function(eps: f64) -> Result<f64, BearingError> {
 }
 
 /// Attitude angle φ (rad) between the load line and the line of centres, tanφ = π√(1−ε²)/(4ε)
-/// (physics.md §7.2). The journal is displaced from the load direction by φ in the direction of
+/// (docs/model.md §7.2). The journal is displaced from the load direction by φ in the direction of
 /// rotation; φ → π/2 as ε → 0 and φ → 0 as ε → 1.
 pub fn attitude_angle(eps: f64) -> Result<f64, BearingError> {
     check_eps(eps)?;
     Ok((PI * one_minus_eps2(eps).sqrt()).atan2(4.0 * eps))
 }
 
-/// Sommerfeld number S = μ·N_s·B·d/(W·ψ²) = (d/B)²/(π·f(ε)) with N_s in rev/s (physics.md §7.2).
+/// Sommerfeld number S = μ·N_s·B·d/(W·ψ²) = (d/B)²/(π·f(ε)) with N_s in rev/s (docs/model.md §7.2).
 pub fn sommerfeld(eps: f64, diameter: f64, width: f64) -> Result<f64, BearingError> {
     check_eps(eps)?;
     check_positive("diameter", diameter, "0 < diameter < inf")?;
@@ -108,7 +110,7 @@ pub struct Dimensionless {
     pub d: Matrix2<f64>,
 }
 
-/// K*_ij(ε) and D*_ij(ε) by the closed forms of physics.md §7.3 (equal to f·a_ij and f·b_ij of
+/// K*_ij(ε) and D*_ij(ε) by the closed forms of docs/model.md §7.3 (equal to f·a_ij and f·b_ij of
 /// §7.2, i.e. the ROSS short-bearing matrices times W/c). Regular as ε → 0: K*_uv → π,
 /// K*_vu → −π, D*_uu = D*_vv → 2π, the rest vanish like ε.
 pub fn dimensionless(eps: f64) -> Result<Dimensionless, BearingError> {
@@ -146,7 +148,7 @@ pub struct Coefficients {
 
 impl Coefficients {
     /// Mirror for clockwise relative rotation: flip the signs of the uv and vu terms of K and D
-    /// (physics.md §7.5, decision 3). This is the reflection u → −u of the (u, v) frame.
+    /// (docs/model.md §7.5, decision 3). This is the reflection u → −u of the (u, v) frame.
     pub fn mirrored(&self) -> Coefficients {
         let flip = |m: &Matrix2<f64>| Matrix2::new(m[(0, 0)], -m[(0, 1)], -m[(1, 0)], m[(1, 1)]);
         Coefficients {
@@ -173,7 +175,7 @@ impl Coefficients {
     /// Rotate from the (u, v) bearing frame into a body frame where the load (force the planet
     /// exerts on the pin) has direction `load` (need not be unit; must be non-zero):
     /// v̂ = +load/|load|, û = v̂ rotated by −90°, R = (û v̂) as columns, K_body = R·K·Rᵀ, same for D
-    /// (physics.md §7.5, decision 3).
+    /// (docs/model.md §7.5, decision 3).
     ///
     /// A zero or non-finite `load` has no direction: every entry of the result is then NaN.
     /// Use [`Coefficients::try_oriented`] to get an error instead.
@@ -264,7 +266,7 @@ impl JournalBearing {
         })
     }
 
-    /// Static load the film carries at (ε, ω): W = μωB³f(ε)/(2ψ²d) in N (physics.md §7.2);
+    /// Static load the film carries at (ε, ω): W = μωB³f(ε)/(2ψ²d) in N (docs/model.md §7.2);
     /// ω ≥ 0 is the sum of the surface speeds in rad/s.
     pub fn load_capacity(&self, eps: f64, omega: f64) -> Result<f64, BearingError> {
         self.validate()?;
@@ -279,7 +281,7 @@ impl JournalBearing {
         self.viscosity * self.width.powi(3) / (2.0 * psi * psi * self.diameter)
     }
 
-    /// Self-consistent mode (physics.md §7.4): the ε in (0, max_eps] at which
+    /// Self-consistent mode (docs/model.md §7.4): the ε in (0, max_eps] at which
     /// `load_capacity(ε, ω) = load`. Safeguarded Newton on the strictly increasing, convex f(ε),
     /// kept inside a bisection bracket, to a relative tolerance of 1e-12 on ε.
     /// Errors: `Invalid` for load ≤ 0, ω ≤ 0, max_eps outside (0, 1) or any non-finite input;

@@ -1,8 +1,10 @@
-//! Named degrees of freedom: 19 + 3(N+M) (physics.md §1).
+//! Named degrees of freedom: 19 + 3(N+M) (docs/model.md §1).
 //!
 //! Order: s1, r1, H (x, y, θ each; carrier frame), the N differential planets (ζ radial, η
 //! tangential, θ), g1, f1 (θ), s2, r2 (x, y, θ; fixed frame), the M star planets (ζ, η, θ), g2, f2 (θ).
 //! Every torsional coordinate is an absolute angle perturbation [rad] (decision 9); translations are in m.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 /// Start indices of every body's coordinates.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,5 +1,5 @@
 //! Gear geometry of a stage, speeds of every member, mesh frequencies, torque split and static
-//! loads (physics.md §1.1, §8). Rotation is counter-clockwise positive; the input sun s1 turns CCW.
+//! loads (docs/model.md §1.1, §8). Rotation is counter-clockwise positive; the input sun s1 turns CCW.
 
 use super::mesh_stiffness::{HelicalGeometry, MeshError};
 use super::params::{Gearbox, StageParams};
@@ -72,7 +72,7 @@ pub struct Ratios {
     pub u1: f64,
     /// u2 = Zr2/Zs2
     pub u2: f64,
-    /// Overall ratio i = ω_s1/ω_H = 1 + u1(1 + u2) (physics.md §1.1).
+    /// Overall ratio i = ω_s1/ω_H = 1 + u1(1 + u2) (docs/model.md §1.1).
     pub overall: f64,
 }
 
@@ -93,7 +93,7 @@ impl Ratios {
     }
 }
 
-/// Speeds of all members for an input (sun s1) speed ω_s1 [rad/s] (physics.md §1.1).
+/// Speeds of all members for an input (sun s1) speed ω_s1 [rad/s] (docs/model.md §1.1).
 pub fn speeds(gb: &Gearbox, input_speed: f64) -> Speeds {
     let r = Ratios::new(gb);
     let carrier = input_speed / r.overall;
@@ -121,7 +121,7 @@ pub fn mesh_frequencies(gb: &Gearbox, input_speed: f64) -> (f64, f64) {
     )
 }
 
-/// Static torques [N·m] for input torque T_s1 (no losses, physics.md §1.1).
+/// Static torques [N·m] for input torque T_s1 (no losses, docs/model.md §1.1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Torques {
     pub sun1: f64,
@@ -153,7 +153,7 @@ pub fn input_torque(power: f64, input_speed: f64) -> f64 {
     power / input_speed
 }
 
-/// Static transverse line-of-action force per planet of each stage [N] (physics.md §8):
+/// Static transverse line-of-action force per planet of each stage [N] (docs/model.md §8):
 /// F_s1 = T_s1/(N r_bs1), F_s2 = T_s2/(M r_bs2).
 pub fn static_mesh_forces(
     gb: &Gearbox,

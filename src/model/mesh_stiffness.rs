@@ -1,11 +1,11 @@
 //! Time-varying mesh stiffness from contact length, involute helical geometry and planet mesh phasing.
 //!
-//! * Contact ratios and helical geometry: physics.md §5 with the standard-tooth rules of decision 8
+//! * Contact ratios and helical geometry: docs/model.md §5 with the standard-tooth rules of decision 8
 //!   (§0.1): addendum `h_a = 1.0·m_n`, internal ring tip radius `r_r − m_n`, working transverse pressure
 //!   angle `α_wt = α_t`, no profile shift.
 //! * Stiffness fluctuation: the contact-length Fourier series of M. Maatar & P. Velex, "An analytical
 //!   expression for the time-varying contact length in perfect cylindrical gears: some possible
-//!   applications in gear dynamics", ASME J. Mech. Des. 118(4):586–589, 1996, as re-derived in physics.md
+//!   applications in gear dynamics", ASME J. Mech. Des. 118(4):586–589, 1996, as re-derived in docs/model.md
 //!   §5 (`k(τ) = k0·L(τ − γ)/L̄`). The coefficients here were re-derived independently as the Fourier
 //!   series of the periodised convolution of two indicator functions (see [`contact_length_exact`]) and
 //!   agree with §5. The time origin is that of §5; Maatar & Velex's own origin may differ by a constant
@@ -13,9 +13,11 @@
 //! * Herringbone halves in parallel, with optional apex stagger (§5); split ring = two aligned
 //!   unilateral halves (decision 7), i.e. the single-helix series with that helix's `ε_β`.
 //! * Planet mesh phases: R.G. Parker & J. Lin, "Mesh phasing relationships in planetary and epicyclic
-//!   gears", J. Mech. Des. 126(2):365–370, 2004, in the form of physics.md §4.
+//!   gears", J. Mech. Des. 126(2):365–370, 2004, in the form of docs/model.md §4.
 //!
 //! Angles are in radians, lengths in metres; `τ = t/T_m` is time in mesh periods.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use std::f64::consts::PI;
 
@@ -258,7 +260,7 @@ impl HelicalGeometry {
 }
 
 /// Rejects transverse contact ratios below 1 (or non-finite): the pair would lose contact in the
-/// transverse section, outside what the linear mesh model of physics.md is meant for.
+/// transverse section, outside what the linear mesh model of docs/model.md is meant for.
 fn finish_contact_ratio(eps: f64) -> Result<f64, MeshError> {
     require(
         eps.is_finite() && eps >= 1.0,
@@ -499,7 +501,7 @@ mod tests {
     }
 
     /// Identity check (regression of the algebra): the amplitude–phase evaluation equals the A_k, B_k
-    /// formulas exactly as printed in physics.md §5.
+    /// formulas exactly as printed in docs/model.md §5.
     #[test]
     fn amplitude_form_equals_printed_formulas() {
         for &(ea, eb) in &[(1.62, 1.37), (1.452, 1.85), (1.1, 0.3), (2.7, 3.4)] {

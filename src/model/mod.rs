@@ -11,9 +11,10 @@ pub mod mesh_stiffness;
 pub mod modes;
 pub mod params;
 pub mod statics;
+pub mod system;
 
-pub use assembly::{
-    CarrierSupport, Mesh, MeshKind, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
-    assemble,
-};
+pub use assembly::assemble;
 pub use params::Gearbox;
+pub use system::{
+    CarrierSupport, Mesh, MeshKind, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
+};

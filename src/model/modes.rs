@@ -5,6 +5,8 @@
 //! |ω|/2π of the eigenvalues ω² of M⁻¹K̄ together with arg(ω²) (decision 12: with cross-coupled
 //! bearings K̄ is not symmetric). Damped roots come from the full first-order problem with C,
 //! G and the bearing cross-coupling; a root is unstable when Re λ > 1e-6·|λ|.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use super::assembly::System;
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen, linalg::Schur};

@@ -1,8 +1,10 @@
 //! Gearbox parameter file (TOML, SI units) with validation and `path=value` overrides.
 //!
 //! The shipped `gearboxes/reference.toml` is the proposed substitute for the paper's missing
-//! Table 1 (physics.md §11). Angles are the only non-SI quantities: they are given in degrees
+//! Table 1 (docs/model.md §11). Angles are the only non-SI quantities: they are given in degrees
 //! and the field names say so (`*_deg`).
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -34,7 +36,7 @@ fn out_of_range(field: &str, value: impl ToString, range: &str) -> ParamError {
     }
 }
 
-/// How the oil-film coefficients of a planet bearing are obtained (physics.md §7.3–7.4).
+/// How the oil-film coefficients of a planet bearing are obtained (docs/model.md §7.3–7.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BearingMode {
@@ -152,7 +154,7 @@ impl ToothCoupling {
     }
 }
 
-/// Floating members and shafts between the stages (physics.md §1, §11.3).
+/// Floating members and shafts between the stages (docs/model.md §1, §11.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CouplingParams {
@@ -185,7 +187,7 @@ pub struct ModelOptions {
     pub planet_spring_stiffness: f64,
     /// Isotropic carrier spring of the symmetry-check option [N/m].
     pub carrier_spring_stiffness: f64,
-    /// Coriolis and centripetal terms of the carrier frame (physics.md §3.5).
+    /// Coriolis and centripetal terms of the carrier frame (docs/model.md §3.5).
     pub gyroscopic: bool,
     /// Journal speed below which the oil-film coefficients are held at their value there [rad/s].
     pub min_journal_speed: f64,

@@ -1,8 +1,10 @@
-//! Static solution at mean stiffness without errors (physics.md §8, §13 item 5).
+//! Static solution at mean stiffness without errors (docs/model.md §8, §13 item 5).
 //!
 //! The rigid-body rotation is removed by the constraint (M r)ᵀ q = 0 with a Lagrange
 //! multiplier (exact, §3.6); with balanced torques the multiplier, i.e. the unbalanced torque
 //! the constraint must take, is zero.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use super::assembly::{MeshKind, StageId, System};
 use nalgebra::{DMatrix, DVector, Vector2};
@@ -105,17 +107,17 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
             force: m.report_scale() * m.k0 * m.w.dot(&q),
         })
         .collect();
+    // At rest: the bearing force K Δ (System::bearing_force with zero velocity).
+    let at_rest = vec![0.0; q.len()];
     let bearings: Vec<BearingReaction> = sys
         .planet_bearings
         .iter()
-        .map(|b| {
-            let delta = &b.b * &q;
-            BearingReaction {
-                name: b.name.clone(),
-                stage: b.stage,
-                planet: b.planet,
-                force: b.k * Vector2::new(delta[0], delta[1]),
-            }
+        .enumerate()
+        .map(|(i, b)| BearingReaction {
+            name: b.name.clone(),
+            stage: b.stage,
+            planet: b.planet,
+            force: sys.bearing_force(i, q.as_slice(), &at_rest),
         })
         .collect();
 
@@ -126,15 +128,8 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
         .map(|b| r_c * b.force.y)
         .sum();
     let sleeve_torque = sys.coupling("f2-H").torque(&q);
-    let load_sharing = [StageId::Differential, StageId::Encased].map(|stage| {
-        let f: Vec<f64> = meshes
-            .iter()
-            .filter(|m| m.stage == stage)
-            .map(|m| m.force)
-            .collect();
-        let mean = f.iter().sum::<f64>() / f.len() as f64;
-        f.iter().cloned().fold(f64::MIN, f64::max) / mean
-    });
+    let forces: Vec<f64> = meshes.iter().map(|m| m.force).collect();
+    let load_sharing = StageId::ALL.map(|stage| sys.load_sharing(&forces, stage));
     Ok(StaticSolution {
         q,
         meshes,

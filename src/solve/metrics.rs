@@ -1,4 +1,4 @@
-//! Response metrics of the mesh forces (physics.md §9–§10): mean, RMS, dynamic RMS (of F − mean),
+//! Response metrics of the mesh forces (docs/model.md §9–§10): mean, RMS, dynamic RMS (of F − mean),
 //! extremes, and the dynamic deviations S_e, S_i per stage.
 //!
 //! S (default `rms`) = sqrt( (1/(N·Q)) Σ_i Σ_q ((F_iq − F_s)/F_s)² ) over the N planets of a mesh
@@ -29,7 +29,7 @@ pub struct MeshStats {
     pub mean_abs_deviation: f64,
 }
 
-/// Definition of the dynamic deviation (physics.md §10).
+/// Definition of the dynamic deviation (docs/model.md §10).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Deviation {
     /// RMS of (F − F_s)/F_s.

@@ -8,6 +8,8 @@
 //! milliseconds with the field named instead of after minutes of solving.
 //!
 //! The schema is documented in `studies/README.md`.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use crate::model::params::{Gearbox, apply_override};
 use crate::model::{MeshKind, PlanetSupport};
@@ -61,7 +63,7 @@ pub enum Metric {
     Rms,
     /// RMS of the dynamic part sqrt(mean((F − F̄)²)) [N]: mean over the planets, largest planet.
     RmsDynamic,
-    /// Dynamic deviation S_e / S_i (physics.md §10): the group value over all planets, and the
+    /// Dynamic deviation S_e / S_i (docs/model.md §10): the group value over all planets, and the
     /// largest single-planet value.
     Deviation,
 }
@@ -88,7 +90,7 @@ impl Metric {
         match self {
             Metric::Rms => "RMS mesh force",
             Metric::RmsDynamic => "dynamic RMS mesh force (RMS of F minus its mean)",
-            Metric::Deviation => "dynamic deviation S_e / S_i (physics.md §10)",
+            Metric::Deviation => "dynamic deviation S_e / S_i (docs/model.md §10)",
         }
     }
 

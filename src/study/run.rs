@@ -6,6 +6,8 @@
 //! An operating point whose averaged system is unstable (decision 6) has no steady state: it is
 //! kept with `PointStatus::Unstable` and NaN metrics, so that the CSV and the figure show it
 //! rather than leaving a silent gap.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use super::definition::{Metric, SolverKind, Study};
 use crate::model::modes;
@@ -61,7 +63,7 @@ impl Stat {
 pub struct GroupResult {
     pub rms: Stat,
     pub rms_dynamic: Stat,
-    /// `mean`: the group deviation S of physics.md §10 over all planets and samples;
+    /// `mean`: the group deviation S of docs/model.md §10 over all planets and samples;
     /// `max`: the largest single-planet deviation.
     pub deviation: Stat,
     /// Some mesh force of the group goes below zero (the linear model is outside its validity).
@@ -250,7 +252,7 @@ fn solve_inner(
     let op = OperatingPoint::from_power(gb, speed_rpm, study.power);
     let sys = assemble(gb, &config, &op).map_err(failed)?;
     result.notes = sys.notes.clone();
-    // A harmonic-balance answer for an unstable averaged system means nothing (physics.md §7.4).
+    // A harmonic-balance answer for an unstable averaged system means nothing (docs/model.md §7.4).
     let st = modes::stability(&sys).map_err(failed)?;
     result.max_relative_growth = st.max_relative_growth;
     if st.max_relative_growth > modes::INSTABILITY_THRESHOLD {

@@ -462,7 +462,7 @@ pub fn matrices(a: &ModelArgs) -> Result<Output, Failure> {
         s.meshes.len(),
         System::conventions()
     );
-    let stages = [StageId::Differential, StageId::Encased];
+    let stages = StageId::ALL;
     Ok(Output {
         text,
         json: json!({

@@ -1,5 +1,7 @@
 //! What `steady` (harmonic balance) and `simulate` (time integration) share: mesh summaries,
 //! dynamic deviations, the contact-loss note and the stability check.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use crate::Failure;
 use crate::options::DeviationArg;
@@ -72,7 +74,7 @@ pub fn summary_text(stats: &[MeshStats], def: Deviation) -> String {
 }
 
 /// Whether a mesh force goes below zero (forward drive: the loaded flank is the positive one);
-/// if so a note says that the linear model is outside its validity (physics.md §0.1 decision 2).
+/// if so a note says that the linear model is outside its validity (docs/model.md §0.1 decision 2).
 pub fn contact_loss(stats: &[MeshStats], notes: &mut Vec<String>) -> bool {
     let loss = stats.iter().any(|s| s.min < 0.0);
     contact_loss_note(loss, notes);

@@ -55,7 +55,7 @@ impl Command {
 
 #[derive(Args, Debug)]
 pub struct BearingArgs {
-    /// Eccentricity ratio ε (0 < ε < 1): prints the dimensionless K*, D* of physics.md §7.3
+    /// Eccentricity ratio ε (0 < ε < 1): prints the dimensionless K*, D* of docs/model.md §7.3
     #[arg(long, value_name = "E", conflicts_with_all = ["diameter", "width", "clearance_ratio", "viscosity", "speed", "load"])]
     pub eps: Option<f64>,
     /// Journal diameter d [m]
@@ -115,7 +115,7 @@ pub struct ModelArgs {
     /// Carrier bearing: journal bearing or isotropic spring (model.carrier_spring_stiffness, for symmetry checks)
     #[arg(long = "carrier-bearing", value_enum, default_value_t = SupportArg::Journal)]
     pub carrier_bearing: SupportArg,
-    /// Include the Coriolis and centripetal terms of the carrier frame (physics.md §3.5)
+    /// Include the Coriolis and centripetal terms of the carrier frame (docs/model.md §3.5)
     #[arg(long)]
     pub gyroscopic: bool,
     /// Shaft-line inertia on the input shaft (engine, flywheel, coupling) [kg·m²], attached rigidly to the sun s1

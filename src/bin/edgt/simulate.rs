@@ -53,17 +53,15 @@ impl CsvWriter {
         if let Some(dt) = self.interval {
             self.next += dt;
         }
-        let l = &sys.layout;
-        let input_speed = sys.ratios.overall * v.carrier_speed + v.velocity[l.sun1 + THETA];
-        let output_speed = v.carrier_speed + v.velocity[l.carrier + THETA];
+        let [input_speed, output_speed] = sys.shaft_speeds(v.carrier_speed, v.velocity.as_slice());
         let r = &mut self.row;
         r.clear();
         write!(r, "{:.9e},{input_speed:.9e},{output_speed:.9e}", v.time).unwrap();
         for f in v.mesh_forces {
             write!(r, ",{f:.9e}").unwrap();
         }
-        for (d, m) in v.mesh_deflections.iter().zip(&sys.meshes) {
-            write!(r, ",{:.9e}", d * m.flank / m.cos_base_helix).unwrap();
+        for (j, &d) in v.mesh_deflections.iter().enumerate() {
+            write!(r, ",{:.9e}", sys.transmission_error(j, d)).unwrap();
         }
         let (q, rate) = (v.displacement.as_slice(), v.velocity.as_slice());
         for b in 0..sys.planet_bearings.len() {

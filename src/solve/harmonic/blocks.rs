@@ -2,6 +2,8 @@
 //!
 //! D_pq⁻¹ for every half-box block and the mesh receptances H_pq = Wᵀ D_pq⁻¹ W, by the modal
 //! path (`Modal`, with the (0,0) block as `StaticBlock`) or the direct path (`Direct`).
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use super::cmat::{CMat, mul_real_left};
 use super::eigen::{balance, complex_schur, triangular_eigenvectors};

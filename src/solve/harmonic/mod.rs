@@ -1,5 +1,5 @@
 //! Harmonic-balance ("Fourier series method") steady state of the linear quasi-periodic model
-//! (physics.md §9, §0.1 decisions 6 and 10).
+//! (docs/model.md §9, §0.1 decisions 6 and 10).
 //!
 //! # Problem
 //! `M q'' + (C + G) q' + K(t) q = F + F_e(t)` exactly as in `System::conventions()`. The
@@ -62,6 +62,8 @@
 //! Caveat: the torus averages equal time averages when no combination tone Ω_pq, (p,q) ≠ (0,0),
 //! in the box vanishes (f_m1/f_m2 not a ratio of small integers). For the reference gearbox
 //! f_m1/f_m2 = 6825/2332, far outside any box used.
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 mod blocks;
 mod cmat;

@@ -2,6 +2,8 @@
 //!
 //! Accessors of the steady state, evaluation of q(t) and of the mesh forces, the mesh-force
 //! spectra and the mesh statistics (decision 10).
+//!
+//! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
 use super::spectrum::{Spectrum, TorusGrid};
 use super::{BlockSolver, C, HarmonicOrders, SolveTimings, SteadyState, ZERO};
