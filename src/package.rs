@@ -4,6 +4,7 @@
 //! modelDescription.xml
 //! binaries/linux64/EncasedDifferentialGearbox.so   (a copy of the built cdylib libedgt.so)
 //! documentation/index.html
+//! documentation/model.md                           (the theory manual, docs/model.md)
 //! resources/gearbox.toml                           (the parameter file, verbatim)
 //! ```
 //!
@@ -24,6 +25,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The theory manual, shipped in every FMU's documentation folder.
+pub const THEORY_MANUAL: &str = include_str!("../docs/model.md");
 
 /// File name of the archive written into the output directory.
 pub const FMU_FILE: &str = "EncasedDifferentialGearbox.fmu";
@@ -135,7 +139,7 @@ pub fn package(
     let so = read_library(library)?;
     check_library_guid(library, gearbox_toml, &desc.guid)?;
     let doc = documentation_html(&desc, &gb);
-    let entries: [(String, &[u8], u32); 4] = [
+    let entries: [(String, &[u8], u32); 5] = [
         ("modelDescription.xml".into(), desc.xml.as_bytes(), 0o644),
         (
             format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
@@ -143,6 +147,11 @@ pub fn package(
             0o755,
         ),
         ("documentation/index.html".into(), doc.as_bytes(), 0o644),
+        (
+            "documentation/model.md".into(),
+            THEORY_MANUAL.as_bytes(),
+            0o644,
+        ),
         (
             format!("resources/{GEARBOX_FILE}"),
             gearbox_toml.as_bytes(),
@@ -170,10 +179,15 @@ pub fn package_partner(
     check_library_guid(library, &text, &guid)?;
     let id = kind.model_identifier();
     let doc = partner::documentation_html(kind, &guid);
-    let entries: [(String, &[u8], u32); 4] = [
+    let entries: [(String, &[u8], u32); 5] = [
         ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
         (format!("binaries/linux64/{id}.so"), &so, 0o755),
         ("documentation/index.html".into(), doc.as_bytes(), 0o644),
+        (
+            "documentation/model.md".into(),
+            THEORY_MANUAL.as_bytes(),
+            0o644,
+        ),
         (format!("resources/{PARTNER_FILE}"), text.as_bytes(), 0o644),
     ];
     write_fmu(

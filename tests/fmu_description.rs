@@ -353,13 +353,15 @@ fn package_is_deterministic_and_complete() {
             "modelDescription.xml",
             "binaries/linux64/EncasedDifferentialGearbox.so",
             "documentation/index.html",
+            "documentation/model.md",
             "resources/gearbox.toml",
         ]
     );
+    assert_eq!(e[3].1, edgt::package::THEORY_MANUAL.as_bytes());
     let d = describe(&Gearbox::reference()).unwrap();
     assert_eq!(e[0].1, d.xml.as_bytes());
     assert_eq!(e[1].1, std::fs::read(&lib).unwrap());
-    assert_eq!(e[3].1, REFERENCE_TOML.as_bytes());
+    assert_eq!(e[4].1, REFERENCE_TOML.as_bytes());
     assert_eq!(e[1].2.map(|m| m & 0o777), Some(0o755));
     assert_eq!(e[0].2.map(|m| m & 0o777), Some(0o644));
     let doc = String::from_utf8(e[2].1.clone()).unwrap();

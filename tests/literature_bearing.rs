@@ -539,7 +539,7 @@ mod regression {
     /// D*vv, f(ε). Derived in the notes, not published: compared to the printed digits (half a
     /// unit of the last digit, i.e. ≤ 5e-5 relative for the 5-digit entries).
     #[test]
-    fn physics_md_table_7_3() {
+    fn regression_table_7_3() {
         #[rustfmt::skip]
         let table: [(f64, [&str; 8]); 6] = [
             (0.01, ["0.0800", "3.1416", "-3.1435", "0.0400", "6.2840", "-0.0800", "6.2862", "0.03142"]),
@@ -576,7 +576,7 @@ mod regression {
     /// ones. The two values asked for explicitly are the ψ = 1‰ entries at 6000 r/min:
     /// planet 14.2 kN → 0.11, star 13.6 kN → 0.20.
     #[test]
-    fn physics_md_table_11_3_self_consistent_eps() {
+    fn regression_table_11_3_self_consistent_eps() {
         let planet = planet_bearing();
         let star = JournalBearing {
             diameter: 0.110,

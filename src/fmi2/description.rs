@@ -411,7 +411,10 @@ pub fn documentation_html(desc: &Description, gb: &Gearbox) -> String {
          stiffness; the rigid-body rotation is integrated apart and drives the mesh angles. Each fmi2DoStep covers \
          the communication interval exactly with internal steps h = interval / ceil(interval / h_nominal).</li>\n\
          <li>The simulation starts at fmi2ExitInitializationMode from the static solution at \
-         <code>initial_speed</code> and the current input torques.</li>\n</ul>\n",
+         <code>initial_speed</code> and the current input torques.</li>\n</ul>\n\
+         <p>The theory manual, <a href=\"model.md\">model.md</a> in this folder, derives every equation \
+         with its source, lists the modelling decisions where the paper is silent and the origin of every \
+         parameter of the reference gearbox.</p>\n",
         gb.differential.planets,
         gb.encased.planets,
         ratio,

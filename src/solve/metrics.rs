@@ -199,3 +199,32 @@ impl Accumulator {
             .collect()
     }
 }
+
+/// The measurement window of a settled time integration: samples after `start` are weighted
+/// with the Hann (sin²) window over `length`, so slow beats of the two stages' mesh
+/// frequencies do not bias the averages. One recipe for `edgt simulate` and the studies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HannWindow {
+    pub start: f64,
+    pub length: f64,
+}
+
+impl HannWindow {
+    /// The weight of a sample at time t, `None` before the window starts.
+    pub fn weight(&self, t: f64) -> Option<f64> {
+        (t >= self.start).then(|| {
+            (std::f64::consts::PI * (t - self.start) / self.length)
+                .sin()
+                .powi(2)
+        })
+    }
+}
+
+/// Settling time: `decays` decay times of the slowest damped mode (0 when nothing decays).
+pub fn settle_time(slowest_decay: f64, decays: f64) -> f64 {
+    if slowest_decay.is_finite() && slowest_decay > 0.0 {
+        decays / slowest_decay
+    } else {
+        0.0
+    }
+}

@@ -16,7 +16,7 @@ use crate::solve::harmonic;
 use crate::solve::integrator::{self, SimError, Simulator};
 use crate::solve::metrics::{self, Accumulator, Deviation, GROUPS, MeshStats};
 use rayon::prelude::*;
-use std::f64::consts::PI;
+
 use std::time::Instant;
 
 /// Outcome of one operating point.
@@ -289,11 +289,7 @@ fn time_integrated(
         other => failed(other),
     };
     let mut sim = Simulator::new(gb, config, settings, op).map_err(diverged)?;
-    let settle = if decay.is_finite() {
-        t.settle_decays / decay
-    } else {
-        0.0
-    };
+    let settle = metrics::settle_time(decay, t.settle_decays);
     if settle > 0.0 {
         sim.advance(settle, |_| {}).map_err(diverged)?;
     }
@@ -302,14 +298,15 @@ fn time_integrated(
         .iter()
         .find(|m| m.stage == StageId::Encased)
         .map_or(1.0, |m| m.frequency_hz);
-    let window = t.window_periods / f2;
+    let window = metrics::HannWindow {
+        start: settle,
+        length: t.window_periods / f2,
+    };
     let mut acc = Accumulator::new(sys);
-    sim.advance(window, |v| {
-        // Hann (sin²) weights: slow beats of the two mesh frequencies do not bias the averages.
-        acc.add(
-            v.mesh_forces,
-            (PI * (v.time - settle) / window).sin().powi(2),
-        )
+    sim.advance(window.length, |v| {
+        if let Some(w) = window.weight(v.time) {
+            acc.add(v.mesh_forces, w)
+        }
     })
     .map_err(diverged)?;
     Ok(acc.finish(sys))

@@ -177,3 +177,19 @@ def test_the_shipped_binary_runs_on_old_glibc(fmu, tmp_path):
     assert versions, out.stdout[:500]
     wanted = tuple(int(x) for x in floor.split("."))
     assert max(versions) <= wanted, f"needs GLIBC_{'.'.join(map(str, max(versions)))}"
+
+
+def test_the_shipped_binary_names_no_build_machine_directory(fmu, tmp_path):
+    """build/fmu-binary remaps the cargo home and the checkout (--remap-path-prefix): the shipped
+    library carries no path of the machine that built it."""
+    import os
+    import zipfile
+
+    if not os.environ.get("EDGT_GLIBC_FLOOR"):
+        pytest.skip("EDGT_GLIBC_FLOOR is not set: the FMU under test is a host build")
+    with zipfile.ZipFile(fmu) as z:
+        data = z.read(f"binaries/linux64/{MODEL_IDENTIFIER}.so")
+    cargo_home = os.environ.get("CARGO_HOME", os.path.expanduser("~/.cargo"))
+    for directory in {str(ROOT), cargo_home, os.path.expanduser("~")}:
+        assert directory.encode() + b"/" not in data, directory
+

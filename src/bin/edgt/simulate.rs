@@ -13,7 +13,7 @@ use edgt::model::assembly::loaded_flank;
 use edgt::model::dofs::THETA;
 use edgt::model::kinematics;
 use edgt::solve::integrator::{Settings, SimError, Simulator, SpeedMode, StepView};
-use edgt::solve::metrics::Accumulator;
+use edgt::solve::metrics::{Accumulator, HannWindow};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -211,7 +211,10 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         }
         None => None,
     };
-    let window = a.duration - settle;
+    let window = HannWindow {
+        start: settle,
+        length: a.duration - settle,
+    };
     let mut io_error = None;
     let mut loss = false;
     let mut speed_range = [f64::INFINITY, f64::NEG_INFINITY];
@@ -223,19 +226,17 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         let end = drive.chunk_end(t, a.duration);
         let ([td, tl], [rd, rl]) = drive.base(t);
         sim.set_torque_ramps(td, tl + drive.propeller_torque(omega_out), rd, rl)?;
-        let angle0 = sim.carrier_angle() + sim.displacement()[sys.layout.carrier + THETA];
+        let output_angle = |sim: &Simulator| {
+            sys.shaft_angles(sim.carrier_angle(), sim.displacement().as_slice())[1]
+        };
+        let angle0 = output_angle(&sim);
         let stepped = sim.advance(end - t, |v| {
-            if v.time >= settle {
-                let x = (v.time - settle) / window;
-                acc.add_at(
-                    v.mesh_forces,
-                    (std::f64::consts::PI * x).sin().powi(2),
-                    v.input_torque,
-                );
+            if let Some(w) = window.weight(v.time) {
+                acc.add_at(v.mesh_forces, w, v.input_torque);
             }
             let flank = loaded_flank(v.input_torque);
             loss |= v.mesh_forces.iter().any(|f| f * flank < 0.0);
-            let w = ratio * v.carrier_speed + v.velocity[sys.layout.sun1 + THETA];
+            let w = sys.shaft_speeds(v.carrier_speed, v.velocity.as_slice())[0];
             speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
             if let Some(c) = csv.as_mut() {
                 if let Err(e) = c.row(&sys, v) {
@@ -246,7 +247,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         if stepped.is_err() || end >= a.duration {
             break stepped;
         }
-        let angle1 = sim.carrier_angle() + sim.displacement()[sys.layout.carrier + THETA];
+        let angle1 = output_angle(&sim);
         omega_out = (angle1 - angle0) / (end - t);
         t = end;
     };
