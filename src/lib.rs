@@ -2,10 +2,17 @@
 //! planets (lumped parameters, 19 + 3(N+M) degrees of freedom).
 //!
 //! `model` holds the physics and knows nothing of FMI.
+//!
+//! Cargo feature `tools` (default): the packager (`package`), the parameter studies (`study`)
+//! and the `edgt` command line. The FMU's library is built without it
+//! (`--no-default-features`, build/fmu-binary): it links only the model, the solvers and the
+//! FMI layer.
 
 pub mod fmi2;
 pub mod model;
+#[cfg(feature = "tools")]
 pub mod package;
 pub mod propulsion;
 pub mod solve;
+#[cfg(feature = "tools")]
 pub mod study;

@@ -10,6 +10,8 @@
 //! of the binary and compares the GUIDs, so an XML that does not belong to this binary and
 //! parameter file is refused.
 
+#![forbid(unsafe_code)]
+
 use super::MODEL_IDENTIFIER;
 use super::logger::CATEGORIES;
 use super::variables::{

@@ -3,6 +3,8 @@
 //! (`simulation::Slave`) or one of the propulsion partners (`partner::PartnerSlave`), chosen by
 //! the parameter file in the FMU's resources. Nothing here knows C.
 
+#![forbid(unsafe_code)]
+
 use super::variables::VarType;
 
 /// Why a value or a step was refused.

@@ -7,6 +7,8 @@
 //! Schema: OspModelDescription-1.0.1.xsd of the Open Simulation Platform (namespace below);
 //! units refer to the unit names of the FMU's modelDescription.xml.
 
+#![forbid(unsafe_code)]
+
 use super::description::escape;
 use super::partner::Kind;
 use std::fmt::Write as _;

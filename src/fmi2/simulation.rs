@@ -2,6 +2,8 @@
 //! the integrator state, the running statistics and the snapshot behind FMU states. Nothing
 //! here knows the FMI state machine or C; `instance.rs` calls it after the call-sequence check.
 
+#![forbid(unsafe_code)]
+
 use super::description::Description;
 pub use super::model::SlaveError;
 use super::model::{Model, layout_of};

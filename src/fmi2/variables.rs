@@ -9,6 +9,8 @@
 //! are unique across types; the fixed-size part (inputs, parameters, scalar outputs) comes first
 //! and keeps its value references whatever N and M are.
 
+#![forbid(unsafe_code)]
+
 use crate::model::params::{
     CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, PlanetSupport,
     STIFFNESS, VISCOSITY,

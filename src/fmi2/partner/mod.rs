@@ -3,6 +3,8 @@
 //! FMU is a partner when its resources hold `partner.toml` (`kind = "engine"`, `"propeller"` or
 //! `"hull"`); its variables, modelDescription.xml and GUID come from here.
 
+#![forbid(unsafe_code)]
+
 mod describe;
 mod slave;
 mod table;

@@ -9,8 +9,9 @@
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::instance::{self, Call, Done, FmiError, Instance, guard};
+use super::instance::{self, Done, FmiError, Instance, guard};
 use super::types::*;
+use crate::fmi2::state_machine::Call;
 use std::ffi::CStr;
 use std::panic::catch_unwind;
 
@@ -560,13 +561,13 @@ pub unsafe extern "C" fn edgt_guid(
         }
         // SAFETY: per the contract.
         let text = unsafe { std::ffi::CStr::from_ptr(toml) }.to_string_lossy();
-        let guid = if let Ok(kind) = super::partner::parse_kind(&text) {
-            super::partner::describe(kind).1
+        let guid = if let Ok(kind) = crate::fmi2::partner::parse_kind(&text) {
+            crate::fmi2::partner::describe(kind).1
         } else {
             let Ok(gb) = crate::model::Gearbox::from_toml_str(&text, &[]) else {
                 return -1;
             };
-            let Ok(desc) = super::description::describe(&gb) else {
+            let Ok(desc) = crate::fmi2::description::describe(&gb) else {
                 return -1;
             };
             desc.guid

@@ -10,222 +10,19 @@
 //! There is no global mutable state: everything lives in the `Instance` behind the
 //! `fmi2Component` pointer, so several instances can run in one process and on different threads.
 
-use super::description::{Description, describe};
-use super::fmustate::{self, FmuState};
 use super::logger::{self, CATEGORIES, Category, Switches};
-use super::model::{Model, SlaveError};
-use super::simulation::Slave;
+use super::registry::Registry;
 use super::types::*;
-use super::variables::VarType;
-use crate::model::Gearbox;
+use crate::fmi2::fmustate::FmuState;
+use crate::fmi2::model::{Model, SlaveError};
+use crate::fmi2::resources::load_slave;
+use crate::fmi2::state_machine::{Call, Mode};
+use crate::fmi2::variables::VarType;
 use std::ffi::{CStr, CString};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::PathBuf;
 
 /// Marks a live `Instance` (cleared on free), to catch some stale or foreign pointers.
 const INSTANCE_MAGIC: u64 = 0x4544_4754_494e_5354; // "EDGTINST"
-
-/// The FMI 2.0 Co-Simulation states this FMU can be in (no stepInProgress/stepCanceled: it
-/// never returns fmi2Pending).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Mode {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl Mode {
-    pub const ALL: [Mode; 7] = [
-        Mode::Instantiated,
-        Mode::InitializationMode,
-        Mode::StepComplete,
-        Mode::StepFailed,
-        Mode::Terminated,
-        Mode::Error,
-        Mode::Fatal,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Mode::Instantiated => "instantiated",
-            Mode::InitializationMode => "initializationMode",
-            Mode::StepComplete => "stepComplete",
-            Mode::StepFailed => "stepFailed",
-            Mode::Terminated => "terminated",
-            Mode::Error => "error",
-            Mode::Fatal => "fatal",
-        }
-    }
-
-    const fn bit(self) -> u8 {
-        1 << self as u8
-    }
-}
-
-/// A set of states.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Mask(u8);
-
-impl Mask {
-    const fn of(modes: &[Mode]) -> Mask {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < modes.len() {
-            bits |= modes[i].bit();
-            i += 1;
-        }
-        Mask(bits)
-    }
-
-    pub fn contains(self, m: Mode) -> bool {
-        self.0 & m.bit() != 0
-    }
-
-    fn names(self) -> String {
-        let v: Vec<&str> = Mode::ALL
-            .iter()
-            .filter(|m| self.contains(**m))
-            .map(|m| m.name())
-            .collect();
-        if v.is_empty() {
-            "none".into()
-        } else {
-            v.join(", ")
-        }
-    }
-}
-
-/// The functions that act on an instance.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Call {
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    GetFMUstate,
-    SetFMUstate,
-    FreeFMUstate,
-    SerializedFMUstateSize,
-    SerializeFMUstate,
-    DeSerializeFMUstate,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
-}
-
-use Mode::{
-    Error as Err_, Fatal, InitializationMode as Init, Instantiated as Inst,
-    StepComplete as Complete, StepFailed as Failed, Terminated as Term,
-};
-
-impl Call {
-    pub fn name(self) -> &'static str {
-        match self {
-            Call::SetDebugLogging => "fmi2SetDebugLogging",
-            Call::SetupExperiment => "fmi2SetupExperiment",
-            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
-            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
-            Call::Terminate => "fmi2Terminate",
-            Call::Reset => "fmi2Reset",
-            Call::GetReal => "fmi2GetReal",
-            Call::GetInteger => "fmi2GetInteger",
-            Call::GetBoolean => "fmi2GetBoolean",
-            Call::GetString => "fmi2GetString",
-            Call::SetReal => "fmi2SetReal",
-            Call::SetInteger => "fmi2SetInteger",
-            Call::SetBoolean => "fmi2SetBoolean",
-            Call::SetString => "fmi2SetString",
-            Call::GetFMUstate => "fmi2GetFMUstate",
-            Call::SetFMUstate => "fmi2SetFMUstate",
-            Call::FreeFMUstate => "fmi2FreeFMUstate",
-            Call::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
-            Call::SerializeFMUstate => "fmi2SerializeFMUstate",
-            Call::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
-            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
-            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-            Call::DoStep => "fmi2DoStep",
-            Call::CancelStep => "fmi2CancelStep",
-            Call::GetStatus => "fmi2GetStatus",
-            Call::GetRealStatus => "fmi2GetRealStatus",
-            Call::GetIntegerStatus => "fmi2GetIntegerStatus",
-            Call::GetBooleanStatus => "fmi2GetBooleanStatus",
-            Call::GetStringStatus => "fmi2GetStringStatus",
-        }
-    }
-
-    /// The states a call is allowed in (FMI 2.0.4 §4.2.4 state table for Co-Simulation, as the
-    /// Reference FMUs implement it). Which variables Set* may change in a state is checked per
-    /// variable (`Slave::set`).
-    /// Whether the call writes its own logCalls line with its arguments.
-    pub const fn traces_itself(self) -> bool {
-        matches!(
-            self,
-            Call::SetupExperiment
-                | Call::SetReal
-                | Call::SetInteger
-                | Call::SetRealInputDerivatives
-                | Call::DoStep
-        )
-    }
-
-    pub const fn allowed(self) -> Mask {
-        match self {
-            Call::SetDebugLogging => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
-            Call::SetupExperiment | Call::EnterInitializationMode => Mask::of(&[Inst]),
-            Call::ExitInitializationMode => Mask::of(&[Init]),
-            Call::Terminate => Mask::of(&[Complete, Failed]),
-            Call::Reset => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
-            Call::GetReal
-            | Call::GetInteger
-            | Call::GetBoolean
-            | Call::GetString
-            | Call::GetDirectionalDerivative => Mask::of(&[Init, Complete, Failed, Term, Err_]),
-            Call::SetReal
-            | Call::SetInteger
-            | Call::SetBoolean
-            | Call::SetString
-            | Call::SetRealInputDerivatives => Mask::of(&[Inst, Init, Complete]),
-            Call::GetFMUstate => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
-            Call::SetFMUstate
-            | Call::SerializedFMUstateSize
-            | Call::SerializeFMUstate
-            | Call::DeSerializeFMUstate => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_]),
-            // Freeing memory is always possible (also before fmi2FreeInstance in fatal).
-            Call::FreeFMUstate => Mask::of(&[Inst, Init, Complete, Failed, Term, Err_, Fatal]),
-            Call::GetRealOutputDerivatives => Mask::of(&[Complete, Failed, Term, Err_]),
-            Call::DoStep => Mask::of(&[Complete]),
-            // Only meaningful in stepInProgress, which this FMU never enters.
-            Call::CancelStep => Mask::of(&[]),
-            Call::GetStatus
-            | Call::GetRealStatus
-            | Call::GetIntegerStatus
-            | Call::GetBooleanStatus
-            | Call::GetStringStatus => Mask::of(&[Complete, Failed, Term]),
-        }
-    }
-}
 
 /// How a call ended, short of success.
 #[derive(Debug, Clone, PartialEq)]
@@ -275,7 +72,7 @@ pub struct Instance {
     mode: Mode,
     slave: Box<dyn Model>,
     /// The FMU states this instance handed out (freed with it).
-    states: fmustate::Registry,
+    states: Registry,
 }
 
 impl Instance {
@@ -723,111 +520,15 @@ pub unsafe fn free(c: fmi2Component) {
     }
 }
 
-/// `fmuResourceLocation` → directory: `file:///abs`, `file:/abs` or `file://localhost/abs`,
-/// percent-decoded.
-pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
-    let bad = |why: &str| {
-        format!(
-            "fmuResourceLocation = '{uri}' is not usable: {why} (expected a file URI such as file:///path/to/resources)"
-        )
-    };
-    let rest = match uri.get(..5) {
-        Some(s) if s.eq_ignore_ascii_case("file:") => &uri[5..],
-        _ => return Err(bad("not a file: URI")),
-    };
-    let path = if let Some(after) = rest.strip_prefix("//") {
-        // Authority: empty or localhost.
-        let (host, path) = after.split_at(after.find('/').unwrap_or(after.len()));
-        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(bad(&format!("the host '{host}' is not this machine")));
-        }
-        path
-    } else {
-        rest
-    };
-    if !path.starts_with('/') {
-        return Err(bad("the path is not absolute"));
-    }
-    let mut bytes = Vec::with_capacity(path.len());
-    let raw = path.as_bytes();
-    let mut i = 0;
-    while i < raw.len() {
-        // %XX is decoded; a '%' not followed by two hex digits is taken literally (masters
-        // that do not encode the path pass it so).
-        let hex = (raw[i] == b'%')
-            .then(|| raw.get(i + 1..i + 3))
-            .flatten()
-            .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
-            .and_then(|h| u8::from_str_radix(std::str::from_utf8(h).ok()?, 16).ok());
-        if let Some(byte) = hex {
-            bytes.push(byte);
-            i += 3;
-        } else {
-            bytes.push(raw[i]);
-            i += 1;
-        }
-    }
-    let text = String::from_utf8(bytes).map_err(|_| bad("the decoded path is not UTF-8"))?;
-    // file:///C:/dir on Windows.
-    #[cfg(windows)]
-    let text = match text.as_bytes() {
-        [b'/', d, b':', ..] if d.is_ascii_alphabetic() => text[1..].to_string(),
-        _ => text,
-    };
-    Ok(PathBuf::from(text))
-}
-
-/// Name of the gearbox parameter file inside `resources/`.
-pub const GEARBOX_FILE: &str = "gearbox.toml";
-
-/// Reads `resources/gearbox.toml` and renders the interface it implies.
-/// The model of an FMU's resources: a propulsion partner if they hold `partner.toml`, the
-/// gearbox of `gearbox.toml` otherwise.
-pub fn load_slave(resource_location: &str) -> Result<Box<dyn Model>, String> {
-    let dir = resource_directory(resource_location)?;
-    if dir.join(super::partner::PARTNER_FILE).exists() {
-        return Ok(Box::new(super::partner::load(&dir)?));
-    }
-    let (toml, desc) = load_model(resource_location)?;
-    Ok(Box::new(Slave::new(desc, toml)))
-}
-
-/// The gearbox parameter file of an FMU's resources and its rendered interface.
-pub fn load_model(resource_location: &str) -> Result<(String, Description), String> {
-    let dir = resource_directory(resource_location)?;
-    let path = dir.join(GEARBOX_FILE);
-    // A regular file only: a FIFO or a device of that name would block fmi2Instantiate.
-    match std::fs::metadata(&path) {
-        Ok(m) if !m.is_file() => {
-            return Err(format!(
-                "the gearbox parameter file {} is not a regular file",
-                path.display()
-            ));
-        }
-        _ => {}
-    }
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        format!(
-            "cannot read the gearbox parameter file {}: {e}",
-            path.display()
-        )
-    })?;
-    let gb = Gearbox::from_toml_str(&text, &[]).map_err(|e| {
-        format!(
-            "the gearbox parameter file {} is not valid: {e}",
-            path.display()
-        )
-    })?;
-    let desc = describe(&gb)
-        .map_err(|e| format!("the gearbox in {} cannot be modelled: {e}", path.display()))?;
-    Ok((text, desc))
-}
-
-fn c_text(p: fmi2String) -> Option<String> {
+/// The text of a C string argument, `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to a NUL-terminated string (what FMI 2.0 asks of the master).
+unsafe fn c_text(p: fmi2String) -> Option<String> {
     if p.is_null() {
         None
     } else {
-        // SAFETY: the master passes NUL-terminated strings.
+        // SAFETY: per this function's contract.
         Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     }
 }
@@ -850,7 +551,9 @@ pub unsafe fn instantiate(
     // SAFETY: checked non-NULL; the struct is copied, the master may free its own.
     let callbacks = unsafe { *functions };
     callbacks.logger?;
-    let name_text = c_text(instance_name);
+    // SAFETY (this and the next c_text calls): the master's strings are NULL or NUL-terminated,
+    // which this function's contract passes on.
+    let name_text = unsafe { c_text(instance_name) };
     let name = CString::new(name_text.clone().unwrap_or_default()).unwrap_or_default();
     let refuse = |message: String| {
         logger::send(
@@ -870,10 +573,10 @@ pub unsafe fn instantiate(
             "fmuType = {fmu_type} is not supported: this FMU implements Co-Simulation only (fmi2CoSimulation = 1)"
         ));
     }
-    let Some(guid) = c_text(fmu_guid) else {
+    let Some(guid) = (unsafe { c_text(fmu_guid) }) else {
         return refuse("fmuGUID is NULL".into());
     };
-    let Some(location) = c_text(resource_location) else {
+    let Some(location) = (unsafe { c_text(resource_location) }) else {
         return refuse("fmuResourceLocation is NULL; the FMU needs resources/gearbox.toml".into());
     };
     let slave = match load_slave(&location) {
@@ -894,7 +597,7 @@ pub unsafe fn instantiate(
         log: Switches::initial(logging_on),
         mode: Mode::Instantiated,
         slave,
-        states: fmustate::Registry::default(),
+        states: Registry::default(),
     });
     inst.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));
     Some(inst)
@@ -933,7 +636,9 @@ pub unsafe fn instantiate_guarded(
             // SAFETY: as in `instantiate`: NULL checked, the struct is copied.
             if let Some(callbacks) = unsafe { functions.as_ref() }.copied() {
                 let name =
-                    CString::new(c_text(instance_name).unwrap_or_default()).unwrap_or_default();
+                    // SAFETY: as above.
+                    CString::new(unsafe { c_text(instance_name) }.unwrap_or_default())
+                        .unwrap_or_default();
                 let text = format!(
                     "fmi2Instantiate: internal error ({}); no instance was created",
                     panic_text(&*panic)

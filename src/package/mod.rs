@@ -15,11 +15,13 @@
 //! Deterministic: the same gearbox text and library give the same bytes (fixed entry order,
 //! timestamps 1980-01-01 00:00, permissions 0644/0755, deflate).
 
+pub mod smoke;
+
 use crate::fmi2::MODEL_IDENTIFIER;
 use crate::fmi2::description::{Description, describe, documentation_html};
-use crate::fmi2::instance::GEARBOX_FILE;
 use crate::fmi2::osp;
 use crate::fmi2::partner::{self, Kind, PARTNER_FILE};
+use crate::fmi2::resources::GEARBOX_FILE;
 use crate::model::Gearbox;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -27,7 +29,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 /// The theory manual, shipped in every FMU's documentation folder.
-pub const THEORY_MANUAL: &str = include_str!("../docs/model.md");
+pub const THEORY_MANUAL: &str = include_str!("../../docs/model.md");
 
 /// File name of the archive written into the output directory.
 pub const FMU_FILE: &str = "EncasedDifferentialGearbox.fmu";
@@ -76,7 +78,7 @@ fn check_library_guid(library: &Path, text: &str, guid: &str) -> Result<(), Pack
         path: library.display().to_string(),
         reason,
     };
-    let theirs = crate::fmi2::smoke::library_guid(library, text).map_err(err)?;
+    let theirs = smoke::library_guid(library, text).map_err(err)?;
     if theirs != guid {
         return Err(err(format!(
             "it computes the GUID {theirs} for this resource file, this packager {guid}: it was built from \

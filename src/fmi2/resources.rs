@@ -1,0 +1,111 @@
+//! What an FMU's resources hold: the location URI the master passes to fmi2Instantiate, and the
+//! model it implies (a propulsion partner for `partner.toml`, else the gearbox of
+//! `gearbox.toml` with its rendered interface).
+
+#![forbid(unsafe_code)]
+
+use super::description::{Description, describe};
+use super::model::Model;
+use super::simulation::Slave;
+use crate::model::Gearbox;
+use std::path::PathBuf;
+
+/// `fmuResourceLocation` → directory: `file:///abs`, `file:/abs` or `file://localhost/abs`,
+/// percent-decoded.
+pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
+    let bad = |why: &str| {
+        format!(
+            "fmuResourceLocation = '{uri}' is not usable: {why} (expected a file URI such as file:///path/to/resources)"
+        )
+    };
+    let rest = match uri.get(..5) {
+        Some(s) if s.eq_ignore_ascii_case("file:") => &uri[5..],
+        _ => return Err(bad("not a file: URI")),
+    };
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        // Authority: empty or localhost.
+        let (host, path) = after.split_at(after.find('/').unwrap_or(after.len()));
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return Err(bad(&format!("the host '{host}' is not this machine")));
+        }
+        path
+    } else {
+        rest
+    };
+    if !path.starts_with('/') {
+        return Err(bad("the path is not absolute"));
+    }
+    let mut bytes = Vec::with_capacity(path.len());
+    let raw = path.as_bytes();
+    let mut i = 0;
+    while i < raw.len() {
+        // %XX is decoded; a '%' not followed by two hex digits is taken literally (masters
+        // that do not encode the path pass it so).
+        let hex = (raw[i] == b'%')
+            .then(|| raw.get(i + 1..i + 3))
+            .flatten()
+            .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
+            .and_then(|h| u8::from_str_radix(std::str::from_utf8(h).ok()?, 16).ok());
+        if let Some(byte) = hex {
+            bytes.push(byte);
+            i += 3;
+        } else {
+            bytes.push(raw[i]);
+            i += 1;
+        }
+    }
+    let text = String::from_utf8(bytes).map_err(|_| bad("the decoded path is not UTF-8"))?;
+    // file:///C:/dir on Windows.
+    #[cfg(windows)]
+    let text = match text.as_bytes() {
+        [b'/', d, b':', ..] if d.is_ascii_alphabetic() => text[1..].to_string(),
+        _ => text,
+    };
+    Ok(PathBuf::from(text))
+}
+
+/// Name of the gearbox parameter file inside `resources/`.
+pub const GEARBOX_FILE: &str = "gearbox.toml";
+
+/// Reads `resources/gearbox.toml` and renders the interface it implies.
+/// The model of an FMU's resources: a propulsion partner if they hold `partner.toml`, the
+/// gearbox of `gearbox.toml` otherwise.
+pub fn load_slave(resource_location: &str) -> Result<Box<dyn Model>, String> {
+    let dir = resource_directory(resource_location)?;
+    if dir.join(super::partner::PARTNER_FILE).exists() {
+        return Ok(Box::new(super::partner::load(&dir)?));
+    }
+    let (toml, desc) = load_model(resource_location)?;
+    Ok(Box::new(Slave::new(desc, toml)))
+}
+
+/// The gearbox parameter file of an FMU's resources and its rendered interface.
+pub fn load_model(resource_location: &str) -> Result<(String, Description), String> {
+    let dir = resource_directory(resource_location)?;
+    let path = dir.join(GEARBOX_FILE);
+    // A regular file only: a FIFO or a device of that name would block fmi2Instantiate.
+    match std::fs::metadata(&path) {
+        Ok(m) if !m.is_file() => {
+            return Err(format!(
+                "the gearbox parameter file {} is not a regular file",
+                path.display()
+            ));
+        }
+        _ => {}
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        format!(
+            "cannot read the gearbox parameter file {}: {e}",
+            path.display()
+        )
+    })?;
+    let gb = Gearbox::from_toml_str(&text, &[]).map_err(|e| {
+        format!(
+            "the gearbox parameter file {} is not valid: {e}",
+            path.display()
+        )
+    })?;
+    let desc = describe(&gb)
+        .map_err(|e| format!("the gearbox in {} cannot be modelled: {e}", path.display()))?;
+    Ok((text, desc))
+}
