@@ -253,12 +253,164 @@ impl StageFrame<'_> {
     }
 }
 
-/// Assembles the whole train at an operating point.
+/// One stage as the assembly walks it: where its members sit in q and what the operating point
+/// gives it.
+struct StageAssembly<'a> {
+    id: StageId,
+    frame: StageFrame<'a>,
+    sun: usize,
+    ring: usize,
+    planets: &'a [usize],
+    /// Mesh frequency [Hz].
+    mesh_frequency: f64,
+    /// Static transverse mesh force T/(N r_b) [N].
+    static_force: f64,
+    /// Spin of the planets relative to their pins [rad/s] (the journal speed).
+    planet_spin: f64,
+}
+
+/// What the element functions add to besides the matrices.
+struct Parts {
+    force: DVector<f64>,
+    centrifugal: DVector<f64>,
+    meshes: Vec<Mesh>,
+    planet_bearings: Vec<PlanetBearing>,
+    notes: Vec<String>,
+}
+
+/// Assembles the whole train at an operating point: the elements in a fixed order (bodies,
+/// central supports, carrier bearing, couplings, each stage's meshes and planet bearings,
+/// rotating-frame terms, shaft-line inertias, torques).
 pub fn assemble(
     gb: &Gearbox,
     config: &ModelConfig,
     op: &OperatingPoint,
 ) -> Result<System, AssemblyError> {
+    check_inputs(gb, config, op)?;
+    let d = &gb.differential;
+    let e = &gb.encased;
+    let layout = Layout::new(d.planets as usize, e.planets as usize);
+    let n = layout.len();
+    let g1 = StageGeometry::new(d)?;
+    let g2 = StageGeometry::new(e)?;
+    let ratios = Ratios::new(gb);
+    let speeds = kinematics::speeds(gb, op.input_speed);
+    let omega = speeds.carrier;
+    let (fm1, fm2) = kinematics::mesh_frequencies(gb, op.input_speed);
+    let (fs1, fs2) = kinematics::static_mesh_forces(gb, &g1, &g2, op.input_torque);
+    // The loaded flank of both stages follows the sign of the transmitted (input) torque.
+    let flank = loaded_flank(op.input_torque);
+    let mut parts = Parts {
+        force: DVector::zeros(n),
+        centrifugal: DVector::zeros(n),
+        meshes: Vec::new(),
+        planet_bearings: Vec::new(),
+        notes: Vec::new(),
+    };
+    let mut bld = Builder {
+        n,
+        mass: DMatrix::zeros(n, n),
+        damping: DMatrix::zeros(n, n),
+        stiffness: DMatrix::zeros(n, n),
+        gyroscopic: DMatrix::zeros(n, n),
+        centripetal: DMatrix::zeros(n, n),
+    };
+
+    add_bodies(&mut bld, gb, &layout);
+    add_central_supports(&mut bld, gb, &layout);
+    let carrier_bearing = carrier_bearing(gb, config, omega, &mut parts.notes)?;
+    bld.support(
+        &bld.translation_b(layout.carrier),
+        &carrier_bearing.0,
+        &carrier_bearing.1,
+    );
+    let couplings = add_couplings(&mut bld, gb, &layout);
+    let bearing_loads = planet_bearing_loads(gb, &[g1, g2], op.input_torque, omega);
+    let stages = [
+        StageAssembly {
+            id: StageId::Differential,
+            frame: StageFrame {
+                stage: d,
+                geom: &g1,
+                sense: flank,
+            },
+            sun: layout.sun1,
+            ring: layout.ring1,
+            planets: &layout.planets1,
+            mesh_frequency: fm1,
+            static_force: fs1,
+            planet_spin: speeds.planet_relative,
+        },
+        StageAssembly {
+            id: StageId::Encased,
+            frame: StageFrame {
+                stage: e,
+                geom: &g2,
+                sense: -flank,
+            },
+            sun: layout.sun2,
+            ring: layout.ring2,
+            planets: &layout.planets2,
+            mesh_frequency: fm2,
+            static_force: fs2,
+            planet_spin: speeds.star_planet,
+        },
+    ];
+    for stage in &stages {
+        let load = bearing_loads[stage.id.index()];
+        add_stage(
+            &mut bld, &mut parts, gb, config, &layout, stage, flank, load,
+        )?;
+    }
+    parts.notes.dedup();
+    if config.gyroscopic {
+        add_rotating_frame_terms(&mut bld, gb, &layout, omega);
+    }
+
+    // Shaft-line inertias, after the coupling damping: they belong to the installation, not to
+    // the gearbox, and leave its damping unchanged.
+    bld.mass[(layout.sun1 + THETA, layout.sun1 + THETA)] += config.input_inertia;
+    bld.mass[(layout.carrier + THETA, layout.carrier + THETA)] += config.output_inertia;
+
+    // Torques.
+    parts.force[layout.sun1 + THETA] += op.input_torque;
+    parts.force[layout.carrier + THETA] -= op.load_torque;
+
+    let rigid_body = rigid_body_vector(gb, &layout, &g1);
+    Ok(System {
+        layout,
+        config: *config,
+        operating_point: *op,
+        speeds,
+        ratios,
+        geometry: [g1, g2],
+        mass: bld.mass,
+        damping: bld.damping,
+        gyroscopic: bld.gyroscopic,
+        stiffness: bld.stiffness,
+        centripetal: bld.centripetal,
+        force: parts.force,
+        centrifugal: parts.centrifugal,
+        mesh_angle_per_carrier_angle: [
+            flank * d.sun_teeth as f64 * (ratios.overall - 1.0),
+            flank * e.ring_teeth as f64,
+        ],
+        meshes: parts.meshes,
+        planet_bearings: parts.planet_bearings,
+        couplings,
+        carrier_bearing,
+        rigid_body,
+        static_mesh_force: [fs1, fs2],
+        notes: parts.notes,
+    })
+}
+
+/// Finite speed and torques, non-negative attached inertias, a paper-mode carrier bearing.
+fn check_inputs(
+    gb: &Gearbox,
+    config: &ModelConfig,
+    op: &OperatingPoint,
+) -> Result<(), AssemblyError> {
     if !op.input_speed.is_finite() {
         return Err(AssemblyError::Speed(op.input_speed));
     }
@@ -289,37 +441,12 @@ pub fn assemble(
                 .into(),
         ));
     }
-    let d = &gb.differential;
-    let e = &gb.encased;
-    let n1 = d.planets as usize;
-    let n2 = e.planets as usize;
-    let layout = Layout::new(n1, n2);
-    let n = layout.len();
-    let g1 = StageGeometry::new(d)?;
-    let g2 = StageGeometry::new(e)?;
-    let ratios = Ratios::new(gb);
-    let speeds = kinematics::speeds(gb, op.input_speed);
-    let omega = speeds.carrier;
-    let (fm1, fm2) = kinematics::mesh_frequencies(gb, op.input_speed);
-    let (fs1, fs2) = kinematics::static_mesh_forces(gb, &g1, &g2, op.input_torque);
-    let bearing_loads = planet_bearing_loads(gb, &[g1, g2], op.input_torque, omega);
-    // The loaded flank of both stages follows the sign of the transmitted (input) torque.
-    let flank = loaded_flank(op.input_torque);
-    let zs = gb.model.support_damping_ratio;
-    let mut notes = Vec::new();
+    Ok(())
+}
 
-    let mut bld = Builder {
-        n,
-        mass: DMatrix::zeros(n, n),
-        damping: DMatrix::zeros(n, n),
-        stiffness: DMatrix::zeros(n, n),
-        gyroscopic: DMatrix::zeros(n, n),
-        centripetal: DMatrix::zeros(n, n),
-    };
-    let mut force = DVector::zeros(n);
-    let mut centrifugal = DVector::zeros(n);
-
-    // Bodies.
+/// Masses and inertias of every body and the torsional inertias of the floating members.
+fn add_bodies(bld: &mut Builder, gb: &Gearbox, layout: &Layout) {
+    let (d, e) = (&gb.differential, &gb.encased);
     bld.body(layout.sun1, d.sun.mass, d.sun.inertia);
     bld.body(layout.ring1, d.ring.mass, d.ring.inertia);
     bld.body(layout.carrier, gb.carrier.mass, gb.carrier.inertia);
@@ -340,9 +467,13 @@ pub fn assemble(
     ] {
         bld.mass[(i, i)] += inertia;
     }
+}
 
-    // Isotropic radial supports of the floating suns and rings (fixed to the casing; isotropic, so
-    // the same in the carrier frame).
+/// Isotropic radial supports of the floating suns and rings (fixed to the casing; isotropic, so
+/// the same in the carrier frame).
+fn add_central_supports(bld: &mut Builder, gb: &Gearbox, layout: &Layout) {
+    let (d, e) = (&gb.differential, &gb.encased);
+    let zs = gb.model.support_damping_ratio;
     for (start, body) in [
         (layout.sun1, d.sun),
         (layout.ring1, d.ring),
@@ -354,13 +485,20 @@ pub fn assemble(
         let b = bld.translation_b(start);
         bld.support(&b, &(Matrix2::identity() * k), &(Matrix2::identity() * cd));
     }
+}
 
-    // Carrier bearing No. 15 in the carrier frame.
-    let carrier_bearing = match config.carrier_support {
+/// Stiffness and damping of the carrier bearing No. 15 in the carrier frame.
+fn carrier_bearing(
+    gb: &Gearbox,
+    config: &ModelConfig,
+    omega: f64,
+    notes: &mut Vec<String>,
+) -> Result<(Matrix2<f64>, Matrix2<f64>), AssemblyError> {
+    Ok(match config.carrier_support {
         CarrierSupport::Journal => {
             let jb = journal(&gb.carrier.bearing);
             let label = "carrier bearing";
-            let w = held_journal_speed(omega.abs(), gb, label, &mut notes);
+            let w = held_journal_speed(omega.abs(), gb, label, notes);
             let coeffs = jb
                 .coefficients(gb.carrier.bearing.eccentricity, w)
                 .map_err(|source| AssemblyError::Bearing {
@@ -376,16 +514,17 @@ pub fn assemble(
         }
         CarrierSupport::Spring => {
             let k = gb.model.carrier_spring_stiffness;
-            let cd = damping_coefficient(zs, k, gb.carrier.mass);
+            let cd = damping_coefficient(gb.model.support_damping_ratio, k, gb.carrier.mass);
             (Matrix2::identity() * k, Matrix2::identity() * cd)
         }
-    };
-    {
-        let b = bld.translation_b(layout.carrier);
-        bld.support(&b, &carrier_bearing.0, &carrier_bearing.1);
-    }
+    })
+}
 
-    // Torsional couplings (decision 13: damping from the reduced inertia).
+/// The torsional couplings between floating members and shafts (decision 13: damping from the
+/// reduced inertia of the bodies assembled so far).
+fn add_couplings(bld: &mut Builder, gb: &Gearbox, layout: &Layout) -> Vec<TorsionalCoupling> {
+    let c = &gb.couplings;
+    let zs = gb.model.support_damping_ratio;
     let tors = [
         (
             "r1-g1",
@@ -427,210 +566,213 @@ pub fn assemble(
             damping,
         });
     }
+    couplings
+}
 
-    // Meshes and planet bearings, stage by stage.
-    let mut meshes = Vec::new();
-    let mut planet_bearings = Vec::new();
-    let frames = [
-        (
-            StageId::Differential,
-            StageFrame {
-                stage: d,
-                geom: &g1,
-                sense: flank,
-            },
-            layout.sun1,
-            layout.ring1,
-            &layout.planets1,
-            fm1,
-            fs1,
-            speeds.planet_relative,
-        ),
-        (
-            StageId::Encased,
-            StageFrame {
-                stage: e,
-                geom: &g2,
-                sense: -flank,
-            },
-            layout.sun2,
-            layout.ring2,
-            &layout.planets2,
-            fm2,
-            fs2,
-            speeds.star_planet,
-        ),
-    ];
-    for (stage_id, frame, sun, ring, planets, fm, fs, spin) in frames {
-        let st = frame.stage;
-        let geom = frame.geom;
-        let harmonics = gb.model.stiffness_harmonics;
-        let series_sun = StiffnessSeries::herringbone(
-            geom.contact_ratio_sun,
-            geom.overlap_ratio,
-            harmonics,
-            st.apex_stagger,
-        )?;
-        let series_ring = StiffnessSeries::herringbone(
-            geom.contact_ratio_ring,
-            geom.overlap_ratio,
-            harmonics,
-            st.apex_stagger,
-        )?;
-        let phases = mesh_phases(st.sun_teeth, st.ring_teeth, st.planets, frame.sense > 0.0);
-        let m_sun = st.sun.inertia / geom.sun_base_radius.powi(2);
-        let m_planet = st.planet.inertia / geom.planet_base_radius.powi(2);
-        let m_ring = st.ring.inertia / geom.ring_base_radius.powi(2);
-        let zeta = gb.model.mesh_damping_ratio;
-        let cos_bb = geom.base_helix_angle.cos();
-        for (i, &p) in planets.iter().enumerate() {
-            for (kind, central, k0, series, m_central, phase) in [
-                (
-                    MeshKind::External,
-                    sun,
-                    st.sun_planet_stiffness,
-                    &series_sun,
-                    m_sun,
-                    phases[i].0,
-                ),
-                (
-                    MeshKind::Internal,
-                    ring,
-                    st.ring_planet_stiffness,
-                    &series_ring,
-                    m_ring,
-                    phases[i].1,
-                ),
-            ] {
-                let w = frame.mesh_gradient(n, kind, central, p, i);
-                let cm = damping_coefficient(zeta, k0, reduced(m_central, m_planet));
-                bld.rank_one(&w, k0, cm);
-                meshes.push(Mesh {
-                    name: format!("{}_{}_{}", stage_id.as_str(), kind.as_str(), i + 1),
-                    stage: stage_id,
+/// The meshes and planet bearings of one stage, planet by planet (the sun mesh, the ring mesh,
+/// the bearing).
+#[allow(clippy::too_many_arguments)]
+fn add_stage(
+    bld: &mut Builder,
+    parts: &mut Parts,
+    gb: &Gearbox,
+    config: &ModelConfig,
+    layout: &Layout,
+    stage: &StageAssembly,
+    flank: f64,
+    load: Vector2<f64>,
+) -> Result<(), AssemblyError> {
+    let st = stage.frame.stage;
+    let geom = stage.frame.geom;
+    let harmonics = gb.model.stiffness_harmonics;
+    let series_sun = StiffnessSeries::herringbone(
+        geom.contact_ratio_sun,
+        geom.overlap_ratio,
+        harmonics,
+        st.apex_stagger,
+    )?;
+    let series_ring = StiffnessSeries::herringbone(
+        geom.contact_ratio_ring,
+        geom.overlap_ratio,
+        harmonics,
+        st.apex_stagger,
+    )?;
+    let phases = mesh_phases(
+        st.sun_teeth,
+        st.ring_teeth,
+        st.planets,
+        stage.frame.sense > 0.0,
+    );
+    let m_sun = st.sun.inertia / geom.sun_base_radius.powi(2);
+    let m_planet = st.planet.inertia / geom.planet_base_radius.powi(2);
+    let m_ring = st.ring.inertia / geom.ring_base_radius.powi(2);
+    for (i, &p) in stage.planets.iter().enumerate() {
+        for (kind, central, k0, series, m_central, phase) in [
+            (
+                MeshKind::External,
+                stage.sun,
+                st.sun_planet_stiffness,
+                &series_sun,
+                m_sun,
+                phases[i].0,
+            ),
+            (
+                MeshKind::Internal,
+                stage.ring,
+                st.ring_planet_stiffness,
+                &series_ring,
+                m_ring,
+                phases[i].1,
+            ),
+        ] {
+            let mesh = mesh(
+                bld,
+                gb,
+                stage,
+                MeshSpec {
                     kind,
-                    planet: i + 1,
-                    w,
+                    central,
+                    planet_dof: p,
+                    planet: i,
                     k0,
-                    series: series.clone(),
+                    series,
+                    reduced_mass: reduced(m_central, m_planet),
                     phase,
-                    frequency_hz: fm,
-                    error_amplitude: st.error_amplitude * cos_bb,
-                    error_phase: st.error_phase_deg.to_radians(),
-                    damping: cm,
-                    cos_base_helix: cos_bb,
-                    flank,
-                    static_force: fs,
-                });
-            }
-
-            // Planet bearing: Δ = (ζ, η) − pin, pin = T_i q_H in the carrier frame, fixed in the
-            // encased stage.
-            let psi = frame.planet_angle(i);
-            let mut b = DMatrix::zeros(2, n);
-            b[(0, p + X)] = 1.0;
-            b[(1, p + Y)] = 1.0;
-            let per_speed_squared = if stage_id == StageId::Differential {
-                let h = layout.carrier;
-                b[(0, h + X)] = -psi.cos();
-                b[(0, h + Y)] = -psi.sin();
-                b[(1, h + X)] = psi.sin();
-                b[(1, h + Y)] = -psi.cos();
-                b[(1, h + THETA)] = -geom.centre_distance;
-                st.planet.mass * geom.centre_distance
-            } else {
-                0.0
-            };
-            let load = bearing_loads[usize::from(stage_id == StageId::Encased)];
-            force[p + X] += load.x;
-            centrifugal[p + X] += per_speed_squared;
-            let label = format!("{} planet bearing {}", stage_id.as_str(), i + 1);
-            let (k, dm, eps, w) = match config.planet_support {
-                PlanetSupport::Journal => {
-                    let (coef, eps, w) = planet_bearing_coefficients(
-                        &st.planet_bearing,
-                        spin,
-                        load,
-                        gb,
-                        &label,
-                        &mut notes,
-                    )?;
-                    (coef.k, coef.d, Some(eps), w)
-                }
-                PlanetSupport::Spring => {
-                    let k = gb.model.planet_spring_stiffness;
-                    let cd = damping_coefficient(zs, k, st.planet.mass);
-                    (
-                        Matrix2::identity() * k,
-                        Matrix2::identity() * cd,
-                        None,
-                        spin.abs(),
-                    )
-                }
-            };
-            bld.support(&b, &k, &dm);
-            planet_bearings.push(PlanetBearing {
-                name: label,
-                stage: stage_id,
-                planet: i + 1,
-                b,
-                k,
-                d: dm,
-                eccentricity: eps,
-                journal_speed: w,
-                static_load: load,
-            });
+                },
+                flank,
+            );
+            parts.meshes.push(mesh);
         }
+        add_planet_bearing(bld, parts, gb, config, layout, stage, i, p, load)?;
     }
-    notes.dedup();
+    Ok(())
+}
 
-    if config.gyroscopic {
-        for &start in [layout.sun1, layout.ring1].iter() {
-            let mass = bld.mass[(start + X, start + X)];
-            bld.rotating_frame(start, mass, omega);
-        }
-        bld.rotating_frame(layout.carrier, gb.carrier.mass, omega);
-        for &p in &layout.planets1 {
-            bld.rotating_frame(p, d.planet.mass, omega);
-        }
+/// One mesh's data for `mesh`.
+struct MeshSpec<'a> {
+    kind: MeshKind,
+    central: usize,
+    planet_dof: usize,
+    /// Planet index from 0.
+    planet: usize,
+    k0: f64,
+    series: &'a StiffnessSeries,
+    reduced_mass: f64,
+    phase: f64,
+}
+
+/// A mesh in low-rank form: its gradient w, mean stiffness k0 and damping, added as rank-one
+/// terms (§3.2, §5, §6).
+fn mesh(bld: &mut Builder, gb: &Gearbox, stage: &StageAssembly, m: MeshSpec, flank: f64) -> Mesh {
+    let st = stage.frame.stage;
+    let cos_bb = stage.frame.geom.base_helix_angle.cos();
+    let w = stage
+        .frame
+        .mesh_gradient(bld.n, m.kind, m.central, m.planet_dof, m.planet);
+    let cm = damping_coefficient(gb.model.mesh_damping_ratio, m.k0, m.reduced_mass);
+    bld.rank_one(&w, m.k0, cm);
+    Mesh {
+        name: format!("{}_{}_{}", stage.id.as_str(), m.kind.as_str(), m.planet + 1),
+        stage: stage.id,
+        kind: m.kind,
+        planet: m.planet + 1,
+        w,
+        k0: m.k0,
+        series: m.series.clone(),
+        phase: m.phase,
+        frequency_hz: stage.mesh_frequency,
+        error_amplitude: st.error_amplitude * cos_bb,
+        error_phase: st.error_phase_deg.to_radians(),
+        damping: cm,
+        cos_base_helix: cos_bb,
+        flank,
+        static_force: stage.static_force,
     }
+}
 
-    // Shaft-line inertias, after the coupling damping: they belong to the installation, not to
-    // the gearbox, and leave its damping unchanged.
-    bld.mass[(layout.sun1 + THETA, layout.sun1 + THETA)] += config.input_inertia;
-    bld.mass[(layout.carrier + THETA, layout.carrier + THETA)] += config.output_inertia;
+/// Planet bearing i: Δ = (ζ, η) − pin, the pin at T_i q_H in the carrier frame (differential
+/// stage) or fixed (encased stage); journal-bearing or spring coefficients; its static load
+/// and, for the differential planets, the centrifugal force per Ω².
+#[allow(clippy::too_many_arguments)]
+fn add_planet_bearing(
+    bld: &mut Builder,
+    parts: &mut Parts,
+    gb: &Gearbox,
+    config: &ModelConfig,
+    layout: &Layout,
+    stage: &StageAssembly,
+    i: usize,
+    p: usize,
+    load: Vector2<f64>,
+) -> Result<(), AssemblyError> {
+    let st = stage.frame.stage;
+    let geom = stage.frame.geom;
+    let psi = stage.frame.planet_angle(i);
+    let mut b = DMatrix::zeros(2, bld.n);
+    b[(0, p + X)] = 1.0;
+    b[(1, p + Y)] = 1.0;
+    let per_speed_squared = if stage.id == StageId::Differential {
+        let h = layout.carrier;
+        b[(0, h + X)] = -psi.cos();
+        b[(0, h + Y)] = -psi.sin();
+        b[(1, h + X)] = psi.sin();
+        b[(1, h + Y)] = -psi.cos();
+        b[(1, h + THETA)] = -geom.centre_distance;
+        st.planet.mass * geom.centre_distance
+    } else {
+        0.0
+    };
+    parts.force[p + X] += load.x;
+    parts.centrifugal[p + X] += per_speed_squared;
+    let label = format!("{} planet bearing {}", stage.id.as_str(), i + 1);
+    let (k, dm, eps, w) = match config.planet_support {
+        PlanetSupport::Journal => {
+            let (coef, eps, w) = planet_bearing_coefficients(
+                &st.planet_bearing,
+                stage.planet_spin,
+                load,
+                gb,
+                &label,
+                &mut parts.notes,
+            )?;
+            (coef.k, coef.d, Some(eps), w)
+        }
+        PlanetSupport::Spring => {
+            let k = gb.model.planet_spring_stiffness;
+            let cd = damping_coefficient(gb.model.support_damping_ratio, k, st.planet.mass);
+            (
+                Matrix2::identity() * k,
+                Matrix2::identity() * cd,
+                None,
+                stage.planet_spin.abs(),
+            )
+        }
+    };
+    bld.support(&b, &k, &dm);
+    parts.planet_bearings.push(PlanetBearing {
+        name: label,
+        stage: stage.id,
+        planet: i + 1,
+        b,
+        k,
+        d: dm,
+        eccentricity: eps,
+        journal_speed: w,
+        static_load: load,
+    });
+    Ok(())
+}
 
-    // Torques.
-    force[layout.sun1 + THETA] += op.input_torque;
-    force[layout.carrier + THETA] -= op.load_torque;
-
-    let rigid_body = rigid_body_vector(gb, &layout, &g1);
-    Ok(System {
-        layout,
-        config: *config,
-        operating_point: *op,
-        speeds,
-        ratios,
-        geometry: [g1, g2],
-        mass: bld.mass,
-        damping: bld.damping,
-        gyroscopic: bld.gyroscopic,
-        stiffness: bld.stiffness,
-        centripetal: bld.centripetal,
-        force,
-        centrifugal,
-        mesh_angle_per_carrier_angle: [
-            flank * d.sun_teeth as f64 * (ratios.overall - 1.0),
-            flank * e.ring_teeth as f64,
-        ],
-        meshes,
-        planet_bearings,
-        couplings,
-        carrier_bearing,
-        rigid_body,
-        static_mesh_force: [fs1, fs2],
-        notes,
-    })
+/// Coriolis and centripetal terms of the bodies that translate in the carrier frame (§3.5).
+fn add_rotating_frame_terms(bld: &mut Builder, gb: &Gearbox, layout: &Layout, omega: f64) {
+    for &start in [layout.sun1, layout.ring1].iter() {
+        let mass = bld.mass[(start + X, start + X)];
+        bld.rotating_frame(start, mass, omega);
+    }
+    bld.rotating_frame(layout.carrier, gb.carrier.mass, omega);
+    for &p in &layout.planets1 {
+        bld.rotating_frame(p, gb.differential.planet.mass, omega);
+    }
 }
 
 /// Static force a planet exerts on its pin, in planet (ζ radial, η tangential) coordinates [N],
