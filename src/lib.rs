@@ -9,6 +9,7 @@
 //! FMI layer.
 
 pub mod fmi2;
+pub mod linalg;
 pub mod model;
 #[cfg(feature = "tools")]
 pub mod package;

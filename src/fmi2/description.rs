@@ -14,9 +14,7 @@
 
 use super::MODEL_IDENTIFIER;
 use super::logger::CATEGORIES;
-use super::variables::{
-    Bound, Causality, Initial, Table, UNITS, VarType, Variability, Variable, table,
-};
+use super::variables::{Causality, Initial, Table, UNITS, VarType, Variability, Variable, table};
 use crate::model::Gearbox;
 use crate::model::kinematics::Ratios;
 use sha2::{Digest, Sha256};
@@ -34,8 +32,9 @@ pub struct Description {
     pub xml: String,
 }
 
-/// Table, XML and GUID of a gearbox.
-pub fn describe(gb: &Gearbox) -> Result<Description, String> {
+/// Table, XML and GUID of a gearbox (the table names the meshes and bearings of the assembled
+/// train, so a gearbox that cannot be assembled has no description).
+pub fn describe(gb: &Gearbox) -> Result<Description, crate::model::assembly::AssemblyError> {
     let table = table(gb)?;
     let unsigned = render(&table, gb, "");
     let guid = guid_of(&unsigned);
@@ -145,25 +144,11 @@ pub(crate) fn scalar_variable(x: &mut String, v: &Variable) {
             if let Some(u) = v.display_unit {
                 let _ = write!(x, " displayUnit=\"{}\"", escape(u));
             }
-            // The XML's min/max are inclusive: an exclusive bound is written as the nearest
-            // admissible float, so that every value inside [min, max] is accepted.
-            match v.min {
-                Bound::Inclusive(m) => {
-                    let _ = write!(x, " min=\"{}\"", real(m));
-                }
-                Bound::Exclusive(m) => {
-                    let _ = write!(x, " min=\"{}\"", real(m.next_up()));
-                }
-                Bound::Unbounded => {}
+            if let Some(m) = v.min.value() {
+                let _ = write!(x, " min=\"{}\"", real(m));
             }
-            match v.max {
-                Bound::Inclusive(m) => {
-                    let _ = write!(x, " max=\"{}\"", real(m));
-                }
-                Bound::Exclusive(m) => {
-                    let _ = write!(x, " max=\"{}\"", real(m.next_down()));
-                }
-                Bound::Unbounded => {}
+            if let Some(m) = v.max.value() {
+                let _ = write!(x, " max=\"{}\"", real(m));
             }
             if let Some(s) = v.start {
                 let _ = write!(x, " start=\"{}\"", real(s));

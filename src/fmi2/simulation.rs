@@ -109,6 +109,18 @@ struct LastGood {
 }
 
 impl LastGood {
+    /// Copies the simulator's current state into this buffer (no allocation: the sizes are
+    /// the system's).
+    fn capture(&mut self, sim: &Simulator) {
+        self.time = sim.time();
+        self.carrier_speed = sim.carrier_speed();
+        self.carrier_angle = sim.carrier_angle();
+        self.d.copy_from(sim.displacement());
+        self.v.copy_from(sim.velocity());
+        self.forces.copy_from_slice(sim.mesh_forces());
+        self.deflections.copy_from_slice(sim.mesh_deflections());
+    }
+
     fn of(sim: &Simulator) -> LastGood {
         LastGood {
             time: sim.time(),
@@ -682,13 +694,23 @@ impl Slave {
         let stats = &mut self.stats;
         let sim_start = sim.time();
         let mut previous = sim_start;
-        *last_good = LastGood::of(sim);
-        let mut record = StepRecord {
-            mean_speeds: None,
-            force_max: vec![f64::NEG_INFINITY; mesh_stage.len()],
-            force_min: vec![f64::INFINITY; mesh_stage.len()],
-            contact_loss: false,
-        };
+        last_good.capture(sim);
+        // The last step's record is refilled in place (no allocation per step).
+        let mut record = std::mem::replace(
+            step,
+            StepRecord {
+                mean_speeds: None,
+                force_max: Vec::new(),
+                force_min: Vec::new(),
+                contact_loss: false,
+            },
+        );
+        record.mean_speeds = None;
+        record.force_max.fill(f64::NEG_INFINITY);
+        record.force_min.fill(f64::INFINITY);
+        record.force_max.resize(mesh_stage.len(), f64::NEG_INFINITY);
+        record.force_min.resize(mesh_stage.len(), f64::INFINITY);
+        record.contact_loss = false;
         let result = sim.advance(h, |view| {
             let fs = per_torque.map(|k| k * view.input_torque);
             let flank = loaded_flank(view.input_torque);
@@ -731,8 +753,8 @@ impl Slave {
             ]);
         }
         if record.force_max.iter().any(|f| !f.is_finite()) {
-            record.force_max = end_view.forces.to_vec();
-            record.force_min = end_view.forces.to_vec();
+            record.force_max.copy_from_slice(end_view.forces);
+            record.force_min.copy_from_slice(end_view.forces);
         }
         *step = record;
         match result {

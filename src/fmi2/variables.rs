@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+use crate::model::assembly::AssemblyError;
 use crate::model::params::{
     CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, PlanetSupport,
     STIFFNESS, VISCOSITY,
@@ -68,20 +69,19 @@ pub enum Initial {
     Calculated,
 }
 
-/// One end of the allowed range. The XML can only say `min`/`max` (inclusive); an exclusive
-/// bound is written as the same number and enforced strictly by `Variable::check`.
+/// One end of the allowed range: what the XML's `min`/`max` say (inclusive, as FMI 2.0 defines
+/// them) is exactly what `Variable::check` accepts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {
     Unbounded,
     Inclusive(f64),
-    Exclusive(f64),
 }
 
 impl Bound {
     pub fn value(&self) -> Option<f64> {
         match *self {
             Bound::Unbounded => None,
-            Bound::Inclusive(v) | Bound::Exclusive(v) => Some(v),
+            Bound::Inclusive(v) => Some(v),
         }
     }
 }
@@ -192,17 +192,15 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// "0 < value < 1", "value >= 0", "a finite value", …
+    /// "0 <= value <= 1", "value >= 0", "a finite value", …
     pub fn range_text(&self) -> String {
         let lo = match self.min {
             Bound::Unbounded => None,
             Bound::Inclusive(v) => Some(format!("{v} <=")),
-            Bound::Exclusive(v) => Some(format!("{v} <")),
         };
         let hi = match self.max {
             Bound::Unbounded => None,
             Bound::Inclusive(v) => Some(format!("<= {v}")),
-            Bound::Exclusive(v) => Some(format!("< {v}")),
         };
         let kind = match self.var_type {
             VarType::Real => "a finite value",
@@ -222,12 +220,10 @@ impl Variable {
         let inside_lo = match self.min {
             Bound::Unbounded => true,
             Bound::Inclusive(v) => value >= v,
-            Bound::Exclusive(v) => value > v,
         };
         let inside_hi = match self.max {
             Bound::Unbounded => true,
             Bound::Inclusive(v) => value <= v,
-            Bound::Exclusive(v) => value < v,
         };
         let unit = self.unit.map(|u| format!(" [{u}]")).unwrap_or_default();
         if value.is_finite() && inside_lo && inside_hi {
@@ -399,9 +395,9 @@ impl Rows {
 }
 
 /// Assembled system at the default operating point: the source of mesh and bearing names.
-fn reference_system(gb: &Gearbox) -> Result<System, String> {
+fn reference_system(gb: &Gearbox) -> Result<System, AssemblyError> {
     let op = default_operating_point(gb);
-    assemble(gb, &ModelConfig::default(), &op).map_err(|e| e.to_string())
+    assemble(gb, &ModelConfig::default(), &op)
 }
 
 /// Operating point of the start values: `initial_speed` = 3000 r/min, T_D = 1 MW / ω_in,
@@ -411,7 +407,7 @@ pub fn default_operating_point(gb: &Gearbox) -> OperatingPoint {
 }
 
 /// The variable table of a gearbox.
-pub fn table(gb: &Gearbox) -> Result<Table, String> {
+pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
     use Bound::{Inclusive as In, Unbounded as Un};
     let sys = reference_system(gb)?;
     let op = default_operating_point(gb);
@@ -977,14 +973,6 @@ mod tests {
             t.by_name("input_torque").unwrap().range_text(),
             "-1000000000 <= value <= 1000000000"
         );
-        // The XML's inclusive bounds are what is accepted (no exclusive bound is left).
-        for v in &t.variables {
-            assert!(
-                !matches!(v.min, Bound::Exclusive(_)) && !matches!(v.max, Bound::Exclusive(_)),
-                "{}",
-                v.name
-            );
-        }
         assert_eq!(
             t.by_name("steps_per_period").unwrap().range_text(),
             "2 <= value <= 10000"

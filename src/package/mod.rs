@@ -48,7 +48,7 @@ pub enum PackageError {
 pub fn describe_gearbox(gearbox_toml: &str) -> Result<(Gearbox, Description), PackageError> {
     let gb = Gearbox::from_toml_str(gearbox_toml, &[])
         .map_err(|e| PackageError::Gearbox(e.to_string()))?;
-    let desc = describe(&gb).map_err(PackageError::Gearbox)?;
+    let desc = describe(&gb).map_err(|e| PackageError::Gearbox(e.to_string()))?;
     Ok((gb, desc))
 }
 

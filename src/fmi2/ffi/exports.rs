@@ -503,7 +503,8 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     }
 }
 
-/// The names of the exported functions (for tests and the packager's checks).
+/// The names of the 34 FMI 2.0 Co-Simulation functions this library exports (a test checks
+/// the library's dynamic symbols against it).
 pub const EXPORTED: [&str; 34] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",

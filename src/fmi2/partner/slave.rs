@@ -90,7 +90,7 @@ impl PartnerSlave {
                 let p = self.engine_params();
                 let running = self.value("run") != 0.0;
                 let omega = self.value("shaft_speed");
-                // Start in equilibrium with a propeller at the set-point if turning, else at rest.
+                // Start in equilibrium with a propeller law at the shaft speed if turning, else at rest.
                 let torque = if running && omega.abs() >= p.firing_speed {
                     let load = p.rated_torque() * (omega / p.rated_speed).powi(2) * omega.signum();
                     load.clamp(-p.torque_limit(omega), p.torque_limit(omega))

@@ -9,8 +9,8 @@ use super::cmat::{CMat, mul_real_left};
 use super::eigen::{balance, complex_schur, triangular_eigenvectors};
 use super::problem::Problem;
 use super::{C, HarmonicError, ZERO};
+use crate::linalg::orthogonal_complement;
 use crate::model::System;
-use crate::model::modes::orthogonal_complement;
 use nalgebra::{Cholesky, DMatrix, DVector, linalg::Schur};
 
 pub(super) enum Blocks {

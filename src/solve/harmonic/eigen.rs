@@ -1,8 +1,8 @@
 //! Dense eigen-decomposition helpers of the modal path: the complex Schur form from the real
 //! one, and the eigenvectors of a triangular matrix with their inverse (balancing is
-//! `model::modes::balance`).
+//! `linalg::balance`).
 
-pub(super) use crate::model::modes::balance;
+pub(super) use crate::linalg::balance;
 
 use super::{C, ZERO};
 use nalgebra::DMatrix;

@@ -131,10 +131,16 @@ pub enum SimError {
     #[error("{0}")]
     Invalid(String),
     #[error("model: {0}")]
-    Model(String),
+    Assembly(#[from] crate::model::assembly::AssemblyError),
+    #[error("model: {0}")]
+    Statics(#[from] crate::model::statics::StaticError),
+    /// The natural frequencies the step rule resolves could not be computed.
+    #[error("model: the natural frequencies for the step rule: {0}")]
+    Modal(#[from] crate::model::modes::ModalError),
 }
 
-/// Mesh deflection beyond which the response is declared divergent [m] (≈100× a static deflection).
+/// Mesh deflection beyond which the response is declared divergent [m] (200–1300× the static
+/// mesh deflections of the reference gearbox at rated torque).
 pub const DIVERGENCE_DEFLECTION: f64 = 1e-2;
 /// Internal steps one step plan may take (a guard against a runaway free speed).
 pub const MAX_STEPS_PER_ADVANCE: u64 = 50_000_000;
@@ -309,8 +315,8 @@ impl Simulator {
         op: &OperatingPoint,
     ) -> Result<Simulator, SimError> {
         settings.validate()?;
-        let sys = assemble(gearbox, config, op).map_err(|e| SimError::Model(e.to_string()))?;
-        let stat = statics::solve(&sys).map_err(|e| SimError::Model(e.to_string()))?;
+        let sys = assemble(gearbox, config, op)?;
+        let stat = statics::solve(&sys)?;
         let natural_frequencies = reassembly::natural_frequencies(&sys)?;
         let n = sys.dof();
         let state = State {
@@ -349,8 +355,7 @@ impl Simulator {
         state: State,
     ) -> Result<Simulator, SimError> {
         settings.validate()?;
-        let sys = assemble(gearbox, config, &assembly_point(&state))
-            .map_err(|e| SimError::Model(e.to_string()))?;
+        let sys = assemble(gearbox, config, &assembly_point(&state))?;
         let n = sys.dof();
         if [
             state.d.len(),

@@ -36,7 +36,9 @@ const MODAL_REFRESH: f64 = 0.1;
 /// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
 /// mesh harmonic alone then sets the step).
 pub(super) fn natural_frequencies(sys: &System) -> Result<Vec<f64>, SimError> {
-    Ok(crate::model::modes::natural_frequencies(sys).unwrap_or_default())
+    // A failed eigen-solve is an error, not an empty modal band (which would silently drop
+    // the resolved natural frequencies from the step rule).
+    Ok(crate::model::modes::natural_frequencies(sys)?)
 }
 
 /// |now − then| beyond `tol` × max(|now|, |then|, floor).
@@ -138,12 +140,10 @@ impl Simulator {
             input_torque,
             load_torque,
         };
-        let model_error = |e: &dyn std::fmt::Display| SimError::Model(e.to_string());
-        let sys = assemble(&self.gearbox, &self.config, &point).map_err(|e| model_error(&e))?;
+        let sys = assemble(&self.gearbox, &self.config, &point)?;
         let force = self.force_now(t, omega).clone();
-        let old_static =
-            statics::elastic_deflection(&self.sys, &force).map_err(|e| model_error(&e))?;
-        let new_static = statics::elastic_deflection(&sys, &force).map_err(|e| model_error(&e))?;
+        let old_static = statics::elastic_deflection(&self.sys, &force)?;
+        let new_static = statics::elastic_deflection(&sys, &force)?;
         let d = self.core.displacement() + (new_static - old_static);
         let v = self.core.velocity().clone();
 
