@@ -1,6 +1,9 @@
 //! `edgt package`: the command-line contract (paths, JSON, the default library next to the
 //! executable, clear errors).
 
+mod common;
+use common::library;
+
 use edgt::fmi2::description::describe;
 use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;
@@ -15,15 +18,6 @@ fn tmp(tag: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-/// The cdylib cargo built with the library (see tests/fmu_importer.rs).
-fn library() -> PathBuf {
-    std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libedgt.so")
 }
 
 fn run(exe: &Path, args: &[&str]) -> (i32, Value) {

@@ -5,6 +5,9 @@
 //!
 //! The XSD check itself runs in tests/python/test_fmu.py (fmpy validate, fmutool -check, xmllint).
 
+mod common;
+use common::library;
+
 use edgt::fmi2::description::{describe, guid_of, render};
 use edgt::fmi2::exports::EXPORTED;
 use edgt::fmi2::variables::{Causality, Role, UNITS};
@@ -16,17 +19,6 @@ use std::collections::{BTreeSet, HashSet};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
-
-/// The cdylib cargo built with the library (see tests/fmu_importer.rs).
-fn library() -> PathBuf {
-    let lib = std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libedgt.so");
-    assert!(lib.exists(), "{} is missing", lib.display());
-    lib
-}
 
 fn tmp(tag: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR"))

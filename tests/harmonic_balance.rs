@@ -7,6 +7,9 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
+mod common;
+use common::rel;
+
 use edgt::model::assembly::{MeshKind, StageId};
 use edgt::model::{
     Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System, assemble, params, statics,
@@ -36,10 +39,6 @@ fn system(gb: &Gearbox, support: PlanetSupport, rpm: f64) -> System {
 
 fn reference(support: PlanetSupport, rpm: f64) -> System {
     system(&Gearbox::reference(), support, rpm)
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
 }
 
 /// Constant mesh stiffness (all Fourier coefficients of k/k0 set to zero).

@@ -9,6 +9,9 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
+mod common;
+use common::rel;
+
 use edgt::model::bearing::{
     BearingError, Coefficients, JournalBearing, attitude_angle, dimensionless, load_function,
     sommerfeld,
@@ -46,10 +49,6 @@ fn assert_matrix_close(a: &Matrix2<f64>, b: &Matrix2<f64>, rtol: f64, what: &str
         "{what}: relative error {:.3e} > {rtol:e}\n got {a}\n want {b}",
         err / scale
     );
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
 }
 
 mod literature {

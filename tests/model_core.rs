@@ -5,6 +5,9 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
+mod common;
+use common::rel;
+
 use edgt::model::assembly::{MeshKind, StageId};
 use edgt::model::dofs::{THETA, X, Y};
 use edgt::model::{
@@ -28,10 +31,6 @@ fn springs() -> ModelConfig {
         gyroscopic: false,
         ..ModelConfig::default()
     }
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
 }
 
 fn asymmetry(k: &DMatrix<f64>) -> f64 {

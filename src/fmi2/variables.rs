@@ -866,11 +866,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             ),
         ));
     }
-    let bearings: Vec<String> = sys
-        .planet_bearings
-        .iter()
-        .map(|b| format!("{}_{}", b.stage.as_str(), b.planet))
-        .collect();
+    let bearings: Vec<String> = sys.planet_bearings.iter().map(|b| b.output_key()).collect();
     for (i, name) in bearings.iter().enumerate() {
         rows.push(out(
             &format!("bearing_force_{name}_radial"),

@@ -201,6 +201,14 @@ pub struct PlanetBearing {
     pub static_load: Vector2<f64>,
 }
 
+impl PlanetBearing {
+    /// `{stage}_{planet}`, e.g. `encased_3`: the name its outputs carry
+    /// (`bearing_force_{stage}_{planet}_radial`, `_tangential`) in the FMU and the CSV.
+    pub fn output_key(&self) -> String {
+        format!("{}_{}", self.stage.as_str(), self.planet)
+    }
+}
+
 /// A torsional spring-damper κ(θ_a − θ_b) between two angle DOFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TorsionalCoupling {

@@ -42,3 +42,24 @@ pub fn gearbox_with(overrides: &[&str]) -> edgt::model::Gearbox {
     edgt::model::Gearbox::from_toml_str(edgt::model::params::REFERENCE_TOML, &o)
         .expect("valid overrides")
 }
+
+/// |a − b| / |b| (b = 0 is treated as 1e-300).
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+/// The cdylib cargo built with the library for this test run: `target/<profile>/deps/libedgt.so`,
+/// next to the test executable (only `cargo build` copies it up, so that copy may be stale).
+pub fn library() -> std::path::PathBuf {
+    let lib = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libedgt.so");
+    assert!(
+        lib.exists(),
+        "{} is missing: cargo builds it with the library (crate-type cdylib)",
+        lib.display()
+    );
+    lib
+}

@@ -15,48 +15,17 @@ use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::{FmiImport, FmiInstance};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, Once, OnceLock};
+use std::sync::OnceLock;
 
 pub const ID: &str = "EncasedDifferentialGearbox";
 
-// ---------------------------------------------------------------------------------------------
-// Log capture: the importer's logger forwards every FMU message to `log` with the instance name
-// as target.
+#[path = "../common/capture.rs"]
+mod capture;
+pub use capture::messages;
 
-struct Capture;
-static LOG: Mutex<Vec<(String, log::Level, String)>> = Mutex::new(Vec::new());
-static CAPTURE: Capture = Capture;
-
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, r: &log::Record) {
-        if r.module_path() == Some("logger") {
-            LOG.lock()
-                .unwrap()
-                .push((r.target().to_string(), r.level(), r.args().to_string()));
-        }
-    }
-    fn flush(&self) {}
-}
-
+/// Installs the log capture (the importer's logger forwards to `log`).
 pub fn init_log() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&CAPTURE).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-}
-
-/// Messages logged so far by the instance called `name`.
-pub fn messages(name: &str) -> Vec<String> {
-    LOG.lock()
-        .unwrap()
-        .iter()
-        .filter(|(t, _, _)| t == name)
-        .map(|(_, _, m)| m.clone())
-        .collect()
+    capture::install();
 }
 
 pub fn last_message(name: &str) -> String {
@@ -66,19 +35,9 @@ pub fn last_message(name: &str) -> String {
 // ---------------------------------------------------------------------------------------------
 // Packaging and import.
 
-/// The cdylib cargo built with the library for this test run. Cargo compiles the lib once with
-/// both crate types (cdylib, rlib) into `target/<profile>/deps/`, next to this test executable;
-/// only `cargo build` copies it up to `target/<profile>/libedgt.so`, which may be stale here.
-pub fn library() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let lib = exe.parent().unwrap().join("libedgt.so");
-    assert!(
-        lib.exists(),
-        "{} is missing: cargo builds it with the library (crate-type cdylib)",
-        lib.display()
-    );
-    lib
-}
+#[path = "../common/mod.rs"]
+mod common;
+pub use common::library;
 
 /// Packages `toml` into CARGO_TARGET_TMPDIR/fmu_importer/<tag>/.
 pub fn package(tag: &str, toml: &str) -> PathBuf {

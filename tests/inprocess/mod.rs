@@ -10,39 +10,13 @@ use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, Once};
 
-struct Capture;
-static LOG: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
-static CAPTURE: Capture = Capture;
-
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, r: &log::Record) {
-        LOG.lock()
-            .unwrap()
-            .push((r.target().to_string(), r.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-pub fn messages(name: &str) -> Vec<String> {
-    LOG.lock()
-        .unwrap()
-        .iter()
-        .filter(|(t, _)| t == name)
-        .map(|(_, m)| m.clone())
-        .collect()
-}
+#[path = "../common/capture.rs"]
+mod capture;
+pub use capture::messages;
 
 pub fn callbacks() -> fmi2CallbackFunctions {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&CAPTURE).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
+    capture::install();
     // SAFETY: the shim has the fmi2CallbackLogger signature (status as a C int).
     let logger = unsafe {
         std::mem::transmute::<

@@ -1,7 +1,8 @@
 //! The commands: each returns text, a JSON object and notes for stderr.
 
 use crate::Failure;
-use crate::options::{BearingArgs, ModelArgs, SupportArg};
+use crate::options::{BearingArgs, DEFAULT_CONFIG, ModelArgs, SupportArg};
+use crate::output::Output;
 use edgt::model::bearing::{self, JournalBearing};
 use edgt::model::{
     self, CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
@@ -10,14 +11,6 @@ use edgt::model::{
 use nalgebra::{DMatrix, DVector, Matrix2};
 use serde_json::{Value, json};
 use std::fmt::Write;
-
-pub struct Output {
-    pub text: String,
-    pub json: Value,
-    pub notes: Vec<String>,
-    /// Exit status: 0, or 3 for an unstable operating point reported as data.
-    pub status: u8,
-}
 
 fn fail(message: impl Into<String>) -> Failure {
     Failure {
@@ -204,7 +197,7 @@ pub fn prepare(a: &ModelArgs) -> Result<Prepared, Failure> {
 /// Like `prepare`, at any finite speed (zero: from rest, negative: astern) and, if given, with
 /// explicit (input, load) torques instead of the constant-power ones.
 pub fn prepare_at(a: &ModelArgs, torques: Option<(f64, f64)>) -> Result<Prepared, Failure> {
-    let gearbox = if a.config.as_os_str() == "gearboxes/reference.toml" && !a.config.exists() {
+    let gearbox = if a.config.as_os_str() == DEFAULT_CONFIG && !a.config.exists() {
         Gearbox::from_toml_str(model::params::REFERENCE_TOML, &a.set)?
     } else {
         Gearbox::load(&a.config, &a.set)?

@@ -6,30 +6,18 @@
 mod commands;
 mod dynamics;
 mod options;
+mod output;
 mod package_cmd;
 mod schedule;
 mod simulate;
 mod steady;
 mod study_cmd;
 
+pub use output::Failure;
+
 use clap::Parser;
 use options::{Cli, Command};
 use std::process::ExitCode;
-
-/// A failure with its exit status (1: invalid input or model error; 3: unstable or diverged).
-pub struct Failure {
-    pub message: String,
-    pub status: u8,
-}
-
-impl<E: std::fmt::Display> From<E> for Failure {
-    fn from(e: E) -> Self {
-        Failure {
-            message: e.to_string(),
-            status: 1,
-        }
-    }
-}
 
 fn main() -> ExitCode {
     let json_requested = std::env::args().any(|a| a == "--json");

@@ -3,8 +3,6 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
-pub use crate::study_cmd::StudyArgs;
-
 #[derive(Parser, Debug)]
 #[command(
     name = "edgt",
@@ -35,7 +33,7 @@ pub enum Command {
     /// Time integration (generalized-alpha) from the static state: mesh-force summary and time histories
     Simulate(SimulateArgs),
     /// Package the FMI 2.0 Co-Simulation FMU EncasedDifferentialGearbox.fmu (or, with --description-only, its modelDescription.xml)
-    Package(crate::package_cmd::PackageArgs),
+    Package(PackageArgs),
     /// Parameter study over a speed range (studies/*.toml): tidy CSV and a four-panel PNG/SVG per study
     Study(StudyArgs),
 }
@@ -91,7 +89,7 @@ pub enum SupportArg {
 #[derive(Args, Debug)]
 pub struct ModelArgs {
     /// Gearbox parameter file (TOML, SI units); the built-in reference gearbox when the default path is absent
-    #[arg(long, value_name = "FILE", default_value = "gearboxes/reference.toml")]
+    #[arg(long, value_name = "FILE", default_value = DEFAULT_CONFIG)]
     pub config: PathBuf,
     /// Input (sun s1) speed [r/min] (simulate: also 0, from rest, and negative, astern)
     #[arg(
@@ -231,4 +229,52 @@ pub struct SimulateArgs {
     /// Interval at which the propeller law is re-evaluated [s]
     #[arg(long, value_name = "S", default_value_t = 1e-4)]
     pub control_interval: f64,
+}
+
+/// The parameter file the commands read by default.
+pub const DEFAULT_CONFIG: &str = "gearboxes/reference.toml";
+
+#[derive(Args, Debug)]
+pub struct PackageArgs {
+    /// Gearbox parameter file (TOML, SI units), shipped as resources/gearbox.toml; the built-in reference gearbox when the default path is absent
+    #[arg(long, value_name = "FILE", default_value = DEFAULT_CONFIG)]
+    pub config: PathBuf,
+    /// Directory to write EncasedDifferentialGearbox.fmu (or modelDescription.xml) into
+    #[arg(long, value_name = "DIR", default_value = ".")]
+    pub out: PathBuf,
+    /// The built cdylib to ship as binaries/linux64/EncasedDifferentialGearbox.so (default: libedgt.so next to this executable, e.g. target/release/libedgt.so)
+    #[arg(long, value_name = "PATH")]
+    pub library: Option<PathBuf>,
+    /// Write only DIR/modelDescription.xml (no library needed)
+    #[arg(long)]
+    pub description_only: bool,
+    /// Also write the propulsion partners Engine.fmu, Propeller.fmu and Hull.fmu (the same library; examples/propulsion)
+    #[arg(long, conflicts_with = "description_only")]
+    pub partners: bool,
+    /// Print one JSON object on stdout
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct StudyArgs {
+    /// Study file(s), TOML (schema: studies/README.md)
+    #[arg(
+        value_name = "FILE",
+        required_unless_present = "all",
+        conflicts_with = "all"
+    )]
+    pub files: Vec<PathBuf>,
+    /// Run every shipped study (studies/*.toml)
+    #[arg(long)]
+    pub all: bool,
+    /// Output folder for {study}.csv, {study}.png and {study}.svg (created if missing)
+    #[arg(long, value_name = "DIR", default_value = "out/studies")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores); the results do not depend on it
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Print one JSON summary object on stdout
+    #[arg(long)]
+    pub json: bool,
 }

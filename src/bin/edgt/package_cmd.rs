@@ -5,8 +5,8 @@
 //! top of the repository is regenerated: `edgt package --description-only --out .`).
 
 use crate::Failure;
-use crate::commands::Output;
-use clap::Args;
+use crate::options::{DEFAULT_CONFIG, PackageArgs};
+use crate::output::Output;
 use edgt::fmi2::MODEL_IDENTIFIER;
 use edgt::fmi2::osp;
 use edgt::fmi2::partner::Kind;
@@ -14,30 +14,6 @@ use edgt::model::params::REFERENCE_TOML;
 use edgt::package::{describe_gearbox, package as write_fmu, package_partner};
 use serde_json::json;
 use std::path::{Path, PathBuf};
-
-const DEFAULT_CONFIG: &str = "gearboxes/reference.toml";
-
-#[derive(Args, Debug)]
-pub struct PackageArgs {
-    /// Gearbox parameter file (TOML, SI units), shipped as resources/gearbox.toml; the built-in reference gearbox when the default path is absent
-    #[arg(long, value_name = "FILE", default_value = DEFAULT_CONFIG)]
-    pub config: PathBuf,
-    /// Directory to write EncasedDifferentialGearbox.fmu (or modelDescription.xml) into
-    #[arg(long, value_name = "DIR", default_value = ".")]
-    pub out: PathBuf,
-    /// The built cdylib to ship as binaries/linux64/EncasedDifferentialGearbox.so (default: libedgt.so next to this executable, e.g. target/release/libedgt.so)
-    #[arg(long, value_name = "PATH")]
-    pub library: Option<PathBuf>,
-    /// Write only DIR/modelDescription.xml (no library needed)
-    #[arg(long)]
-    pub description_only: bool,
-    /// Also write the propulsion partners Engine.fmu, Propeller.fmu and Hull.fmu (the same library; examples/propulsion)
-    #[arg(long, conflicts_with = "description_only")]
-    pub partners: bool,
-    /// Print one JSON object on stdout
-    #[arg(long)]
-    pub json: bool,
-}
 
 fn fail(message: String) -> Failure {
     Failure { message, status: 1 }

@@ -2,11 +2,12 @@
 //! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
 
 use crate::Failure;
-use crate::commands::{Output, operating_json, prepare_at};
+use crate::commands::{operating_json, prepare_at};
 use crate::dynamics::{
     contact_loss_note, deviation, deviation_json, meshes_json, stability, summary_text,
 };
 use crate::options::{SimulateArgs, SpeedModeArg};
+use crate::output::Output;
 use crate::schedule::{Drive, Schedule};
 use edgt::model::System;
 use edgt::model::assembly::loaded_flank;
@@ -38,7 +39,7 @@ fn csv_header(sys: &System) -> String {
         write!(h, ",dte_{}", m.name).unwrap();
     }
     for b in &sys.planet_bearings {
-        let base = format!("bearing_force_{}_{}", b.stage.as_str(), b.planet);
+        let base = format!("bearing_force_{}", b.output_key());
         write!(h, ",{base}_radial,{base}_tangential").unwrap();
     }
     h.push_str(",input_torque,load_torque,output_torque");

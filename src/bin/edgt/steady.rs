@@ -1,11 +1,12 @@
 //! `steady`: periodic steady state by harmonic balance.
 
 use crate::Failure;
-use crate::commands::{Output, operating_json, prepare};
+use crate::commands::{operating_json, prepare};
 use crate::dynamics::{
     contact_loss, deviation, deviation_json, meshes_json, stability, summary_text,
 };
 use crate::options::SteadyArgs;
+use crate::output::Output;
 use edgt::solve::harmonic::{self, HarmonicOrders};
 use serde_json::json;
 use std::fmt::Write as _;

@@ -2,37 +2,14 @@
 //! one four-panel figure (PNG and SVG) per study.
 
 use crate::Failure;
-use crate::commands::Output;
-use clap::Args;
+use crate::options::StudyArgs;
+use crate::output::Output;
 use edgt::study::{self, PointStatus, Study, definition, run};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-#[derive(Args, Debug)]
-pub struct StudyArgs {
-    /// Study file(s), TOML (schema: studies/README.md)
-    #[arg(
-        value_name = "FILE",
-        required_unless_present = "all",
-        conflicts_with = "all"
-    )]
-    pub files: Vec<PathBuf>,
-    /// Run every shipped study (studies/*.toml)
-    #[arg(long)]
-    pub all: bool,
-    /// Output folder for {study}.csv, {study}.png and {study}.svg (created if missing)
-    #[arg(long, value_name = "DIR", default_value = "out/studies")]
-    pub out: PathBuf,
-    /// Worker threads (default: all cores); the results do not depend on it
-    #[arg(long, value_name = "N")]
-    pub jobs: Option<usize>,
-    /// Print one JSON summary object on stdout
-    #[arg(long)]
-    pub json: bool,
-}
 
 /// `studies/` of the current folder, else of the package this binary was built from.
 fn shipped() -> Result<Vec<PathBuf>, Failure> {
