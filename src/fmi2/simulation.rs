@@ -575,11 +575,7 @@ impl Slave {
                 "the assembled meshes differ from the variable table (internal error)".into(),
             ));
         }
-        let mesh_stage = sys
-            .meshes
-            .iter()
-            .map(|m| usize::from(m.stage != crate::model::StageId::Differential))
-            .collect();
+        let mesh_stage = sys.meshes.iter().map(|m| m.stage.index()).collect();
         let last_good = LastGood::of(&sim);
         let (fs1, fs2) =
             kinematics::static_mesh_forces(&gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);

@@ -140,7 +140,7 @@ impl Accumulator {
             per_torque: sys
                 .meshes
                 .iter()
-                .map(|x| per_stage[usize::from(x.stage == StageId::Encased)])
+                .map(|x| per_stage[x.stage.index()])
                 .collect(),
             torque: sys.operating_point.input_torque,
         }
@@ -220,11 +220,14 @@ impl HannWindow {
     }
 }
 
-/// Settling time: `decays` decay times of the slowest damped mode (0 when nothing decays).
+/// Settling time: `decays` decay times of the slowest damped mode; 0 when there is no damped
+/// mode (an infinite slowest decay rate), infinite when a mode does not decay (rate ≤ 0).
 pub fn settle_time(slowest_decay: f64, decays: f64) -> f64 {
-    if slowest_decay.is_finite() && slowest_decay > 0.0 {
+    if slowest_decay.is_infinite() && slowest_decay > 0.0 {
+        0.0
+    } else if slowest_decay > 0.0 {
         decays / slowest_decay
     } else {
-        0.0
+        f64::INFINITY
     }
 }

@@ -290,6 +290,12 @@ fn time_integrated(
     };
     let mut sim = Simulator::new(gb, config, settings, op).map_err(diverged)?;
     let settle = metrics::settle_time(decay, t.settle_decays);
+    if !settle.is_finite() {
+        return Err((
+            PointStatus::Failed,
+            Some("a mode of the averaged system does not decay: no settled window".into()),
+        ));
+    }
     if settle > 0.0 {
         sim.advance(settle, |_| {}).map_err(diverged)?;
     }

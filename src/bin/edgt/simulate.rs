@@ -183,7 +183,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
                     an.max_relative_growth
                 ));
             }
-            let wanted = 10.0 / an.slowest_decay;
+            let wanted = edgt::solve::metrics::settle_time(an.slowest_decay, 10.0);
             if wanted > 0.5 * a.duration {
                 notes.push(format!(
                     "settle time limited to half the duration ({:.3} s); ten decay times of the slowest mode are {:.3} s",

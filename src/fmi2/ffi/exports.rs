@@ -505,6 +505,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 
 /// The names of the 34 FMI 2.0 Co-Simulation functions this library exports (a test checks
 /// the library's dynamic symbols against it).
+#[doc(hidden)]
 pub const EXPORTED: [&str; 34] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",

@@ -459,6 +459,7 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `instantiate` that has not been freed.
+#[doc(hidden)] // public for the in-process tests; the exports are its callers
 pub unsafe fn guard(
     c: fmi2Component,
     call: Call,

@@ -294,8 +294,5 @@ impl Problem {
 }
 
 fn stage_index(stage: StageId) -> usize {
-    match stage {
-        StageId::Differential => 0,
-        StageId::Encased => 1,
-    }
+    stage.index()
 }
