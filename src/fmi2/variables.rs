@@ -843,9 +843,9 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
 
     // Per-mesh and per-bearing outputs.
     let meshes: Vec<String> = sys.meshes.iter().map(|m| m.name.clone()).collect();
-    for (j, name) in meshes.iter().enumerate() {
+    for (j, (name, m)) in meshes.iter().zip(&sys.meshes).enumerate() {
         rows.push(out(
-            &format!("mesh_force_{name}"),
+            &m.force_output(),
             "N",
             OutputId::MeshForce(j),
             &format!(
@@ -855,9 +855,9 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             ),
         ));
     }
-    for (j, name) in meshes.iter().enumerate() {
+    for (j, (name, m)) in meshes.iter().zip(&sys.meshes).enumerate() {
         rows.push(out(
-            &format!("dte_{name}"),
+            &m.dte_output(),
             "m",
             OutputId::Dte(j),
             &format!(
@@ -867,9 +867,10 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         ));
     }
     let bearings: Vec<String> = sys.planet_bearings.iter().map(|b| b.output_key()).collect();
-    for (i, name) in bearings.iter().enumerate() {
+    for (i, (name, b)) in bearings.iter().zip(&sys.planet_bearings).enumerate() {
+        let [radial, tangential] = b.force_outputs();
         rows.push(out(
-            &format!("bearing_force_{name}_radial"),
+            &radial,
             "N",
             OutputId::BearingRadial(i),
             &format!(
@@ -877,7 +878,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             ),
         ));
         rows.push(out(
-            &format!("bearing_force_{name}_tangential"),
+            &tangential,
             "N",
             OutputId::BearingTangential(i),
             &format!("Force of planet {name} on its pin, tangential (eta) component: K*Delta + D*dDelta/dt."),

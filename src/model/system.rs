@@ -157,6 +157,16 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// Name of its force history (FMU output and CSV column): `mesh_force_{name}`.
+    pub fn force_output(&self) -> String {
+        format!("mesh_force_{}", self.name)
+    }
+
+    /// Name of its transmission-error history: `dte_{name}`.
+    pub fn dte_output(&self) -> String {
+        format!("dte_{}", self.name)
+    }
+
     /// Reported (transverse, signed by the flank) force per normal-plane force: flank·cosβ_b.
     pub fn report_scale(&self) -> f64 {
         self.flank * self.cos_base_helix
@@ -206,6 +216,15 @@ impl PlanetBearing {
     /// (`bearing_force_{stage}_{planet}_radial`, `_tangential`) in the FMU and the CSV.
     pub fn output_key(&self) -> String {
         format!("{}_{}", self.stage.as_str(), self.planet)
+    }
+
+    /// Names of its (radial, tangential) force histories (FMU outputs and CSV columns).
+    pub fn force_outputs(&self) -> [String; 2] {
+        let key = self.output_key();
+        [
+            format!("bearing_force_{key}_radial"),
+            format!("bearing_force_{key}_tangential"),
+        ]
     }
 }
 

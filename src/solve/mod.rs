@@ -4,6 +4,8 @@
 
 #![forbid(unsafe_code)]
 
+pub mod drive;
+pub mod driven;
 pub mod galpha;
 pub mod harmonic;
 pub mod integrator;

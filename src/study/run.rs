@@ -12,9 +12,11 @@
 use super::definition::{Metric, SolverKind, Study};
 use crate::model::modes;
 use crate::model::{Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble};
+use crate::solve::drive::Drive;
+use crate::solve::driven;
 use crate::solve::harmonic;
 use crate::solve::integrator::{self, SimError, Simulator};
-use crate::solve::metrics::{self, Accumulator, Deviation, GROUPS, MeshStats};
+use crate::solve::metrics::{self, Deviation, GROUPS, MeshStats};
 use rayon::prelude::*;
 
 use std::time::Instant;
@@ -308,14 +310,10 @@ fn time_integrated(
         start: settle,
         length: t.window_periods / f2,
     };
-    let mut acc = Accumulator::new(sys);
-    sim.advance(window.length, |v| {
-        if let Some(w) = window.weight(v.time) {
-            acc.add(v.mesh_forces, w)
-        }
-    })
-    .map_err(diverged)?;
-    Ok(acc.finish(sys))
+    let drive = Drive::constant([op.input_torque, op.load_torque]);
+    driven::run(&mut sim, &drive, settle + window.length, window, |_| {})
+        .map(|measured| measured.stats)
+        .map_err(diverged)
 }
 
 fn group_result(

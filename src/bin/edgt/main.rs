@@ -8,7 +8,6 @@ mod dynamics;
 mod options;
 mod output;
 mod package_cmd;
-mod schedule;
 mod simulate;
 mod steady;
 mod study_cmd;

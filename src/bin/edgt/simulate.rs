@@ -8,13 +8,13 @@ use crate::dynamics::{
 };
 use crate::options::{SimulateArgs, SpeedModeArg};
 use crate::output::Output;
-use crate::schedule::{Drive, Schedule};
 use edgt::model::System;
-use edgt::model::assembly::loaded_flank;
 use edgt::model::dofs::THETA;
 use edgt::model::kinematics;
+use edgt::solve::drive::{Drive, Schedule};
+use edgt::solve::driven::{self, Measured};
 use edgt::solve::integrator::{Settings, SimError, Simulator, SpeedMode, StepView};
-use edgt::solve::metrics::{Accumulator, HannWindow};
+use edgt::solve::metrics::HannWindow;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -33,27 +33,28 @@ struct CsvWriter {
 fn csv_header(sys: &System) -> String {
     let mut h = String::from("time,input_speed,output_speed");
     for m in &sys.meshes {
-        write!(h, ",mesh_force_{}", m.name).unwrap();
+        write!(h, ",{}", m.force_output()).unwrap();
     }
     for m in &sys.meshes {
-        write!(h, ",dte_{}", m.name).unwrap();
+        write!(h, ",{}", m.dte_output()).unwrap();
     }
     for b in &sys.planet_bearings {
-        let base = format!("bearing_force_{}", b.output_key());
-        write!(h, ",{base}_radial,{base}_tangential").unwrap();
+        let [radial, tangential] = b.force_outputs();
+        write!(h, ",{radial},{tangential}").unwrap();
     }
     h.push_str(",input_torque,load_torque,output_torque");
     h
 }
 
 impl CsvWriter {
-    fn row(&mut self, sys: &System, v: &StepView) -> std::io::Result<()> {
+    fn row(&mut self, v: &StepView) -> std::io::Result<()> {
         if !self.interval.is_none_or(|_| v.time + 1e-12 >= self.next) {
             return Ok(());
         }
         if let Some(dt) = self.interval {
             self.next += dt;
         }
+        let sys = v.system;
         let [input_speed, output_speed] = sys.shaft_speeds(v.carrier_speed, v.velocity.as_slice());
         let r = &mut self.row;
         r.clear();
@@ -149,11 +150,10 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         .then(|| kinematics::input_torque(a.model.power * 1e3, input_speed))
         .filter(|t| t.is_finite());
     let drive = drive(a, power_torque, ratio)?;
-    let omega_out0 = input_speed / ratio;
     let ([td0, tl0], _) = drive.base(0.0);
     let p = prepare_at(
         &a.model,
-        Some((td0, tl0 + drive.propeller_torque(omega_out0))),
+        Some((td0, tl0 + drive.propeller_torque(input_speed / ratio))),
     )?;
     let def = deviation(a.deviation);
     let free = a.speed_mode == SpeedModeArg::Free;
@@ -196,7 +196,6 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     };
     let mut sim = Simulator::new(&p.gearbox, &p.config, settings, &p.operating_point)?;
     let sys = sim.system().clone();
-    let mut acc = Accumulator::new(&sys);
     let mut csv = match &a.csv {
         Some(path) => {
             let file = std::fs::File::create(path)
@@ -217,41 +216,15 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         length: a.duration - settle,
     };
     let mut io_error = None;
-    let mut loss = false;
-    let mut speed_range = [f64::INFINITY, f64::NEG_INFINITY];
     let (steps, h) = sim.step_plan(a.duration);
     let start = std::time::Instant::now();
-    let mut t = 0.0;
-    let mut omega_out = omega_out0;
-    let result = loop {
-        let end = drive.chunk_end(t, a.duration);
-        let ([td, tl], [rd, rl]) = drive.base(t);
-        sim.set_torque_ramps(td, tl + drive.propeller_torque(omega_out), rd, rl)?;
-        let output_angle = |sim: &Simulator| {
-            sys.shaft_angles(sim.carrier_angle(), sim.displacement().as_slice())[1]
-        };
-        let angle0 = output_angle(&sim);
-        let stepped = sim.advance(end - t, |v| {
-            if let Some(w) = window.weight(v.time) {
-                acc.add_at(v.mesh_forces, w, v.input_torque);
+    let result = driven::run(&mut sim, &drive, a.duration, window, |v| {
+        if let Some(c) = csv.as_mut() {
+            if let Err(e) = c.row(v) {
+                io_error.get_or_insert(e.to_string());
             }
-            let flank = loaded_flank(v.input_torque);
-            loss |= v.mesh_forces.iter().any(|f| f * flank < 0.0);
-            let w = sys.shaft_speeds(v.carrier_speed, v.velocity.as_slice())[0];
-            speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
-            if let Some(c) = csv.as_mut() {
-                if let Err(e) = c.row(&sys, v) {
-                    io_error.get_or_insert(e.to_string());
-                }
-            }
-        });
-        if stepped.is_err() || end >= a.duration {
-            break stepped;
         }
-        let angle1 = output_angle(&sim);
-        omega_out = (angle1 - angle0) / (end - t);
-        t = end;
-    };
+    });
     let seconds = start.elapsed().as_secs_f64();
     if let Some(c) = csv.as_mut() {
         c.out.flush().map_err(|e| e.to_string())?;
@@ -269,8 +242,11 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
             status: 3,
         });
     }
-    result?;
-    let stats = acc.finish(&sys);
+    let Measured {
+        stats,
+        contact_loss: loss,
+        input_speed_range: speed_range,
+    } = result?;
     contact_loss_note(loss, &mut notes);
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
     let final_input_speed = ratio * sim.carrier_speed() + sim.velocity()[sys.layout.sun1 + THETA];

@@ -186,6 +186,8 @@ pub struct State {
 /// What an observer sees after every step.
 pub struct StepView<'a> {
     pub time: f64,
+    /// The system as assembled for this step (bearing coefficients follow re-assemblies).
+    pub system: &'a System,
     /// Transverse mesh forces of both helices [N], in the order of `System::meshes`.
     pub mesh_forces: &'a [f64],
     /// Normal-plane mesh deflections w_jᵀq + e_j [m].
@@ -683,6 +685,7 @@ impl Simulator {
             taken += 1;
             observe(&StepView {
                 time: t,
+                system: &self.sys,
                 mesh_forces: self.core.mesh_forces(),
                 mesh_deflections: self.core.mesh_deflections(),
                 carrier_speed: self.state.carrier_speed,

@@ -1,13 +1,63 @@
-//! Torque inputs of `edgt simulate` in free or prescribed speed mode: constant torques, a
-//! schedule file, and an optional quadratic propeller law on the load.
+//! What drives a time integration: constant torques or a schedule file, plus an optional
+//! quadratic propeller law on the load (used by `edgt simulate` and the studies).
 //!
 //! Schedule file: CSV with the header `time,input_torque,load_torque` (s, N·m, N·m), times
 //! increasing from ≥ 0; the torques are linear between rows (applied as exact ramps) and held
 //! before the first and after the last row. Empty lines and lines starting with `#` are skipped.
 
 use std::path::Path;
+use thiserror::Error;
 
 pub const HEADER: &str = "time,input_torque,load_torque";
+
+/// Why a schedule file was refused; `origin` names the file, `line` counts from 1.
+#[derive(Debug, Error)]
+pub enum ScheduleError {
+    #[error("cannot read the schedule {path}: {source}")]
+    Read {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{origin}: the schedule is empty; expected the header {HEADER}")]
+    Empty { origin: String },
+    #[error("{origin}, line {line}: the header is '{header}'; expected {HEADER}")]
+    Header {
+        origin: String,
+        line: usize,
+        header: String,
+    },
+    #[error("{origin}, line {line}: {count} values; expected 3 ({HEADER})")]
+    FieldCount {
+        origin: String,
+        line: usize,
+        count: usize,
+    },
+    #[error("{origin}, line {line}: {field} = '{text}' is not a finite number")]
+    NotFinite {
+        origin: String,
+        line: usize,
+        field: &'static str,
+        text: String,
+    },
+    #[error("{origin}, line {line}: time = {time} is outside the allowed range: >= 0 s")]
+    NegativeTime {
+        origin: String,
+        line: usize,
+        time: f64,
+    },
+    #[error(
+        "{origin}, line {line}: time = {time} is outside the allowed range: > {previous} s (times must increase)"
+    )]
+    NotIncreasing {
+        origin: String,
+        line: usize,
+        time: f64,
+        previous: f64,
+    },
+    #[error("{origin}: the schedule has a header but no rows")]
+    NoRows { origin: String },
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Schedule {
@@ -16,35 +66,41 @@ pub struct Schedule {
 }
 
 impl Schedule {
-    pub fn load(path: &Path) -> Result<Schedule, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read the schedule {}: {e}", path.display()))?;
+    pub fn load(path: &Path) -> Result<Schedule, ScheduleError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScheduleError::Read {
+            path: path.display().to_string(),
+            source,
+        })?;
         Schedule::parse(&text, &path.display().to_string())
     }
 
-    pub fn parse(text: &str, origin: &str) -> Result<Schedule, String> {
+    pub fn parse(text: &str, origin: &str) -> Result<Schedule, ScheduleError> {
+        let origin = || origin.to_string();
         let mut lines = text
             .lines()
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let (n, header) = lines.next().ok_or_else(|| {
-            format!("{origin}: the schedule is empty; expected the header {HEADER}")
-        })?;
+        let (n, header) = lines
+            .next()
+            .ok_or_else(|| ScheduleError::Empty { origin: origin() })?;
         let fields: Vec<&str> = header.split(',').map(str::trim).collect();
         if fields.join(",") != HEADER {
-            return Err(format!(
-                "{origin}, line {n}: the header is '{header}'; expected {HEADER}"
-            ));
+            return Err(ScheduleError::Header {
+                origin: origin(),
+                line: n,
+                header: header.to_string(),
+            });
         }
         let mut rows: Vec<[f64; 3]> = Vec::new();
         for (n, line) in lines {
             let cells: Vec<&str> = line.split(',').map(str::trim).collect();
             if cells.len() != 3 {
-                return Err(format!(
-                    "{origin}, line {n}: {} values; expected 3 ({HEADER})",
-                    cells.len()
-                ));
+                return Err(ScheduleError::FieldCount {
+                    origin: origin(),
+                    line: n,
+                    count: cells.len(),
+                });
             }
             let mut row = [0.0; 3];
             for (k, (cell, name)) in cells
@@ -56,29 +112,35 @@ impl Schedule {
                     .parse::<f64>()
                     .ok()
                     .filter(|v| v.is_finite())
-                    .ok_or_else(|| {
-                        format!("{origin}, line {n}: {name} = '{cell}' is not a finite number")
+                    .ok_or_else(|| ScheduleError::NotFinite {
+                        origin: origin(),
+                        line: n,
+                        field: name,
+                        text: cell.to_string(),
                     })?;
             }
             match rows.last() {
                 None if row[0] < 0.0 => {
-                    return Err(format!(
-                        "{origin}, line {n}: time = {} is outside the allowed range: >= 0 s",
-                        row[0]
-                    ));
+                    return Err(ScheduleError::NegativeTime {
+                        origin: origin(),
+                        line: n,
+                        time: row[0],
+                    });
                 }
                 Some(prev) if row[0] <= prev[0] => {
-                    return Err(format!(
-                        "{origin}, line {n}: time = {} is outside the allowed range: > {} s (times must increase)",
-                        row[0], prev[0]
-                    ));
+                    return Err(ScheduleError::NotIncreasing {
+                        origin: origin(),
+                        line: n,
+                        time: row[0],
+                        previous: prev[0],
+                    });
                 }
                 _ => {}
             }
             rows.push(row);
         }
         if rows.is_empty() {
-            return Err(format!("{origin}: the schedule has a header but no rows"));
+            return Err(ScheduleError::NoRows { origin: origin() });
         }
         Ok(Schedule { rows })
     }
@@ -118,6 +180,16 @@ pub struct Drive {
 }
 
 impl Drive {
+    /// Constant torques (input, load) without a schedule or propeller law.
+    pub fn constant(torques: [f64; 2]) -> Drive {
+        Drive {
+            schedule: None,
+            constant: torques,
+            propeller: 0.0,
+            control_interval: f64::INFINITY,
+        }
+    }
+
     /// Torques and rates at t before the propeller law.
     pub fn base(&self, t: f64) -> ([f64; 2], [f64; 2]) {
         match &self.schedule {
@@ -185,7 +257,7 @@ mod tests {
             ("time,input_torque,load_torque\n", "no rows"),
             ("", "empty"),
         ] {
-            let e = Schedule::parse(text, "f.csv").unwrap_err();
+            let e = Schedule::parse(text, "f.csv").unwrap_err().to_string();
             assert!(e.contains(wanted), "{e}");
         }
     }

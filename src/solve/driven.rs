@@ -1,0 +1,73 @@
+//! A driven, measured time integration: the torques of a [`Drive`] applied chunk by chunk
+//! (schedule rows exactly, a propeller law from the output speed averaged over each control
+//! interval), the mesh forces measured over a Hann window. One recipe for `edgt simulate`
+//! and the time-integrated studies.
+
+use super::drive::Drive;
+use super::integrator::{SimError, Simulator, StepView};
+use super::metrics::{Accumulator, HannWindow, MeshStats};
+use crate::model::assembly::loaded_flank;
+
+/// What a driven run measured.
+#[derive(Debug, Clone)]
+pub struct Measured {
+    /// Mesh-force statistics over the window (deviations against the static force at each
+    /// sample's input torque).
+    pub stats: Vec<MeshStats>,
+    /// Whether any mesh force crossed to the unloaded flank at any step of the run.
+    pub contact_loss: bool,
+    /// Lowest and highest instantaneous input-shaft speed over the run [rad/s].
+    pub input_speed_range: [f64; 2],
+}
+
+/// Integrates `sim` from its present time to `t_end` under `drive`, measuring over `window`;
+/// `on_step` sees every internal step (histories). On divergence the error carries its time
+/// and `on_step` has seen every step before it.
+pub fn run(
+    sim: &mut Simulator,
+    drive: &Drive,
+    t_end: f64,
+    window: HannWindow,
+    mut on_step: impl FnMut(&StepView),
+) -> Result<Measured, SimError> {
+    let mut acc = Accumulator::new(sim.system());
+    let mut contact_loss = false;
+    let mut speed_range = [f64::INFINITY, f64::NEG_INFINITY];
+    let output_angle = |sim: &Simulator| {
+        sim.system()
+            .shaft_angles(sim.carrier_angle(), sim.displacement().as_slice())[1]
+    };
+    let mut t = sim.time();
+    let mut omega_out = {
+        let sys = sim.system();
+        sys.shaft_speeds(sim.carrier_speed(), sim.velocity().as_slice())[1]
+    };
+    loop {
+        let end = drive.chunk_end(t, t_end);
+        let ([td, tl], [rd, rl]) = drive.base(t);
+        sim.set_torque_ramps(td, tl + drive.propeller_torque(omega_out), rd, rl)?;
+        let angle0 = output_angle(sim);
+        sim.advance(end - t, |v| {
+            if let Some(w) = window.weight(v.time) {
+                acc.add_at(v.mesh_forces, w, v.input_torque);
+            }
+            let flank = loaded_flank(v.input_torque);
+            contact_loss |= v.mesh_forces.iter().any(|f| f * flank < 0.0);
+            let w = v
+                .system
+                .shaft_speeds(v.carrier_speed, v.velocity.as_slice())[0];
+            speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
+            on_step(v);
+        })?;
+        if end >= t_end {
+            break;
+        }
+        omega_out = (output_angle(sim) - angle0) / (end - t);
+        t = end;
+    }
+    Ok(Measured {
+        stats: acc.finish(sim.system()),
+        contact_loss,
+        input_speed_range: speed_range,
+    })
+}
