@@ -109,6 +109,12 @@ pub struct Accumulator {
     weight: f64,
     sum: Vec<f64>,
     sum_sq: Vec<f64>,
+    /// Sums of F − F₀ and (F − F₀)² about the first sample F₀, so that the dynamic RMS does not
+    /// come from cancelling mean(F²) − mean(F)² (a mesh whose dynamic part is 1e-4 of its mean
+    /// force would lose eight digits).
+    shift: Option<Vec<f64>>,
+    sum_shifted: Vec<f64>,
+    sum_sq_shifted: Vec<f64>,
     sum_sq_dev: Vec<f64>,
     sum_abs_dev: Vec<f64>,
     sum_static: Vec<f64>,
@@ -132,6 +138,9 @@ impl Accumulator {
             weight: 0.0,
             sum: vec![0.0; m],
             sum_sq: vec![0.0; m],
+            shift: None,
+            sum_shifted: vec![0.0; m],
+            sum_sq_shifted: vec![0.0; m],
             sum_sq_dev: vec![0.0; m],
             sum_abs_dev: vec![0.0; m],
             sum_static: vec![0.0; m],
@@ -155,10 +164,14 @@ impl Accumulator {
     /// Adds one sample taken at input torque `input_torque` [N·m].
     pub fn add_at(&mut self, forces: &[f64], w: f64, input_torque: f64) {
         self.weight += w;
+        let shift = self.shift.get_or_insert_with(|| forces.to_vec());
         for (j, &f) in forces.iter().enumerate() {
             let fs = self.per_torque[j] * input_torque;
             self.sum[j] += w * f;
             self.sum_sq[j] += w * f * f;
+            let x = f - shift[j];
+            self.sum_shifted[j] += w * x;
+            self.sum_sq_shifted[j] += w * x * x;
             self.sum_sq_dev[j] += w * (f - fs) * (f - fs);
             self.sum_abs_dev[j] += w * (f - fs).abs();
             self.sum_static[j] += w * fs;
@@ -180,6 +193,8 @@ impl Accumulator {
             .map(|(j, m)| {
                 let mean = self.sum[j] / self.weight;
                 let mean_sq = self.sum_sq[j] / self.weight;
+                let mean_shifted = self.sum_shifted[j] / self.weight;
+                let variance = self.sum_sq_shifted[j] / self.weight - mean_shifted * mean_shifted;
                 let fs = self.sum_static[j] / self.weight;
                 MeshStats {
                     name: m.name.clone(),
@@ -189,7 +204,7 @@ impl Accumulator {
                     static_force: fs,
                     mean,
                     rms: mean_sq.max(0.0).sqrt(),
-                    rms_dynamic: (mean_sq - mean * mean).max(0.0).sqrt(),
+                    rms_dynamic: variance.max(0.0).sqrt(),
                     max: self.max[j],
                     min: self.min[j],
                     mean_square_deviation: self.sum_sq_dev[j] / self.weight,
@@ -229,5 +244,38 @@ pub fn settle_time(slowest_decay: f64, decays: f64) -> f64 {
         decays / slowest_decay
     } else {
         f64::INFINITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Gearbox, ModelConfig, OperatingPoint, assemble};
+
+    /// F = F̄ + a·sin(2πt/T) sampled uniformly over whole periods has the dynamic RMS a/√2
+    /// (closed form). With a/F̄ = 1e-7, mean(F²) − mean(F)² would keep about two digits of it.
+    #[test]
+    fn dynamic_rms_of_a_small_ripple_on_a_large_mean() {
+        let gb = Gearbox::reference();
+        let op = OperatingPoint::from_power(&gb, 3000.0, 1000.0);
+        let sys = assemble(&gb, &ModelConfig::default(), &op).unwrap();
+        let (mean, a) = (1.0e7, 1.0);
+        let mut acc = Accumulator::new(&sys);
+        let samples = 1000;
+        let mut forces = vec![0.0; sys.meshes.len()];
+        for k in 0..samples {
+            let f = mean + a * (2.0 * std::f64::consts::PI * k as f64 / 100.0).sin();
+            forces.iter_mut().for_each(|x| *x = f);
+            acc.add(&forces, 1.0);
+        }
+        for s in acc.finish(&sys) {
+            let wanted = a / 2f64.sqrt();
+            assert!(
+                (s.rms_dynamic / wanted - 1.0).abs() < 1e-9,
+                "{}: {} against {wanted}",
+                s.name,
+                s.rms_dynamic
+            );
+        }
     }
 }
