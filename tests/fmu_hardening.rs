@@ -45,7 +45,9 @@ fn a_fifo_as_the_parameter_file_is_refused() {
         return;
     }
     let started = Instant::now();
-    let e = edgt::fmi2::resources::load_model(&format!("file://{}", dir.display())).unwrap_err();
+    let e = edgt::fmi2::resources::load_model(&format!("file://{}", dir.display()))
+        .unwrap_err()
+        .to_string();
     assert!(started.elapsed() < Duration::from_secs(1));
     assert!(e.contains("not a regular file"), "{e}");
     let e = Gearbox::load(&fifo, &[]).unwrap_err().to_string();
@@ -129,11 +131,14 @@ fn the_packager_checks_the_library_it_ships() {
     );
     let libm = std::path::Path::new("/lib/x86_64-linux-gnu/libm.so.6");
     if libm.exists() {
-        let e = edgt::package::smoke::library_guid(libm, REFERENCE_TOML).unwrap_err();
+        let e = edgt::package::smoke::library_guid(libm, REFERENCE_TOML)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("does not export edgt_guid"), "{e}");
     }
     let e =
         edgt::package::smoke::library_guid(std::path::Path::new("/nonexistent.so"), REFERENCE_TOML)
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
     assert!(e.contains("cannot load it"), "{e}");
 }

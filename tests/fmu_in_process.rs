@@ -215,7 +215,7 @@ fn resource_locations() {
         "file:relative",
         "file://host/tmp",
     ] {
-        let e = resource_directory(bad).unwrap_err();
+        let e = resource_directory(bad).unwrap_err().to_string();
         assert!(e.contains("fmuResourceLocation"), "{bad}: {e}");
     }
     // A '%' that is not an escape is taken literally (masters that do not encode the path).
@@ -260,7 +260,9 @@ fn serialized_states_are_checked_byte_by_byte() {
         // The layout word is the header's bytes 12..20 (magic, version, layout).
         let layout = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
         FmuState::decode(&bytes, &guid, layout).unwrap();
-        let e = FmuState::decode(&bytes, &guid, layout ^ 1).unwrap_err();
+        let e = FmuState::decode(&bytes, &guid, layout ^ 1)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("another data layout"), "{e}");
         // Every single-byte change anywhere is caught.
         for i in (0..bytes.len()).step_by(7) {
@@ -273,6 +275,7 @@ fn serialized_states_are_checked_byte_by_byte() {
         assert!(
             FmuState::decode(&bytes, other, layout)
                 .unwrap_err()
+                .to_string()
                 .contains("another model")
         );
         // Deserializing into an existing state object reuses it; freeing sets it to NULL.

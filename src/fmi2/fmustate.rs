@@ -31,6 +31,58 @@ struct Payload {
     snapshot: Vec<u8>,
 }
 
+/// Why a serialized FMU state is refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StateDecodeError {
+    #[error("the serialized FMU state is corrupted or not from this FMU: {len} bytes is too short")]
+    TooShort { len: usize },
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: it does not start with the EDGTFMUS marker"
+    )]
+    NoMarker,
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: the SHA-256 checksum does not match"
+    )]
+    Checksum,
+    #[error(
+        "the serialized FMU state has format version {found}; this binary reads version {expected}"
+    )]
+    Version { found: u32, expected: u32 },
+    #[error(
+        "the serialized FMU state was written by a build with another data layout ({theirs:016x}; this \
+         binary has {ours:016x})"
+    )]
+    Layout { theirs: u64, ours: u64 },
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: the GUID length is out of range"
+    )]
+    GuidLength,
+    #[error("the serialized FMU state is corrupted or not from this FMU: the GUID is not UTF-8")]
+    GuidNotUtf8 {
+        #[source]
+        source: std::str::Utf8Error,
+    },
+    #[error(
+        "the serialized FMU state belongs to another model (GUID {theirs}; this instance has GUID {ours})"
+    )]
+    OtherModel { theirs: String, ours: String },
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: the payload length does not match"
+    )]
+    PayloadLength,
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: cannot decode it ({source})"
+    )]
+    Payload {
+        #[source]
+        source: postcard::Error,
+    },
+    #[error(
+        "the serialized FMU state is corrupted or not from this FMU: it records an error state"
+    )]
+    ErrorState,
+}
+
 /// The object an `fmi2FMUstate` points to: the instance mode and the model's encoded snapshot.
 #[derive(Debug, Clone)]
 pub struct FmuState {
@@ -70,56 +122,55 @@ impl FmuState {
     }
 
     /// Reads a serialized state of the model with this GUID and layout word.
-    pub fn decode(bytes: &[u8], guid: &str, layout: u64) -> Result<FmuState, String> {
+    pub fn decode(bytes: &[u8], guid: &str, layout: u64) -> Result<FmuState, StateDecodeError> {
+        use StateDecodeError as E;
         const HEAD: usize = 8 + 4 + 8 + 4;
-        let corrupted = |why: &str| {
-            format!("the serialized FMU state is corrupted or not from this FMU: {why}")
-        };
         if bytes.len() < HEAD + 8 + 32 {
-            return Err(corrupted(&format!("{} bytes is too short", bytes.len())));
+            return Err(E::TooShort { len: bytes.len() });
         }
         if &bytes[..8] != MAGIC {
-            return Err(corrupted("it does not start with the EDGTFMUS marker"));
+            return Err(E::NoMarker);
         }
         let (body, sum) = bytes.split_at(bytes.len() - 32);
         if Sha256::digest(body).as_slice() != sum {
-            return Err(corrupted("the SHA-256 checksum does not match"));
+            return Err(E::Checksum);
         }
         let u32_at = |i: usize| u32::from_le_bytes(body[i..i + 4].try_into().expect("4 bytes"));
         let version = u32_at(8);
         if version != FORMAT_VERSION {
-            return Err(format!(
-                "the serialized FMU state has format version {version}; this binary reads version {FORMAT_VERSION}"
-            ));
+            return Err(E::Version {
+                found: version,
+                expected: FORMAT_VERSION,
+            });
         }
         let theirs = u64::from_le_bytes(body[12..20].try_into().expect("8 bytes"));
         if theirs != layout {
-            return Err(format!(
-                "the serialized FMU state was written by a build with another data layout ({theirs:016x}; this \
-                 binary has {layout:016x})"
-            ));
+            return Err(E::Layout {
+                theirs,
+                ours: layout,
+            });
         }
         let guid_len = u32_at(20) as usize;
         let guid_end = HEAD
             .checked_add(guid_len)
             .filter(|&e| e + 8 <= body.len())
-            .ok_or_else(|| corrupted("the GUID length is out of range"))?;
+            .ok_or(E::GuidLength)?;
         let their_guid = std::str::from_utf8(&body[HEAD..guid_end])
-            .map_err(|_| corrupted("the GUID is not UTF-8"))?;
+            .map_err(|source| E::GuidNotUtf8 { source })?;
         if their_guid != guid {
-            return Err(format!(
-                "the serialized FMU state belongs to another model (GUID {their_guid}; this instance has GUID {guid})"
-            ));
+            return Err(E::OtherModel {
+                theirs: their_guid.to_string(),
+                ours: guid.to_string(),
+            });
         }
         let len = u64::from_le_bytes(body[guid_end..guid_end + 8].try_into().expect("8 bytes"));
         let payload = &body[guid_end + 8..];
         if len != payload.len() as u64 {
-            return Err(corrupted("the payload length does not match"));
+            return Err(E::PayloadLength);
         }
-        let p: Payload = postcard::from_bytes(payload)
-            .map_err(|e| corrupted(&format!("cannot decode it ({e})")))?;
+        let p: Payload = postcard::from_bytes(payload).map_err(|source| E::Payload { source })?;
         if matches!(p.mode, Mode::Error | Mode::Fatal) {
-            return Err(corrupted("it records an error state"));
+            return Err(E::ErrorState);
         }
         Ok(FmuState::new(guid, layout, p.mode, p.snapshot))
     }

@@ -78,7 +78,8 @@ fn check_library_guid(library: &Path, text: &str, guid: &str) -> Result<(), Pack
         path: library.display().to_string(),
         reason,
     };
-    let theirs = smoke::library_guid(library, text).map_err(err)?;
+    // PackageError::Library carries its reason as text.
+    let theirs = smoke::library_guid(library, text).map_err(|e| err(e.to_string()))?;
     if theirs != guid {
         return Err(err(format!(
             "it computes the GUID {theirs} for this resource file, this packager {guid}: it was built from \

@@ -7,6 +7,18 @@ use super::definition::Study;
 use super::run::StudyResult;
 use crate::solve::metrics::{GROUPS, group_key};
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The table could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum CsvError {
+    #[error("cannot write {path}: {source}")]
+    Write {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
 
 /// The header row.
 pub const COLUMNS: [&str; 15] = [
@@ -77,7 +89,9 @@ pub fn render(study: &Study, result: &StudyResult) -> String {
 }
 
 /// Writes `render` to a file.
-pub fn write(path: &std::path::Path, study: &Study, result: &StudyResult) -> Result<(), String> {
-    std::fs::write(path, render(study, result))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+pub fn write(path: &Path, study: &Study, result: &StudyResult) -> Result<(), CsvError> {
+    std::fs::write(path, render(study, result)).map_err(|source| CsvError::Write {
+        path: path.to_path_buf(),
+        source,
+    })
 }

@@ -11,7 +11,7 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
-use crate::model::params::{Gearbox, apply_override};
+use crate::model::params::{Gearbox, ParamError, apply_override};
 use crate::model::{MeshKind, PlanetSupport};
 use crate::solve::harmonic::{HarmonicOrders, MAX_ORDER};
 use crate::solve::metrics::Deviation;
@@ -22,11 +22,149 @@ use std::path::{Path, PathBuf};
 pub const MAX_POINTS: usize = 100_000;
 
 /// A study that cannot be used, with the file it came from.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}: {message}")]
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {error}")]
 pub struct StudyError {
     pub file: String,
-    pub message: String,
+    #[source]
+    pub error: DefinitionError,
+}
+
+/// What is wrong with a study file (`StudyError` adds the file's name).
+#[derive(Debug, thiserror::Error)]
+pub enum DefinitionError {
+    #[error("cannot read the study file: {source}")]
+    ReadStudy {
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not TOML, or not the study schema (unknown or missing fields, wrong types).
+    #[error("{source}")]
+    Syntax {
+        #[source]
+        source: toml::de::Error,
+    },
+    #[error(
+        "gearbox = '{name}' not found (looked for {}); a relative path starts at the study \
+         file's folder, then at the package root",
+        and_list(.tried)
+    )]
+    GearboxNotFound { name: String, tried: Vec<PathBuf> },
+    #[error("cannot read the gearbox file {path}: {source}")]
+    ReadGearbox {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("gearbox file {path}: {source}")]
+    GearboxSyntax {
+        path: PathBuf,
+        #[source]
+        source: toml::de::Error,
+    },
+    #[error("power_kw = {value} is outside the allowed range: finite and > 0")]
+    Power { value: f64 },
+    #[error("speed.from = {from} r/min is outside the allowed range: finite and > 0")]
+    SpeedFrom { from: f64 },
+    #[error(
+        "speed.to = {to} r/min is outside the allowed range: finite and >= speed.from = {from}"
+    )]
+    SpeedTo { to: f64, from: f64 },
+    #[error("speed.step = {step} r/min is outside the allowed range: finite and > 0")]
+    SpeedStep { step: f64 },
+    /// `speeds` is the number of grid points (as computed, a whole number).
+    #[error(
+        "speed range {from}..{to} step {step} r/min has {speeds} speeds, more than {MAX_POINTS}"
+    )]
+    TooManySpeeds {
+        from: f64,
+        to: f64,
+        step: f64,
+        speeds: f64,
+    },
+    #[error("{field} is empty: give at least one")]
+    EmptyList { field: &'static str },
+    #[error("{field} lists '{name}' twice")]
+    Duplicate { field: &'static str, name: String },
+    #[error("deviation = '{value}' is not one of 'rms', 'mean-abs', 'absolute'")]
+    Deviation { value: String },
+    #[error("harmonics = [{p}, {q}] is outside the allowed range 1..={MAX_ORDER} each")]
+    Harmonics { p: usize, q: usize },
+    #[error("time.steps_per_period = {value} is outside the allowed range 2..=10000")]
+    StepsPerPeriod { value: usize },
+    #[error("time.rho_inf = {value} is outside the allowed range 0..=1")]
+    RhoInf { value: f64 },
+    #[error("time.settle_decays = {value} is outside the allowed range: finite and >= 0")]
+    SettleDecays { value: f64 },
+    #[error("time.window_periods = {value} is outside the allowed range: finite and >= 1")]
+    WindowPeriods { value: f64 },
+    #[error("plot.metric = '{}' is not in metrics", .metric.as_str())]
+    PlotMetric { metric: Metric },
+    #[error("set[{index}] = '{assignment}': {source} in {gearbox}")]
+    Set {
+        index: usize,
+        assignment: String,
+        gearbox: PathBuf,
+        #[source]
+        source: ParamError,
+    },
+    #[error(
+        "vary.path is empty: give a dotted parameter path such as \
+         differential.planet_bearing.clearance_ratio"
+    )]
+    VaryPathEmpty,
+    #[error("vary.values is empty: give at least one value of {path}")]
+    VaryValuesEmpty { path: String },
+    #[error("vary.values[{index}] = {value} is not a finite number, a boolean or a string")]
+    VaryValue { index: usize, value: toml::Value },
+    #[error("vary.values lists {value} twice")]
+    VaryDuplicate { value: String },
+    #[error(
+        "vary.path = '{path}': {source} in {gearbox} (paths are dotted TOML keys, e.g. \
+         differential.planet_bearing.clearance_ratio)"
+    )]
+    VaryPath {
+        path: String,
+        gearbox: PathBuf,
+        #[source]
+        source: ParamError,
+    },
+    #[error("vary.scale = {scale} is outside the allowed range: finite and non-zero")]
+    VaryScale { scale: f64 },
+    /// The gearbox with the fixed overrides and one value of `[vary]` is not valid.
+    #[error("vary.values[{index}] = {value} gives an invalid gearbox: {source}")]
+    InvalidCase {
+        index: usize,
+        value: String,
+        #[source]
+        source: ParamError,
+    },
+    /// The gearbox with the fixed overrides is not valid.
+    #[error("gearbox {gearbox}: {source}")]
+    InvalidGearbox {
+        gearbox: PathBuf,
+        #[source]
+        source: ParamError,
+    },
+}
+
+/// `a and b and c`.
+fn and_list(paths: &[PathBuf]) -> String {
+    let list: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+    list.join(" and ")
+}
+
+/// Why the study files of a folder cannot be listed.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyFilesError {
+    #[error("cannot list {dir}: {source}")]
+    List {
+        dir: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("no study files (*.toml) in {dir}")]
+    Empty { dir: PathBuf },
 }
 
 /// Planet-bearing model of both stages.
@@ -302,7 +440,7 @@ impl Study {
         let source = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| StudyError {
             file: source.clone(),
-            message: format!("cannot read the study file: {e}"),
+            error: DefinitionError::ReadStudy { source: e },
         })?;
         let name = path
             .file_stem()
@@ -315,91 +453,103 @@ impl Study {
 
     /// Validates study text; `dir` is where relative gearbox paths start.
     pub fn parse(text: &str, name: &str, source: &str, dir: &Path) -> Result<Study, StudyError> {
-        let fail = |message: String| StudyError {
+        Study::validate(text, name, source, dir).map_err(|error| StudyError {
             file: source.to_string(),
-            message,
+            error,
+        })
+    }
+
+    fn validate(
+        text: &str,
+        name: &str,
+        source: &str,
+        dir: &Path,
+    ) -> Result<Study, DefinitionError> {
+        use DefinitionError as E;
+        let file: StudyFile = toml::from_str(text).map_err(|e| E::Syntax { source: e })?;
+        let gearbox_file = resolve_gearbox(dir, &file.gearbox)?;
+        let gearbox_text = match std::fs::read_to_string(&gearbox_file) {
+            Ok(t) => t,
+            Err(e) => {
+                return Err(E::ReadGearbox {
+                    path: gearbox_file,
+                    source: e,
+                });
+            }
         };
-        let file: StudyFile = toml::from_str(text).map_err(|e| fail(e.to_string()))?;
-        let gearbox_file = resolve_gearbox(dir, &file.gearbox).map_err(fail)?;
-        let gearbox_text = std::fs::read_to_string(&gearbox_file).map_err(|e| {
-            fail(format!(
-                "cannot read the gearbox file {}: {e}",
-                gearbox_file.display()
-            ))
+        let tree: toml::Value = toml::from_str(&gearbox_text).map_err(|e| E::GearboxSyntax {
+            path: gearbox_file.clone(),
+            source: e,
         })?;
-        let gb_name = gearbox_file.display().to_string();
-        let tree: toml::Value = toml::from_str(&gearbox_text)
-            .map_err(|e| fail(format!("gearbox file {gb_name}: {e}")))?;
 
         if !(file.power_kw.is_finite() && file.power_kw > 0.0) {
-            return Err(fail(format!(
-                "power_kw = {} is outside the allowed range: finite and > 0",
-                file.power_kw
-            )));
+            return Err(E::Power {
+                value: file.power_kw,
+            });
         }
-        let speeds = speed_grid(&file.speed).map_err(fail)?;
-        check_unique("bearings", &file.bearings, |b| b.as_str()).map_err(fail)?;
-        check_unique("metrics", &file.metrics, |m| m.as_str()).map_err(fail)?;
+        let speeds = speed_grid(&file.speed)?;
+        check_unique("bearings", &file.bearings, |b| b.as_str())?;
+        check_unique("metrics", &file.metrics, |m| m.as_str())?;
         let deviation = match &file.deviation {
             None => Deviation::Rms,
-            Some(d) => Deviation::parse(d).ok_or_else(|| {
-                fail(format!(
-                    "deviation = '{d}' is not one of 'rms', 'mean-abs', 'absolute'"
-                ))
-            })?,
+            Some(d) => Deviation::parse(d).ok_or_else(|| E::Deviation { value: d.clone() })?,
         };
         let orders = match file.harmonics {
             None => HarmonicOrders::default(),
             Some([p, q]) => {
                 if !(1..=MAX_ORDER).contains(&p) || !(1..=MAX_ORDER).contains(&q) {
-                    return Err(fail(format!(
-                        "harmonics = [{p}, {q}] is outside the allowed range 1..={MAX_ORDER} each"
-                    )));
+                    return Err(E::Harmonics { p, q });
                 }
                 HarmonicOrders { p, q }
             }
         };
-        check_time(&file.time).map_err(fail)?;
+        check_time(&file.time)?;
         let plot_metric = file.plot.metric.unwrap_or(file.metrics[0]);
         if !file.metrics.contains(&plot_metric) {
-            return Err(fail(format!(
-                "plot.metric = '{}' is not in metrics",
-                plot_metric.as_str()
-            )));
+            return Err(E::PlotMetric {
+                metric: plot_metric,
+            });
         }
 
         // Fixed overrides first: each path must exist (apply_override refuses unknown paths).
         let mut probe = tree.clone();
         for (i, o) in file.set.iter().enumerate() {
-            apply_override(&mut probe, o)
-                .map_err(|e| fail(format!("set[{i}] = '{o}': {e} in {gb_name}")))?;
+            apply_override(&mut probe, o).map_err(|e| E::Set {
+                index: i,
+                assignment: o.clone(),
+                gearbox: gearbox_file.clone(),
+                source: e,
+            })?;
         }
-        let build = |extra: Option<&str>| -> Result<Gearbox, String> {
+        let build = |extra: Option<&str>| -> Result<Gearbox, ParamError> {
             let mut overrides = file.set.clone();
             overrides.extend(extra.map(str::to_string));
-            Gearbox::from_toml_str(&gearbox_text, &overrides).map_err(|e| e.to_string())
+            Gearbox::from_toml_str(&gearbox_text, &overrides)
         };
 
         let (vary, values) = match &file.vary {
             None => (None, vec![None]),
             Some(v) => {
-                let (vary, values) = check_vary(v, &probe, &gb_name).map_err(fail)?;
+                let (vary, values) = check_vary(v, &probe, &gearbox_file)?;
                 (Some(vary), values.into_iter().map(Some).collect())
             }
         };
         let mut cases = Vec::new();
         for &bearing in &file.bearings {
             for (i, value) in values.iter().enumerate() {
-                let gearbox = match (&vary, value) {
-                    (Some(vy), Some(val)) => {
-                        build(Some(&format!("{}={}", vy.path, val))).map_err(|e| {
-                            fail(format!(
-                                "vary.values[{i}] = {val} gives an invalid gearbox: {e}"
-                            ))
-                        })?
-                    }
-                    _ => build(None).map_err(|e| fail(format!("gearbox {gb_name}: {e}")))?,
-                };
+                let gearbox =
+                    match (&vary, value) {
+                        (Some(vy), Some(val)) => build(Some(&format!("{}={}", vy.path, val)))
+                            .map_err(|e| E::InvalidCase {
+                                index: i,
+                                value: val.clone(),
+                                source: e,
+                            })?,
+                        _ => build(None).map_err(|e| E::InvalidGearbox {
+                            gearbox: gearbox_file.clone(),
+                            source: e,
+                        })?,
+                    };
                 let label = case_label(vary.as_ref(), value.as_deref(), bearing, &file.bearings);
                 cases.push(Case {
                     bearing,
@@ -437,21 +587,25 @@ impl Study {
 }
 
 /// `*.toml` files of a folder, sorted by name (the shipped studies are `studies/*.toml`).
-pub fn study_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let entries =
-        std::fs::read_dir(dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+pub fn study_files(dir: &Path) -> Result<Vec<PathBuf>, StudyFilesError> {
+    let entries = std::fs::read_dir(dir).map_err(|source| StudyFilesError::List {
+        dir: dir.to_path_buf(),
+        source,
+    })?;
     let mut files: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "toml"))
         .collect();
     files.sort();
     if files.is_empty() {
-        return Err(format!("no study files (*.toml) in {}", dir.display()));
+        return Err(StudyFilesError::Empty {
+            dir: dir.to_path_buf(),
+        });
     }
     Ok(files)
 }
 
-fn resolve_gearbox(dir: &Path, name: &str) -> Result<PathBuf, String> {
+fn resolve_gearbox(dir: &Path, name: &str) -> Result<PathBuf, DefinitionError> {
     let given = Path::new(name);
     let mut tried = Vec::new();
     if given.is_absolute() {
@@ -471,40 +625,35 @@ fn resolve_gearbox(dir: &Path, name: &str) -> Result<PathBuf, String> {
             tried.push(root.join(given));
         }
     }
-    tried.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
-        let list: Vec<String> = tried.iter().map(|p| p.display().to_string()).collect();
-        format!(
-            "gearbox = '{name}' not found (looked for {}); a relative path starts at the study \
-             file's folder, then at the package root",
-            list.join(" and ")
-        )
-    })
+    match tried.iter().find(|p| p.is_file()) {
+        Some(p) => Ok(p.clone()),
+        None => Err(DefinitionError::GearboxNotFound {
+            name: name.to_string(),
+            tried,
+        }),
+    }
 }
 
-fn speed_grid(s: &SpeedFile) -> Result<Vec<f64>, String> {
+fn speed_grid(s: &SpeedFile) -> Result<Vec<f64>, DefinitionError> {
     let SpeedFile { from, to, step } = *s;
     if !(from.is_finite() && from > 0.0) {
-        return Err(format!(
-            "speed.from = {from} r/min is outside the allowed range: finite and > 0"
-        ));
+        return Err(DefinitionError::SpeedFrom { from });
     }
     if !(to.is_finite() && to >= from) {
-        return Err(format!(
-            "speed.to = {to} r/min is outside the allowed range: finite and >= speed.from = {from}"
-        ));
+        return Err(DefinitionError::SpeedTo { to, from });
     }
     if !(step.is_finite() && step > 0.0) {
-        return Err(format!(
-            "speed.step = {step} r/min is outside the allowed range: finite and > 0"
-        ));
+        return Err(DefinitionError::SpeedStep { step });
     }
     // The grid is from + k·step (never accumulated); `to` is included when it lies on it.
     let intervals = ((to - from) / step + 1e-9).floor();
     if intervals + 1.0 > MAX_POINTS as f64 {
-        return Err(format!(
-            "speed range {from}..{to} step {step} r/min has {} speeds, more than {MAX_POINTS}",
-            intervals + 1.0
-        ));
+        return Err(DefinitionError::TooManySpeeds {
+            from,
+            to,
+            step,
+            speeds: intervals + 1.0,
+        });
     }
     Ok((0..=intervals as usize)
         .map(|k| from + k as f64 * step)
@@ -512,45 +661,42 @@ fn speed_grid(s: &SpeedFile) -> Result<Vec<f64>, String> {
 }
 
 fn check_unique<T: PartialEq>(
-    field: &str,
+    field: &'static str,
     items: &[T],
     name: impl Fn(&T) -> &str,
-) -> Result<(), String> {
+) -> Result<(), DefinitionError> {
     if items.is_empty() {
-        return Err(format!("{field} is empty: give at least one"));
+        return Err(DefinitionError::EmptyList { field });
     }
     for (i, a) in items.iter().enumerate() {
         if items[..i].contains(a) {
-            return Err(format!("{field} lists '{}' twice", name(a)));
+            return Err(DefinitionError::Duplicate {
+                field,
+                name: name(a).to_string(),
+            });
         }
     }
     Ok(())
 }
 
-fn check_time(t: &TimeSettings) -> Result<(), String> {
+fn check_time(t: &TimeSettings) -> Result<(), DefinitionError> {
     if !(2..=10_000).contains(&t.steps_per_period) {
-        return Err(format!(
-            "time.steps_per_period = {} is outside the allowed range 2..=10000",
-            t.steps_per_period
-        ));
+        return Err(DefinitionError::StepsPerPeriod {
+            value: t.steps_per_period,
+        });
     }
     if !(t.rho_inf >= 0.0 && t.rho_inf <= 1.0) {
-        return Err(format!(
-            "time.rho_inf = {} is outside the allowed range 0..=1",
-            t.rho_inf
-        ));
+        return Err(DefinitionError::RhoInf { value: t.rho_inf });
     }
     if !(t.settle_decays.is_finite() && t.settle_decays >= 0.0) {
-        return Err(format!(
-            "time.settle_decays = {} is outside the allowed range: finite and >= 0",
-            t.settle_decays
-        ));
+        return Err(DefinitionError::SettleDecays {
+            value: t.settle_decays,
+        });
     }
     if !(t.window_periods.is_finite() && t.window_periods >= 1.0) {
-        return Err(format!(
-            "time.window_periods = {} is outside the allowed range: finite and >= 1",
-            t.window_periods
-        ));
+        return Err(DefinitionError::WindowPeriods {
+            value: t.window_periods,
+        });
     }
     Ok(())
 }
@@ -560,18 +706,15 @@ fn check_time(t: &TimeSettings) -> Result<(), String> {
 fn check_vary(
     v: &VaryFile,
     tree: &toml::Value,
-    gb_name: &str,
-) -> Result<(Vary, Vec<String>), String> {
+    gearbox: &Path,
+) -> Result<(Vary, Vec<String>), DefinitionError> {
     if v.path.trim().is_empty() {
-        return Err("vary.path is empty: give a dotted parameter path such as \
-                    differential.planet_bearing.clearance_ratio"
-            .into());
+        return Err(DefinitionError::VaryPathEmpty);
     }
     if v.values.is_empty() {
-        return Err(format!(
-            "vary.values is empty: give at least one value of {}",
-            v.path
-        ));
+        return Err(DefinitionError::VaryValuesEmpty {
+            path: v.path.clone(),
+        });
     }
     let mut values = Vec::with_capacity(v.values.len());
     for (i, x) in v.values.iter().enumerate() {
@@ -582,29 +725,28 @@ fn check_vary(
             toml::Value::Boolean(b) => b.to_string(),
             toml::Value::String(s) => s.clone(),
             other => {
-                return Err(format!(
-                    "vary.values[{i}] = {other} is not a finite number, a boolean or a string"
-                ));
+                return Err(DefinitionError::VaryValue {
+                    index: i,
+                    value: other.clone(),
+                });
             }
         };
         if values.contains(&text) {
-            return Err(format!("vary.values lists {text} twice"));
+            return Err(DefinitionError::VaryDuplicate { value: text });
         }
         values.push(text);
     }
     let mut probe = tree.clone();
     apply_override(&mut probe, &format!("{}={}", v.path, values[0])).map_err(|e| {
-        format!(
-            "vary.path = '{}': {e} in {gb_name} (paths are dotted TOML keys, e.g. \
-             differential.planet_bearing.clearance_ratio)",
-            v.path
-        )
+        DefinitionError::VaryPath {
+            path: v.path.clone(),
+            gearbox: gearbox.to_path_buf(),
+            source: e,
+        }
     })?;
     let scale = v.scale.unwrap_or(1.0);
     if !(scale.is_finite() && scale != 0.0) {
-        return Err(format!(
-            "vary.scale = {scale} is outside the allowed range: finite and non-zero"
-        ));
+        return Err(DefinitionError::VaryScale { scale });
     }
     let label = v.label.clone().unwrap_or_else(|| {
         v.path

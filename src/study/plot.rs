@@ -15,7 +15,29 @@ use crate::solve::metrics::GROUPS;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// A drawing error of the PNG backend.
+pub type PngDrawError = DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>;
+/// A drawing error of the SVG backend.
+pub type SvgDrawError = DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>;
+
+/// A figure that could not be drawn, with the file it was drawn to.
+#[derive(Debug, thiserror::Error)]
+pub enum PlotError {
+    #[error("cannot draw {path}: {source}")]
+    Png {
+        path: PathBuf,
+        #[source]
+        source: PngDrawError,
+    },
+    #[error("cannot draw {path}: {source}")]
+    Svg {
+        path: PathBuf,
+        #[source]
+        source: SvgDrawError,
+    },
+}
 
 /// Figure size in pixels (PNG) or user units (SVG).
 pub const SIZE: (u32, u32) = (1500, 1100);
@@ -50,22 +72,24 @@ fn register_fonts() {
 }
 
 /// Writes `{stem}.png` and `{stem}.svg`.
-pub fn write(stem: &Path, study: &Study, result: &StudyResult) -> Result<(), String> {
+pub fn write(stem: &Path, study: &Study, result: &StudyResult) -> Result<(), PlotError> {
     register_fonts();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
-    draw(
+    if let Err(source) = draw(
         BitMapBackend::new(&png, SIZE).into_drawing_area(),
         study,
         result,
-    )
-    .map_err(|e| format!("cannot draw {}: {e}", png.display()))?;
-    draw(
+    ) {
+        return Err(PlotError::Png { path: png, source });
+    }
+    if let Err(source) = draw(
         SVGBackend::new(&svg, SIZE).into_drawing_area(),
         study,
         result,
-    )
-    .map_err(|e| format!("cannot draw {}: {e}", svg.display()))?;
+    ) {
+        return Err(PlotError::Svg { path: svg, source });
+    }
     Ok(())
 }
 
@@ -114,9 +138,8 @@ fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     study: &Study,
     result: &StudyResult,
-) -> Result<(), String> {
-    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
-    root.fill(&WHITE).map_err(e)?;
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
     let (w, h) = root.dim_in_pixel();
     let cols = 4usize;
     let any_unstable = result.points.iter().any(|p| p.status != PointStatus::Ok);
@@ -127,16 +150,12 @@ fn draw<DB: DrawingBackend>(
     let (header, rest) = root.split_vertically(header_h);
     let (plots, legend) = rest.split_vertically(h - header_h - legend_h);
 
-    header
-        .draw(&Text::new(
-            study.title.clone(),
-            (20, 12),
-            (FONT, 28).into_font().style(FontStyle::Bold),
-        ))
-        .map_err(e)?;
-    header
-        .draw(&Text::new(subtitle(study), (20, 46), (FONT, 17)))
-        .map_err(e)?;
+    header.draw(&Text::new(
+        study.title.clone(),
+        (20, 12),
+        (FONT, 28).into_font().style(FontStyle::Bold),
+    ))?;
+    header.draw(&Text::new(subtitle(study), (20, 46), (FONT, 17)))?;
 
     for (i, (panel, (stage, kind))) in plots.split_evenly((2, 2)).iter().zip(GROUPS).enumerate() {
         draw_panel(panel, study, result, i, stage, kind)?;
@@ -156,22 +175,16 @@ fn draw<DB: DrawingBackend>(
             )
         };
         if i < study.cases.len() {
-            legend
-                .draw(&PathElement::new(
-                    vec![(x, y + 10), (x + 34, y + 10)],
-                    c.stroke_width(3),
-                ))
-                .map_err(e)?;
+            legend.draw(&PathElement::new(
+                vec![(x, y + 10), (x + 34, y + 10)],
+                c.stroke_width(3),
+            ))?;
         } else {
-            legend
-                .draw(&Cross::new((x + 17, y + 10), 6, c.stroke_width(2)))
-                .map_err(e)?;
+            legend.draw(&Cross::new((x + 17, y + 10), 6, c.stroke_width(2)))?;
         }
-        legend
-            .draw(&Text::new(label, (x + 42, y), (FONT, 18)))
-            .map_err(e)?;
+        legend.draw(&Text::new(label, (x + 42, y), (FONT, 18)))?;
     }
-    root.present().map_err(e)?;
+    root.present()?;
     Ok(())
 }
 
@@ -182,8 +195,7 @@ fn draw_panel<DB: DrawingBackend>(
     g: usize,
     stage: StageId,
     kind: MeshKind,
-) -> Result<(), String> {
-    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let metric = study.plot.metric;
     let value = |c: usize, k: usize| {
         let s = result.point(study, c, k).groups[g].metric(metric);
@@ -216,8 +228,7 @@ fn draw_panel<DB: DrawingBackend>(
         .margin_right(28)
         .x_label_area_size(48)
         .y_label_area_size(86)
-        .build_cartesian_2d((x0 - pad)..(x1 + pad), lo..top)
-        .map_err(e)?;
+        .build_cartesian_2d((x0 - pad)..(x1 + pad), lo..top)?;
     chart
         .configure_mesh()
         .x_desc("input speed [r/min]")
@@ -231,8 +242,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_labels(8)
         .x_label_formatter(&|x| format!("{x:.0}"))
         .y_label_formatter(&|y| format_tick(*y))
-        .draw()
-        .map_err(e)?;
+        .draw()?;
 
     let marker_y = hi + 0.05 * (hi - lo);
     for c in 0..study.cases.len() {
@@ -246,23 +256,17 @@ fn draw_panel<DB: DrawingBackend>(
                 continue;
             }
             if run.len() == 1 {
-                chart
-                    .draw_series(std::iter::once(Circle::new(run[0], 2, colour.filled())))
-                    .map_err(e)?;
+                chart.draw_series(std::iter::once(Circle::new(run[0], 2, colour.filled())))?;
             } else if run.len() > 1 {
-                chart
-                    .draw_series(LineSeries::new(run.drain(..), colour.stroke_width(2)))
-                    .map_err(e)?;
+                chart.draw_series(LineSeries::new(run.drain(..), colour.stroke_width(2)))?;
             }
             run.clear();
             if k < n && result.point(study, c, k).status != PointStatus::Ok {
-                chart
-                    .draw_series(std::iter::once(Cross::new(
-                        (study.speeds[k], marker_y),
-                        5,
-                        colour.stroke_width(2),
-                    )))
-                    .map_err(e)?;
+                chart.draw_series(std::iter::once(Cross::new(
+                    (study.speeds[k], marker_y),
+                    5,
+                    colour.stroke_width(2),
+                )))?;
             }
         }
     }

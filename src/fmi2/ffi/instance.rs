@@ -11,9 +11,9 @@
 //! `fmi2Component` pointer, so several instances can run in one process and on different threads.
 
 use super::logger::{self, CATEGORIES, Category, Switches};
-use super::registry::Registry;
+use super::registry::{Registry, RegistryError};
 use super::types::*;
-use crate::fmi2::fmustate::FmuState;
+use crate::fmi2::fmustate::{FmuState, StateDecodeError};
 use crate::fmi2::model::{Model, SlaveError};
 use crate::fmi2::resources::load_slave;
 use crate::fmi2::state_machine::{Call, Mode};
@@ -48,6 +48,20 @@ impl From<SlaveError> for FmiError {
             SlaveError::Diverged(m) => FmiError::Discard(m),
             SlaveError::Failed(m) => FmiError::Failed(m),
         }
+    }
+}
+
+/// A pointer that is not one of this instance's states is refused; its message is logged.
+impl From<RegistryError> for FmiError {
+    fn from(e: RegistryError) -> FmiError {
+        FmiError::Rejected(e.to_string())
+    }
+}
+
+/// A serialized state that does not fit is refused; its message is logged.
+impl From<StateDecodeError> for FmiError {
+    fn from(e: StateDecodeError) -> FmiError {
+        FmiError::Rejected(e.to_string())
     }
 }
 
@@ -310,7 +324,7 @@ impl Instance {
             self.mode,
             self.slave.snapshot(),
         );
-        self.states.store(slot, state).map_err(FmiError::Rejected)?;
+        self.states.store(slot, state)?;
         Ok(Done::Ok)
     }
 
@@ -318,7 +332,7 @@ impl Instance {
     /// fresh instance continues a serialized run). A state taken before initialization cannot
     /// be set after it: that would leave the instance without a simulation.
     pub fn set_fmu_state(&mut self, ptr: fmi2FMUstate) -> Outcome {
-        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr)?;
         let (mode, snapshot) = (state.mode, state.snapshot.clone());
         let before = |m: Mode| matches!(m, Mode::Instantiated | Mode::InitializationMode);
         if matches!(mode, Mode::Error | Mode::Fatal) {
@@ -342,18 +356,18 @@ impl Instance {
     }
 
     pub fn free_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
-        self.states.free(slot).map_err(FmiError::Rejected)?;
+        self.states.free(slot)?;
         Ok(Done::Ok)
     }
 
     pub fn serialized_size(&mut self, ptr: fmi2FMUstate, size: &mut usize) -> Outcome {
-        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr)?;
         *size = state.encode().len();
         Ok(Done::Ok)
     }
 
     pub fn serialize(&mut self, ptr: fmi2FMUstate, buffer: &mut [u8]) -> Outcome {
-        let state = self.states.borrow(ptr).map_err(FmiError::Rejected)?;
+        let state = self.states.borrow(ptr)?;
         let bytes = state.encode();
         if buffer.len() < bytes.len() {
             return Err(FmiError::Rejected(format!(
@@ -367,12 +381,11 @@ impl Instance {
     }
 
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> Outcome {
-        let state = FmuState::decode(bytes, self.guid(), self.slave.layout())
-            .map_err(FmiError::Rejected)?;
+        let state = FmuState::decode(bytes, self.guid(), self.slave.layout())?;
         // Its fit to this model (sizes, ranges, integrator state) is checked by fmi2SetFMUstate.
         // Deserialize always constructs a new state: the incoming *FMUstate may be uninitialised.
         *slot = std::ptr::null_mut();
-        self.states.store(slot, state).map_err(FmiError::Rejected)?;
+        self.states.store(slot, state)?;
         Ok(Done::Ok)
     }
 
@@ -582,7 +595,7 @@ pub unsafe fn instantiate(
     };
     let slave = match load_slave(&location) {
         Ok(x) => x,
-        Err(e) => return refuse(e),
+        Err(e) => return refuse(e.to_string()),
     };
     if guid != slave.guid() {
         return refuse(format!(

@@ -17,7 +17,7 @@ use crate::propulsion::propeller::PropellerParams;
 use crate::propulsion::wageningen::BSeries;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The file in an FMU's resources that makes it a partner.
 pub const PARTNER_FILE: &str = "partner.toml";
@@ -81,21 +81,41 @@ struct PartnerFile {
     kind: Kind,
 }
 
+/// Why the partner of an FMU's resources cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum PartnerLoadError {
+    #[error("{} is not valid: {source}", PARTNER_FILE)]
+    Invalid {
+        #[source]
+        source: toml::de::Error,
+    },
+    #[error("{path} is not a regular file")]
+    NotRegularFile { path: PathBuf },
+    #[error("cannot read {path}: {source}")]
+    Read {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
 /// Parses `partner.toml` text.
-pub fn parse_kind(text: &str) -> Result<Kind, String> {
+pub fn parse_kind(text: &str) -> Result<Kind, PartnerLoadError> {
     toml::from_str::<PartnerFile>(text)
         .map(|f| f.kind)
-        .map_err(|e| format!("{PARTNER_FILE} is not valid: {e}"))
+        .map_err(|source| PartnerLoadError::Invalid { source })
 }
 
 /// The partner of an FMU's resources directory.
-pub fn load(dir: &Path) -> Result<PartnerSlave, String> {
+pub fn load(dir: &Path) -> Result<PartnerSlave, PartnerLoadError> {
     let path = dir.join(PARTNER_FILE);
     if !std::fs::metadata(&path).is_ok_and(|m| m.is_file()) {
-        return Err(format!("{} is not a regular file", path.display()));
+        return Err(PartnerLoadError::NotRegularFile { path });
     }
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(source) => return Err(PartnerLoadError::Read { path, source }),
+    };
     Ok(PartnerSlave::new(parse_kind(&text)?))
 }
 
