@@ -399,7 +399,10 @@ mod independent {
         let sys = reference(PlanetSupport::Journal, 3000.0);
         for (p, q) in [(0, 8), (8, 0), (0, 0), (harmonic::MAX_ORDER + 1, 8)] {
             match harmonic::solve(&sys, HarmonicOrders { p, q }) {
-                Err(HarmonicError::Invalid(msg)) => assert!(msg.contains("orders"), "{msg}"),
+                Err(e @ HarmonicError::Orders { .. }) => {
+                    let msg = e.to_string();
+                    assert!(msg.contains("orders"), "{msg}");
+                }
                 other => panic!("({p}, {q}): {:?}", other.map(|s| s.iterations())),
             }
         }
@@ -409,7 +412,7 @@ mod independent {
         };
         assert!(matches!(
             harmonic::solve_with(&sys, HarmonicOrders::default(), &bad),
-            Err(HarmonicError::Invalid(_))
+            Err(HarmonicError::Tolerance { .. })
         ));
     }
 }
@@ -505,7 +508,7 @@ mod structure {
                 ..SolverOptions::default()
             },
         );
-        assert!(matches!(forced, Err(HarmonicError::Invalid(_))));
+        assert!(matches!(forced, Err(HarmonicError::ModalNotApplicable)));
     }
 
     /// Real response: X_{−p,−q} = conj(X_pq); the mean displacement is M-orthogonal to r

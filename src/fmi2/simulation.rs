@@ -406,7 +406,8 @@ impl Slave {
                 }
                 _ => {}
             }
-            v.check(value).map_err(SlaveError::Rejected)?;
+            v.check(value)
+                .map_err(|e| SlaveError::Rejected(e.to_string()))?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             let i = vr as usize;
@@ -800,8 +801,8 @@ impl Slave {
                 )))
             }
             // Refused before any internal step (too many steps): nothing changed.
-            Err(SimError::Invalid(m)) => Err(SlaveError::Rejected(format!(
-                "{m} (max_internal_steps = {}): use a shorter communication step or raise max_internal_steps",
+            Err(e) if e.is_rejected_input() => Err(SlaveError::Rejected(format!(
+                "{e} (max_internal_steps = {}): use a shorter communication step or raise max_internal_steps",
                 self.values[self.slots.max_internal_steps]
             ))),
             Err(e) => Err(SlaveError::Failed(format!(

@@ -170,6 +170,26 @@ pub enum Role {
     PartnerOutput,
 }
 
+/// A value refused by [`Variable::check`]: not finite or outside the variable's range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{name} = {value}{} is outside the allowed range {range}; the value was not applied",
+    unit_suffix(*.unit)
+)]
+pub struct RangeError {
+    /// The variable's name.
+    pub name: String,
+    pub value: f64,
+    /// The variable's unit, shown as " [unit]" after the value.
+    pub unit: Option<&'static str>,
+    /// The allowed range as [`Variable::range_text`] gives it ("0 <= value <= 1", ...).
+    pub range: String,
+}
+
+fn unit_suffix(unit: Option<&'static str>) -> String {
+    unit.map(|u| format!(" [{u}]")).unwrap_or_default()
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
     pub name: String,
@@ -216,7 +236,7 @@ impl Variable {
 
     /// Checks a value against the type and range; the message names the variable and the
     /// allowed range.
-    pub fn check(&self, value: f64) -> Result<(), String> {
+    pub fn check(&self, value: f64) -> Result<(), RangeError> {
         let inside_lo = match self.min {
             Bound::Unbounded => true,
             Bound::Inclusive(v) => value >= v,
@@ -225,15 +245,15 @@ impl Variable {
             Bound::Unbounded => true,
             Bound::Inclusive(v) => value <= v,
         };
-        let unit = self.unit.map(|u| format!(" [{u}]")).unwrap_or_default();
         if value.is_finite() && inside_lo && inside_hi {
             Ok(())
         } else {
-            Err(format!(
-                "{} = {value}{unit} is outside the allowed range {}; the value was not applied",
-                self.name,
-                self.range_text()
-            ))
+            Err(RangeError {
+                name: self.name.clone(),
+                value,
+                unit: self.unit,
+                range: self.range_text(),
+            })
         }
     }
 
@@ -958,14 +978,14 @@ mod tests {
         assert_eq!(eps.range_text(), "0.001 <= value <= 0.999");
         assert!(eps.check(0.5).is_ok());
         for bad in [0.0, 1.0, 1.5, f64::NAN] {
-            let e = eps.check(bad).unwrap_err();
+            let e = eps.check(bad).unwrap_err().to_string();
             assert!(
                 e.contains("differential_eccentricity") && e.contains("0.001 <= value <= 0.999"),
                 "{e}"
             );
         }
         let mu = t.by_name("encased_viscosity").unwrap();
-        assert!(mu.check(-0.01).unwrap_err().contains("[Pa.s]"));
+        assert!(mu.check(-0.01).unwrap_err().to_string().contains("[Pa.s]"));
         assert_eq!(
             t.by_name("input_torque").unwrap().range_text(),
             "-1000000000 <= value <= 1000000000"

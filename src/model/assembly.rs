@@ -33,8 +33,19 @@ pub enum AssemblyError {
     },
     #[error("input speed {0} rad/s is outside the allowed range: a finite value")]
     Speed(f64),
-    #[error("{0}")]
-    Invalid(String),
+    /// An attached shaft-line inertia (`name`: "input inertia", "output inertia") that is
+    /// negative or not finite.
+    #[error("{name} = {value} kg·m² is outside the allowed range: finite and >= 0")]
+    Inertia { name: &'static str, value: f64 },
+    /// A torque of the operating point (`name`: "input torque", "load torque") that is not finite.
+    #[error("{name} = {value} is outside the allowed range: a finite value")]
+    Torque { name: &'static str, value: f64 },
+    /// The carrier bearing is not in paper mode.
+    #[error(
+        "carrier.bearing.mode = self-consistent is outside the allowed range: \"paper\" only \
+         (no static load fixes the carrier bearing, decision 4)"
+    )]
+    CarrierBearingMode,
 }
 
 struct Builder {
@@ -419,9 +430,7 @@ fn check_inputs(
         ("output inertia", config.output_inertia),
     ] {
         if !(v.is_finite() && v >= 0.0) {
-            return Err(AssemblyError::Invalid(format!(
-                "{name} = {v} kg·m² is outside the allowed range: finite and >= 0"
-            )));
+            return Err(AssemblyError::Inertia { name, value: v });
         }
     }
     for (name, v) in [
@@ -429,17 +438,11 @@ fn check_inputs(
         ("load torque", op.load_torque),
     ] {
         if !v.is_finite() {
-            return Err(AssemblyError::Invalid(format!(
-                "{name} = {v} is outside the allowed range: a finite value"
-            )));
+            return Err(AssemblyError::Torque { name, value: v });
         }
     }
     if gb.carrier.bearing.mode != BearingMode::Paper {
-        return Err(AssemblyError::Invalid(
-            "carrier.bearing.mode = self-consistent is outside the allowed range: \"paper\" only \
-             (no static load fixes the carrier bearing, decision 4)"
-                .into(),
-        ));
+        return Err(AssemblyError::CarrierBearingMode);
     }
     Ok(())
 }

@@ -284,7 +284,8 @@ impl Model for PartnerSlave {
                 }
                 _ => {}
             }
-            v.check(value).map_err(SlaveError::Rejected)?;
+            v.check(value)
+                .map_err(|e| SlaveError::Rejected(e.to_string()))?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.values[vr as usize] = value;

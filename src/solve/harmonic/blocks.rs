@@ -106,13 +106,11 @@ impl Modal {
         let mred = &vt * &sys.mass * &v;
         let kred = &vt * &sys.stiffness * &v;
         let cred = &vt * &pr.damping * &v;
-        let chol = Cholesky::new(mred).ok_or_else(|| {
-            HarmonicError::Invalid("the mass matrix is not positive definite".into())
-        })?;
+        let chol = Cholesky::new(mred).ok_or(HarmonicError::MassNotPositiveDefinite)?;
         let l = chol.l();
         let l_inv = l
             .solve_lower_triangular(&DMatrix::identity(n1, n1))
-            .ok_or_else(|| HarmonicError::Invalid("the mass matrix is singular".into()))?;
+            .ok_or(HarmonicError::MassSingular)?;
         let l_inv_t = l_inv.transpose();
         let kt = &l_inv * &kred * &l_inv_t;
         let ct = &l_inv * &cred * &l_inv_t;

@@ -113,8 +113,64 @@ pub enum HarmonicError {
         "the harmonic block (p, q) = ({p}, {q}) is singular: the mean system has an undamped root at that frequency or is not supported beyond the rigid-body rotation"
     )]
     Singular { p: i32, q: i32 },
-    #[error("{0}")]
-    Invalid(String),
+    /// Harmonic orders P or Q outside 1..=`MAX_ORDER`.
+    #[error(
+        "harmonic orders (p, q) = ({p}, {q}) are outside the allowed range: 1..={MAX_ORDER} each"
+    )]
+    Orders { p: usize, q: usize },
+    /// `SolverOptions::tolerance` outside (0, 1).
+    #[error("tolerance {value} is outside the allowed range: 0 < value < 1")]
+    Tolerance { value: f64 },
+    /// `SolverOptions::restart` or `max_iterations` is 0.
+    #[error("restart and max_iterations must be at least 1")]
+    IterationLimits {
+        restart: usize,
+        max_iterations: usize,
+    },
+    #[error("the system has no meshes")]
+    NoMeshes,
+    /// The system has no mesh in one stage (`stage`: "differential", "encased").
+    #[error("the system has no {stage}-stage meshes: the two-frequency basis needs both")]
+    NoStageMeshes { stage: &'static str },
+    /// A mesh on its coast flank (negative input torque).
+    #[error(
+        "mesh {mesh}: the harmonic balance assumes forward drive (the drive flank loaded, a positive \
+         input torque)"
+    )]
+    NotForwardDrive { mesh: String },
+    /// A mesh frequency that is not finite and positive.
+    #[error(
+        "mesh {mesh}: frequency {frequency_hz} Hz is outside the allowed range: finite and > 0"
+    )]
+    MeshFrequency { mesh: String, frequency_hz: f64 },
+    /// A mesh frequency that differs from the first mesh of its stage.
+    #[error("mesh {mesh}: frequency {frequency_hz} Hz differs from the other meshes of its stage")]
+    StageFrequency { mesh: String, frequency_hz: f64 },
+    /// A mesh gradient whose length is not the number of DOFs.
+    #[error("mesh {mesh}: gradient has {entries} entries, the system {dofs} DOFs")]
+    GradientSize {
+        mesh: String,
+        entries: usize,
+        dofs: usize,
+    },
+    /// A system matrix (`matrix`: "mass", "damping", "gyroscopic", "stiffness") that is not
+    /// n × n or has a value that is not finite.
+    #[error("the {matrix} matrix is not a finite {n} × {n} matrix")]
+    Matrix { matrix: &'static str, n: usize },
+    #[error("mesh data (stiffness series, error, damping) must be finite")]
+    MeshDataNotFinite,
+    /// `BlockSolver::Modal` requested where the rigid-body conditions do not hold.
+    #[error(
+        "block_solver = modal needs K̄r = rᵀK̄ = (C+G)r = rᵀ(C+G) = 0 (not the case, e.g. with \
+         gyroscopic terms): use auto or direct"
+    )]
+    ModalNotApplicable,
+    /// The reduced mass matrix of the modal path has no Cholesky factor.
+    #[error("the mass matrix is not positive definite")]
+    MassNotPositiveDefinite,
+    /// The Cholesky factor of the reduced mass matrix cannot be inverted.
+    #[error("the mass matrix is singular")]
+    MassSingular,
 }
 
 /// How the per-harmonic blocks D_pq = K̄ + iΩ(C+G) − Ω²M are inverted.
@@ -200,11 +256,7 @@ pub fn solve_with(
         BlockSolver::Direct => problem.run(sys, BlockSolver::Direct),
         BlockSolver::Modal => {
             if !rigid_ok {
-                return Err(HarmonicError::Invalid(
-                    "block_solver = modal needs K̄r = rᵀK̄ = (C+G)r = rᵀ(C+G) = 0 (not the case, e.g. with \
-                     gyroscopic terms): use auto or direct"
-                        .into(),
-                ));
+                return Err(HarmonicError::ModalNotApplicable);
             }
             problem.run(sys, BlockSolver::Modal)
         }
@@ -212,12 +264,10 @@ pub fn solve_with(
             if rigid_ok {
                 match problem.run(sys, BlockSolver::Modal) {
                     Ok(s) => return Ok(s),
-                    Err(HarmonicError::Invalid(e)) => return Err(HarmonicError::Invalid(e)),
-                    // A singular block is a property of the system, not of the path.
-                    Err(HarmonicError::Singular { p, q }) => {
-                        return Err(HarmonicError::Singular { p, q });
-                    }
+                    // Only a modal path that does not converge falls back to the direct one; a
+                    // singular block is a property of the system, not of the path.
                     Err(HarmonicError::NoConvergence { .. }) => {}
+                    Err(e) => return Err(e),
                 }
             }
             problem.run(sys, BlockSolver::Direct)

@@ -99,65 +99,61 @@ impl Problem {
         options: &SolverOptions,
     ) -> Result<Problem, HarmonicError> {
         if orders.p < 1 || orders.q < 1 || orders.p > MAX_ORDER || orders.q > MAX_ORDER {
-            return Err(HarmonicError::Invalid(format!(
-                "harmonic orders (p, q) = ({}, {}) are outside the allowed range: 1..={MAX_ORDER} each",
-                orders.p, orders.q
-            )));
+            return Err(HarmonicError::Orders {
+                p: orders.p,
+                q: orders.q,
+            });
         }
         if !(options.tolerance.is_finite() && options.tolerance > 0.0 && options.tolerance < 1.0) {
-            return Err(HarmonicError::Invalid(format!(
-                "tolerance {} is outside the allowed range: 0 < value < 1",
-                options.tolerance
-            )));
+            return Err(HarmonicError::Tolerance {
+                value: options.tolerance,
+            });
         }
         if options.restart < 1 || options.max_iterations < 1 {
-            return Err(HarmonicError::Invalid(
-                "restart and max_iterations must be at least 1".into(),
-            ));
+            return Err(HarmonicError::IterationLimits {
+                restart: options.restart,
+                max_iterations: options.max_iterations,
+            });
         }
         let n = sys.dof();
         let m = sys.meshes.len();
         if m == 0 {
-            return Err(HarmonicError::Invalid("the system has no meshes".into()));
+            return Err(HarmonicError::NoMeshes);
         }
         let mut omega = [f64::NAN; 2];
         for mesh in &sys.meshes {
             if mesh.flank < 0.0 {
-                return Err(HarmonicError::Invalid(format!(
-                    "mesh {}: the harmonic balance assumes forward drive (the drive flank loaded, a positive \
-                     input torque)",
-                    mesh.name
-                )));
+                return Err(HarmonicError::NotForwardDrive {
+                    mesh: mesh.name.clone(),
+                });
             }
             let st = stage_index(mesh.stage);
             let w = 2.0 * PI * mesh.frequency_hz;
             if !(w.is_finite() && w > 0.0) {
-                return Err(HarmonicError::Invalid(format!(
-                    "mesh {}: frequency {} Hz is outside the allowed range: finite and > 0",
-                    mesh.name, mesh.frequency_hz
-                )));
+                return Err(HarmonicError::MeshFrequency {
+                    mesh: mesh.name.clone(),
+                    frequency_hz: mesh.frequency_hz,
+                });
             }
             if omega[st].is_nan() {
                 omega[st] = w;
             } else if (omega[st] - w).abs() > 1e-12 * w {
-                return Err(HarmonicError::Invalid(format!(
-                    "mesh {}: frequency {} Hz differs from the other meshes of its stage",
-                    mesh.name, mesh.frequency_hz
-                )));
+                return Err(HarmonicError::StageFrequency {
+                    mesh: mesh.name.clone(),
+                    frequency_hz: mesh.frequency_hz,
+                });
             }
             if mesh.w.len() != n {
-                return Err(HarmonicError::Invalid(format!(
-                    "mesh {}: gradient has {} entries, the system {n} DOFs",
-                    mesh.name,
-                    mesh.w.len()
-                )));
+                return Err(HarmonicError::GradientSize {
+                    mesh: mesh.name.clone(),
+                    entries: mesh.w.len(),
+                    dofs: n,
+                });
             }
         }
         for (st, name) in [(0, "differential"), (1, "encased")] {
             if omega[st].is_nan() {
-                return Err(HarmonicError::Invalid(format!(
-                    "the system has no {name}-stage meshes: the two-frequency basis needs both"
-                )));
+                return Err(HarmonicError::NoStageMeshes { stage: name });
             }
         }
         let harmonics = sys
@@ -198,9 +194,7 @@ impl Problem {
             ("stiffness", &sys.stiffness),
         ] {
             if v.nrows() != n || v.ncols() != n || v.iter().any(|x| !x.is_finite()) {
-                return Err(HarmonicError::Invalid(format!(
-                    "the {k} matrix is not a finite {n} × {n} matrix"
-                )));
+                return Err(HarmonicError::Matrix { matrix: k, n });
             }
         }
         if meshes.iter().any(|md| {
@@ -211,9 +205,7 @@ impl Problem {
                 || !md.error.im.is_finite()
                 || !md.damping.is_finite()
         }) {
-            return Err(HarmonicError::Invalid(
-                "mesh data (stiffness series, error, damping) must be finite".into(),
-            ));
+            return Err(HarmonicError::MeshDataNotFinite);
         }
 
         let grid = Grid::new(orders);

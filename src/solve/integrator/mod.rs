@@ -74,37 +74,38 @@ impl Default for Settings {
 impl Settings {
     pub fn validate(&self) -> Result<(), SimError> {
         if !(2..=10_000).contains(&self.steps_per_period) {
-            return Err(SimError::Invalid(format!(
-                "steps per period = {} is outside the allowed range 2..=10000",
-                self.steps_per_period
-            )));
+            return Err(SimError::StepsPerPeriod {
+                value: self.steps_per_period,
+            });
         }
         if !(self.rho_inf >= 0.0 && self.rho_inf <= 1.0) {
-            return Err(SimError::Invalid(format!(
-                "rho_inf = {} is outside the allowed range 0 <= rho_inf <= 1",
-                self.rho_inf
-            )));
+            return Err(SimError::OutOfRange {
+                name: "rho_inf",
+                value: self.rho_inf,
+                range: "0 <= rho_inf <= 1",
+            });
         }
         for (name, v) in [
             ("speed tolerance", self.speed_tolerance),
             ("load tolerance", self.load_tolerance),
         ] {
             if !(v > 0.0 && v < 1.0) {
-                return Err(SimError::Invalid(format!(
-                    "{name} = {v} is outside the allowed range 0 < value < 1"
-                )));
+                return Err(SimError::OutOfRange {
+                    name,
+                    value: v,
+                    range: "0 < value < 1",
+                });
             }
         }
         if !(self.max_input_speed > 0.0) {
-            return Err(SimError::Invalid(format!(
-                "max input speed = {} is outside the allowed range: > 0 rad/s",
-                self.max_input_speed
-            )));
+            return Err(SimError::NotAllowed {
+                name: "max input speed",
+                value: self.max_input_speed,
+                allowed: "> 0 rad/s",
+            });
         }
         if self.max_steps == 0 {
-            return Err(SimError::Invalid(
-                "max steps = 0 is outside the allowed range: at least 1".into(),
-            ));
+            return Err(SimError::NoSteps);
         }
         Ok(())
     }
@@ -128,8 +129,44 @@ pub enum SimError {
          the torques are far from balanced)"
     )]
     Overspeed { time: f64, speed: f64, limit: f64 },
-    #[error("{0}")]
-    Invalid(String),
+    /// A setting outside its range; `range` follows "the allowed range" (e.g. "0 < value < 1").
+    #[error("{name} = {value} is outside the allowed range {range}")]
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        range: &'static str,
+    },
+    /// A setting or argument that breaks a condition; `allowed` follows "the allowed range: "
+    /// (e.g. "finite and > 0", "a finite value [N·m]").
+    #[error("{name} = {value} is outside the allowed range: {allowed}")]
+    NotAllowed {
+        name: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
+    /// `Settings::steps_per_period` outside 2..=10000.
+    #[error("steps per period = {value} is outside the allowed range 2..=10000")]
+    StepsPerPeriod { value: usize },
+    /// `Settings::max_steps` = 0.
+    #[error("max steps = 0 is outside the allowed range: at least 1")]
+    NoSteps,
+    /// A saved state whose vectors do not match the model's number of coordinates.
+    #[error("saved state has {saved} coordinates, the model has {model}")]
+    StateSize { saved: usize, model: usize },
+    /// A saved state with a NaN or infinite value.
+    #[error("saved state has a value that is NaN or infinite")]
+    StateNotFinite,
+    /// An interval that needs more internal steps than `Settings::max_steps` (refused before any
+    /// step is taken).
+    #[error(
+        "the interval of {duration} s needs {steps} internal steps (more than {limit}); \
+         advance in shorter intervals"
+    )]
+    TooManySteps {
+        duration: f64,
+        steps: u64,
+        limit: u64,
+    },
     #[error("model: {0}")]
     Assembly(#[from] crate::model::assembly::AssemblyError),
     #[error("model: {0}")]
@@ -137,6 +174,28 @@ pub enum SimError {
     /// The natural frequencies the step rule resolves could not be computed.
     #[error("model: the natural frequencies for the step rule: {0}")]
     Modal(#[from] crate::model::modes::ModalError),
+}
+
+impl SimError {
+    /// Whether the error refuses an input (settings, a saved state, torques, the interval)
+    /// before anything changed, as opposed to a failure of the model or of the integration.
+    pub fn is_rejected_input(&self) -> bool {
+        match self {
+            SimError::OutOfRange { .. }
+            | SimError::NotAllowed { .. }
+            | SimError::StepsPerPeriod { .. }
+            | SimError::NoSteps
+            | SimError::StateSize { .. }
+            | SimError::StateNotFinite
+            | SimError::TooManySteps { .. } => true,
+            SimError::Diverged { .. }
+            | SimError::StepLimit { .. }
+            | SimError::Overspeed { .. }
+            | SimError::Assembly(_)
+            | SimError::Statics(_)
+            | SimError::Modal(_) => false,
+        }
+    }
 }
 
 /// Mesh deflection beyond which the response is declared divergent [m] (200–1300× the static
@@ -366,10 +425,10 @@ impl Simulator {
             state.history.len(),
         ] != [n; 4]
         {
-            return Err(SimError::Invalid(format!(
-                "saved state has {} coordinates, the model has {n}",
-                state.d.len()
-            )));
+            return Err(SimError::StateSize {
+                saved: state.d.len(),
+                model: n,
+            });
         }
         let scalars = [
             state.time,
@@ -398,9 +457,7 @@ impl Simulator {
             .chain(vectors.into_iter().flatten())
             .any(|x| !x.is_finite())
         {
-            return Err(SimError::Invalid(
-                "saved state has a value that is NaN or infinite".into(),
-            ));
+            return Err(SimError::StateNotFinite);
         }
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
         let s = &sim.state;
@@ -533,16 +590,18 @@ impl Simulator {
         input_rate: f64,
         load_rate: f64,
     ) -> Result<(), SimError> {
-        for (name, v, unit) in [
-            ("input torque", input_torque, "N·m"),
-            ("load torque", load_torque, "N·m"),
-            ("input torque rate", input_rate, "N·m/s"),
-            ("load torque rate", load_rate, "N·m/s"),
+        for (name, v, allowed) in [
+            ("input torque", input_torque, "a finite value [N·m]"),
+            ("load torque", load_torque, "a finite value [N·m]"),
+            ("input torque rate", input_rate, "a finite value [N·m/s]"),
+            ("load torque rate", load_rate, "a finite value [N·m/s]"),
         ] {
             if !v.is_finite() {
-                return Err(SimError::Invalid(format!(
-                    "{name} = {v} is outside the allowed range: a finite value [{unit}]"
-                )));
+                return Err(SimError::NotAllowed {
+                    name,
+                    value: v,
+                    allowed,
+                });
             }
         }
         let s = &mut self.state;
@@ -646,10 +705,11 @@ impl Simulator {
         let (steps, h) = self.step_plan(duration);
         let limit = self.settings.max_steps;
         if steps.saturating_add(taken) > limit || !(h > 0.0) {
-            return Err(SimError::Invalid(format!(
-                "the interval of {duration} s needs {steps} internal steps (more than {limit}); \
-                 advance in shorter intervals"
-            )));
+            return Err(SimError::TooManySteps {
+                duration,
+                steps,
+                limit,
+            });
         }
         Ok((steps, h))
     }
@@ -662,9 +722,11 @@ impl Simulator {
         mut observe: impl FnMut(&StepView),
     ) -> Result<(), SimError> {
         if !(duration.is_finite() && duration > 0.0) {
-            return Err(SimError::Invalid(format!(
-                "step duration = {duration} is outside the allowed range: finite and > 0"
-            )));
+            return Err(SimError::NotAllowed {
+                name: "step duration",
+                value: duration,
+                allowed: "finite and > 0",
+            });
         }
         let t_end = self.state.time + duration;
         // Refused before anything changes if the interval needs too many steps.
