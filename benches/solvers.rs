@@ -5,6 +5,8 @@
 //!   500 / 3000 / 6000 r/min: µs per internal step and simulated seconds per wall second; the
 //!   baseline measured in the same run is the per-step cost of re-forming and LU-factorizing the
 //!   full effective matrix (what the low-rank Woodbury update avoids).
+//! * The generalized-α kernel alone: µs per step with the Neumann-series capacitance solve and,
+//!   as the baseline in the same run, with Gaussian elimination at every step (the earlier kernel).
 //! * Harmonic balance at the default orders: ms per operating point (mesh statistics included),
 //!   against the direct block solver (one complex LU per harmonic block) as the baseline.
 //! * The drivetrain in a loop (explicit coupling every 1 ms, as a master does): a prescribed-speed
@@ -13,7 +15,7 @@
 //!   the ratio to the baseline.
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, assemble};
-use edgt::solve::galpha::Alpha;
+use edgt::solve::galpha::{Alpha, CapacitanceSolver, GeneralizedAlpha};
 use edgt::solve::harmonic::{self, BlockSolver, HarmonicOrders, SolverOptions};
 use edgt::solve::integrator::{Settings, Simulator, SpeedMode};
 use nalgebra::{DMatrix, DVector};
@@ -44,6 +46,28 @@ fn dense_step_cost(sys: &edgt::model::System, h: f64, steps: usize) -> f64 {
     }
     std::hint::black_box(sink);
     t.elapsed().as_secs_f64() / steps as f64
+}
+
+/// Per-step cost of the bare generalized-α kernel on the assembled model at the simulator's
+/// speed and step, with the given capacitance solver (the elimination of every step is the
+/// earlier kernel, the baseline of the Neumann series).
+fn kernel_cost(sim: &Simulator, h: f64, solver: CapacitanceSolver, steps: usize) -> f64 {
+    let model = edgt::solve::integrator::linear_model(sim.system());
+    let n = model.mass.len();
+    let omega = sim.carrier_speed();
+    let mut ga = GeneralizedAlpha::new(model, Settings::default().rho_inf);
+    ga.set_capacitance_solver(solver);
+    ga.set_state(sim.displacement(), &DVector::zeros(n), 0.0, omega);
+    let mut times = vec![];
+    for rep in 0..5 {
+        let t = Instant::now();
+        for k in 0..steps {
+            let phi = omega * h * (rep * steps + k + 1) as f64;
+            ga.step(h, phi, omega, 1.0).unwrap();
+        }
+        times.push(t.elapsed().as_secs_f64() / steps as f64);
+    }
+    median(times)
 }
 
 fn hb_time(sys: &edgt::model::System, block_solver: BlockSolver) -> f64 {
@@ -110,7 +134,33 @@ fn main() {
             direct / modal
         );
     }
+    kernels(&gb);
     drivetrain(&gb);
+}
+
+/// The generalized-α kernel alone: the Neumann-series capacitance solve against elimination at
+/// every step (the earlier kernel), same model, step and speed.
+fn kernels(gb: &Gearbox) {
+    println!("\ngeneralized-alpha kernel alone (median of 5 x 50 000 steps):");
+    println!(
+        "{:>6} {:>9} {:>14} {:>17} {:>9}",
+        "r/min", "h [µs]", "series µs/st", "elimination µs/st", "ratio"
+    );
+    for rpm in [500.0, 3000.0, 6000.0] {
+        let op = OperatingPoint::from_power(gb, rpm, 1.0e6);
+        let sim = Simulator::new(gb, &ModelConfig::default(), Settings::default(), &op).unwrap();
+        let h = sim.nominal_step();
+        let series = kernel_cost(&sim, h, CapacitanceSolver::Auto, 50_000);
+        let elimination = kernel_cost(&sim, h, CapacitanceSolver::Elimination, 50_000);
+        println!(
+            "{:>6.0} {:>9.3} {:>14.3} {:>17.3} {:>9.2}",
+            rpm,
+            h * 1e6,
+            series * 1e6,
+            elimination * 1e6,
+            elimination / series
+        );
+    }
 }
 
 /// One drivetrain scenario: `engine(t, ω_out)` and `load(ω_out)` every `dt` from the step-mean

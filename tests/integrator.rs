@@ -234,6 +234,59 @@ mod literature {
 
 mod gearbox {
     use super::*;
+    use edgt::solve::galpha::CapacitanceSolver;
+
+    /// The Woodbury capacitance system solved by the Neumann series (the default kernel) and by
+    /// Gaussian elimination gives the same trajectory to round-off over 20 000 steps, and the
+    /// series is what the gearbox's resolving steps use (journal and spring planet bearings,
+    /// 500 / 3000 / 6000 r/min). Expected values: the elimination run itself (two solvers of
+    /// one linear system).
+    #[test]
+    fn capacitance_series_matches_elimination() {
+        let gb = Gearbox::reference();
+        for support in [PlanetSupport::Journal, PlanetSupport::Spring] {
+            for rpm in [500.0, 3000.0, 6000.0] {
+                let config = ModelConfig {
+                    planet_support: support,
+                    ..ModelConfig::default()
+                };
+                let op = OperatingPoint::from_power(&gb, rpm, 1.0e6);
+                let sim = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
+                let h = sim.nominal_step();
+                let omega = sim.carrier_speed();
+                let model = edgt::solve::integrator::linear_model(sim.system());
+                let n = model.mass.len();
+                let start = sim.displacement().clone();
+                let run = |solver: CapacitanceSolver| {
+                    let mut ga = GeneralizedAlpha::new(model.clone(), 0.9);
+                    ga.set_capacitance_solver(solver);
+                    ga.set_state(&start, &DVector::zeros(n), 0.0, omega);
+                    let mut samples = vec![];
+                    for k in 1..=20_000 {
+                        ga.step(h, omega * h * k as f64, omega, 1.0).unwrap();
+                        if k % 1000 == 0 {
+                            samples.extend_from_slice(ga.mesh_forces());
+                        }
+                    }
+                    (samples, ga.series_steps())
+                };
+                let (series, used) = run(CapacitanceSolver::Auto);
+                let (elimination, none) = run(CapacitanceSolver::Elimination);
+                assert_eq!(
+                    used, 20_000,
+                    "{support:?} {rpm}: the series was not always taken"
+                );
+                assert_eq!(none, 0);
+                let scale = elimination.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+                for (a, b) in series.iter().zip(&elimination) {
+                    assert!(
+                        (a - b).abs() <= 1e-10 * scale,
+                        "{support:?} {rpm}: {a} vs {b} (scale {scale})"
+                    );
+                }
+            }
+        }
+    }
 
     fn reference_sim(rpm: f64, settings: Settings) -> Simulator {
         let gb = Gearbox::reference();

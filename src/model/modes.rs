@@ -94,12 +94,18 @@ pub fn stability(sys: &System) -> Result<Stability, ModalError> {
     let k = &vt * &sys.stiffness * &v;
     let c = &vt * (&sys.damping + &sys.gyroscopic) * &v;
     let roots = eigenvalues(damped_state_matrix(&m_inv, &k, &c))?;
+    Ok(stability_of_roots(&roots))
+}
+
+/// The stability measures of the roots λ of the averaged system (in the complement of the
+/// rigid-body rotation), however they were computed.
+pub fn stability_of_roots(roots: &[Complex64]) -> Stability {
     let max_relative_growth = roots
         .iter()
         .filter(|l| l.norm() > 0.0)
         .map(|l| l.re / l.norm())
         .fold(f64::NEG_INFINITY, f64::max);
-    Ok(Stability {
+    Stability {
         max_relative_growth,
         slowest_decay: roots
             .iter()
@@ -107,7 +113,7 @@ pub fn stability(sys: &System) -> Result<Stability, ModalError> {
             .filter(|x| *x > 0.0)
             .fold(f64::INFINITY, f64::min),
         unstable: max_relative_growth > INSTABILITY_THRESHOLD,
-    })
+    }
 }
 
 fn normalized_real(v: &DVector<Complex64>) -> DVector<f64> {

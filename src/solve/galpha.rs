@@ -12,6 +12,16 @@
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
+/// How the m × m capacitance system of the Woodbury update is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CapacitanceSolver {
+    /// The Neumann series when ‖ΣG‖∞ is provably small (the usual case: a few m × m products),
+    /// elimination otherwise.
+    Auto,
+    /// Gaussian elimination at every step (the earlier kernel; kept for benchmarks and checks).
+    Elimination,
+}
+
 /// One mesh of the low-rank part.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeshTerm {
@@ -98,9 +108,16 @@ pub struct GeneralizedAlpha {
     phase_rotation: Vec<(f64, f64)>,
     error_rotation: Vec<(f64, f64)>,
     h: f64,
-    s_inv: DMatrix<f64>,
-    z: DMatrix<f64>,
+    /// S̄⁻¹ and Z = S̄⁻¹W, row-major: the hot products are dot products along rows.
+    s_inv: Vec<f64>,
+    z: Vec<f64>,
     g_rows: Vec<f64>,
+    /// ‖G‖∞ (largest absolute row sum): with max|σ| it bounds ‖ΣG‖∞, which decides whether the
+    /// capacitance system is solved by the Neumann series or by elimination.
+    g_norm: f64,
+    capacitance: CapacitanceSolver,
+    /// Steps whose capacitance system the Neumann series solved.
+    series_steps: u64,
     buf: Buffers,
     d: DVector<f64>,
     v: DVector<f64>,
@@ -133,9 +150,12 @@ impl GeneralizedAlpha {
             model,
             alpha: Alpha::new(rho_inf),
             h: 0.0,
-            s_inv: DMatrix::zeros(n, n),
-            z: DMatrix::zeros(n, m),
+            s_inv: vec![0.0; n * n],
+            z: vec![0.0; n * m],
             g_rows: vec![0.0; m * m],
+            g_norm: 0.0,
+            capacitance: CapacitanceSolver::Auto,
+            series_steps: 0,
             buf: Buffers::new(n, m),
             d: DVector::zeros(n),
             v: DVector::zeros(n),
@@ -144,6 +164,16 @@ impl GeneralizedAlpha {
             forces: vec![0.0; m],
             deflections: vec![0.0; m],
         }
+    }
+
+    /// Chooses the capacitance solver (the default is `Auto`).
+    pub fn set_capacitance_solver(&mut self, solver: CapacitanceSolver) {
+        self.capacitance = solver;
+    }
+
+    /// Steps so far whose capacitance system was solved by the Neumann series.
+    pub fn series_steps(&self) -> u64 {
+        self.series_steps
     }
 
     pub fn model(&self) -> &LinearModel {
@@ -244,7 +274,7 @@ impl GeneralizedAlpha {
             + &model.stiffness * ((1.0 - al.af) * al.beta * h * h);
         // S̄ is dominated by the positive definite (1−α_m)M for small h and by the
         // supports and meshes otherwise; LU with partial pivoting.
-        self.s_inv = s_bar
+        let s_inv = s_bar
             .lu()
             .try_inverse()
             .unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
@@ -256,9 +286,16 @@ impl GeneralizedAlpha {
                 .map(|(_, v)| *v)
                 .unwrap_or(0.0)
         });
-        self.z = &self.s_inv * &w;
-        let g = w.transpose() * &self.z;
-        self.g_rows = (0..m * m).map(|k| g[(k / m, k % m)]).collect();
+        let z = &s_inv * &w;
+        let g = w.transpose() * &z;
+        self.s_inv = row_major(&s_inv);
+        self.z = row_major(&z);
+        self.g_rows = row_major(&g);
+        self.g_norm = self
+            .g_rows
+            .chunks_exact(m.max(1))
+            .map(|row| row.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
         self.h = h;
     }
 
@@ -300,20 +337,31 @@ impl GeneralizedAlpha {
             b.b[i] -= am * model.mass[i] * self.a[i];
         }
         // Woodbury: (S̄ + W Σ Wᵀ)⁻¹ b = y − Z (I + Σ G)⁻¹ Σ Wᵀ y with y = S̄⁻¹ b.
-        b.y.gemv(1.0, &self.s_inv, &b.b, 0.0);
+        mat_vec(&self.s_inv, b.b.as_slice(), b.y.as_mut_slice());
         project(&model.meshes, &b.y, &mut b.wv);
         let m = b.sigma.len();
         for r in 0..m {
-            let row = &mut b.cap[r * m..(r + 1) * m];
-            let sr = b.sigma[r];
-            for (x, g) in row.iter_mut().zip(&self.g_rows[r * m..(r + 1) * m]) {
-                *x = sr * g;
-            }
-            row[r] += 1.0;
-            b.zsol[r] = sr * b.wv[r];
+            b.zsol[r] = b.sigma[r] * b.wv[r];
         }
-        solve_capacitance(&mut b.cap, b.zsol.as_mut_slice(), m);
-        b.y.gemv(-1.0, &self.z, &b.zsol, 1.0);
+        let sigma_max = b.sigma.iter().fold(0.0f64, |acc, s| acc.max(s.abs()));
+        let by_series = self.capacitance == CapacitanceSolver::Auto
+            && sigma_max * self.g_norm < NEUMANN_BOUND
+            && neumann(&self.g_rows, &b.sigma, &mut b.zsol, &mut b.wd, &mut b.gj);
+        if by_series {
+            self.series_steps += 1;
+        } else {
+            for r in 0..m {
+                let row = &mut b.cap[r * m..(r + 1) * m];
+                let sr = b.sigma[r];
+                for (x, g) in row.iter_mut().zip(&self.g_rows[r * m..(r + 1) * m]) {
+                    *x = sr * g;
+                }
+                row[r] += 1.0;
+                b.zsol[r] = sr * b.wv[r];
+            }
+            solve_capacitance(&mut b.cap, b.zsol.as_mut_slice(), m);
+        }
+        mat_vec_sub(&self.z, b.zsol.as_slice(), b.y.as_mut_slice());
         // b.y = a_{n+1}; history term from the step equation itself.
         for i in 0..self.f.len() {
             let mi = model.mass[i];
@@ -371,6 +419,51 @@ impl GeneralizedAlpha {
     }
 }
 
+/// The entries of a matrix row by row.
+fn row_major(a: &DMatrix<f64>) -> Vec<f64> {
+    a.transpose().as_slice().to_vec()
+}
+
+/// x·y with four partial sums (independent chains the compiler can keep in vector registers).
+#[inline]
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (xc, yc) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = xc
+        .remainder()
+        .iter()
+        .zip(yc.remainder())
+        .map(|(a, b)| a * b)
+        .sum();
+    for (a, b) in xc.zip(yc) {
+        for k in 0..4 {
+            acc[k] += a[k] * b[k];
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
+/// out = A x for a row-major A with x.len() columns.
+fn mat_vec(a: &[f64], x: &[f64], out: &mut [f64]) {
+    if x.is_empty() {
+        out.fill(0.0);
+        return;
+    }
+    for (o, row) in out.iter_mut().zip(a.chunks_exact(x.len())) {
+        *o = dot(row, x);
+    }
+}
+
+/// out −= A x for a row-major A with x.len() columns.
+fn mat_vec_sub(a: &[f64], x: &[f64], out: &mut [f64]) {
+    if x.is_empty() {
+        return;
+    }
+    for (o, row) in out.iter_mut().zip(a.chunks_exact(x.len())) {
+        *o -= dot(row, x);
+    }
+}
+
 /// out_j = w_jᵀ x.
 fn project(meshes: &[MeshTerm], x: &DVector<f64>, out: &mut DVector<f64>) {
     for (j, mesh) in meshes.iter().enumerate() {
@@ -411,28 +504,34 @@ impl Buffers {
 /// dense for the gearbox): the hot product C ṽ + K̄ d̃ in one pass.
 struct PairedRows {
     start: Vec<usize>,
-    col: Vec<usize>,
-    a: Vec<f64>,
-    b: Vec<f64>,
+    entries: Vec<PairedEntry>,
+}
+
+/// Column and the two matrices' values there, side by side for one load per entry.
+#[derive(Clone, Copy)]
+struct PairedEntry {
+    col: usize,
+    a: f64,
+    b: f64,
 }
 
 impl PairedRows {
     fn new(a: &DMatrix<f64>, b: &DMatrix<f64>) -> PairedRows {
         let mut rows = PairedRows {
             start: vec![0],
-            col: Vec::new(),
-            a: Vec::new(),
-            b: Vec::new(),
+            entries: Vec::new(),
         };
         for i in 0..a.nrows() {
             for j in 0..a.ncols() {
                 if a[(i, j)] != 0.0 || b[(i, j)] != 0.0 {
-                    rows.col.push(j);
-                    rows.a.push(a[(i, j)]);
-                    rows.b.push(b[(i, j)]);
+                    rows.entries.push(PairedEntry {
+                        col: j,
+                        a: a[(i, j)],
+                        b: b[(i, j)],
+                    });
                 }
             }
-            rows.start.push(rows.col.len());
+            rows.start.push(rows.entries.len());
         }
         rows
     }
@@ -445,15 +544,52 @@ impl PairedRows {
         y: &DVector<f64>,
         out: &mut DVector<f64>,
     ) {
-        for i in 0..base.len() {
-            let mut s = base[i];
-            for k in self.start[i]..self.start[i + 1] {
-                let j = self.col[k];
-                s -= self.a[k] * x[j] + self.b[k] * y[j];
+        let (x, y) = (x.as_slice(), y.as_slice());
+        for ((o, &b0), bounds) in out.iter_mut().zip(base.iter()).zip(self.start.windows(2)) {
+            let mut s = [b0, 0.0];
+            for pair in self.entries[bounds[0]..bounds[1]].chunks(2) {
+                for (k, e) in pair.iter().enumerate() {
+                    s[k] -= e.a * x[e.col] + e.b * y[e.col];
+                }
             }
-            out[i] = s;
+            *o = s[0] + s[1];
         }
     }
+}
+
+/// Largest bound on ‖ΣG‖∞ for which the capacitance system is solved by the Neumann series
+/// (each term at least 20 times smaller than the last; typically ‖ΣG‖ is about 1e-3, the
+/// mesh stiffness fluctuation times the small βh²k/m of a resolving step).
+const NEUMANN_BOUND: f64 = 0.05;
+
+/// Solves (I + ΣG) x = r in place (x holds r) by the Neumann series x = Σ_k (−ΣG)^k r, until
+/// a term no longer changes x; `term` and `next` are work vectors of length m. Returns false
+/// (x unusable) if it did not settle within the iteration limit.
+fn neumann(
+    g_rows: &[f64],
+    sigma: &DVector<f64>,
+    x: &mut DVector<f64>,
+    term: &mut DVector<f64>,
+    next: &mut DVector<f64>,
+) -> bool {
+    let m = sigma.len();
+    term.copy_from(x);
+    for _ in 0..60 {
+        mat_vec(g_rows, term.as_slice(), next.as_mut_slice());
+        let mut change = 0.0f64;
+        let mut size = 0.0f64;
+        for r in 0..m {
+            let t = -sigma[r] * next[r];
+            term[r] = t;
+            x[r] += t;
+            change = change.max(t.abs());
+            size = size.max(x[r].abs());
+        }
+        if change <= f64::EPSILON * 0.25 * size {
+            return true;
+        }
+    }
+    false
 }
 
 /// Solves the m × m capacitance system I + ΣG (row-major) in place by Gaussian elimination

@@ -255,16 +255,26 @@ fn solve_inner(
     let sys = assemble(gb, &config, &op).map_err(failed)?;
     result.notes = sys.notes.clone();
     // A harmonic-balance answer for an unstable averaged system means nothing (docs/model.md §7.4).
-    let st = modes::stability(&sys).map_err(failed)?;
+    // The steady solver's modal path has the roots of that system already: no second eigen-solve.
+    let steady = match study.solver {
+        SolverKind::Steady => Some(harmonic::solve(&sys, study.orders)),
+        SolverKind::Time => None,
+    };
+    let roots = steady
+        .as_ref()
+        .and_then(|hb| hb.as_ref().ok())
+        .and_then(|ss| ss.mean_system_roots());
+    let st = match roots {
+        Some(roots) => modes::stability_of_roots(roots),
+        None => modes::stability(&sys).map_err(failed)?,
+    };
     result.max_relative_growth = st.max_relative_growth;
     if st.max_relative_growth > modes::INSTABILITY_THRESHOLD {
         return Err((PointStatus::Unstable, None));
     }
-    match study.solver {
-        SolverKind::Steady => harmonic::solve(&sys, study.orders)
-            .map(|ss| ss.mesh_stats(&sys))
-            .map_err(failed),
-        SolverKind::Time => time_integrated(study, gb, &config, &op, &sys, st.slowest_decay),
+    match steady {
+        Some(hb) => hb.map(|ss| ss.mesh_stats(&sys)).map_err(failed),
+        None => time_integrated(study, gb, &config, &op, &sys, st.slowest_decay),
     }
 }
 

@@ -19,6 +19,16 @@ pub(super) enum Blocks {
 }
 
 impl Blocks {
+    /// The eigenvalues of the first-order mean system, when this path computed them.
+    pub(super) fn roots(&self) -> Option<Vec<C>> {
+        match self {
+            Blocks::Modal(md) => Some(md.lambda.clone()),
+            Blocks::Direct(_) => None,
+        }
+    }
+}
+
+impl Blocks {
     /// H_pq = Wᵀ D_pq⁻¹ W of every half-box block, row-major m × m per block.
     pub(super) fn receptance(&self, pr: &Problem) -> Result<Vec<C>, HarmonicError> {
         match self {
@@ -50,6 +60,8 @@ pub(super) struct Modal {
     b_w: CMat,
     /// 1/(iΩ_h − λ_k), N × nh (column 0 unused).
     dinv: CMat,
+    /// The eigenvalues λ_k of the first-order mean system.
+    lambda: Vec<C>,
     /// The (0,0) block as the bordered static problem, solved directly: the modal sum would lose
     /// accuracy there (‖A‖/|λ_min| ≈ 1e6 for the reference gearbox).
     dc: StaticBlock,
@@ -223,11 +235,107 @@ impl Modal {
             a_w,
             b_w,
             dinv,
+            lambda,
             dc: StaticBlock::new(sys, &pr.mr)?,
         })
     }
 
+    /// Mesh receptances H_pq = Wᵀ Φ diag(1/(iΩ − λ)) Ψ W of every half-box block. The eigenvalues
+    /// of the real mean system come in conjugate pairs whose residues R_k = (WᵀΦ)_k (ΨW)_k are
+    /// conjugate (a residue does not depend on how the eigenvectors are scaled), so each pair
+    /// contributes R d + R̄ d' with d = 1/(iΩ − λ), d' = 1/(iΩ − λ̄): one real matrix product over
+    /// the upper half of the spectrum and the real roots, half the work of the full sum.
     fn receptance(&self, pr: &Problem) -> Vec<C> {
+        let m = pr.m;
+        let nh = pr.grid.nh();
+        let h0 = &pr.wt * self.dc.solve(&pr.w);
+        let Some(modes) = self.paired_modes() else {
+            return self.receptance_full(pr, &h0);
+        };
+        let u = modes.len();
+        // Columns: [Re R_k | Im R_k] over the used modes, rows (i, j) of the m × m residue.
+        let mut residues = DMatrix::zeros(m * m, 2 * u);
+        for (c, &(k, _)) in modes.iter().enumerate() {
+            for i in 0..m {
+                let a = self.a_w.get(i, k);
+                for j in 0..m {
+                    let r = a * self.b_w.get(k, j);
+                    residues[(i * m + j, 2 * c)] = r.re;
+                    residues[(i * m + j, 2 * c + 1)] = r.im;
+                }
+            }
+        }
+        // Coefficients: Re H = Re R·Re s − Im R·Im t, Im H = Re R·Im s + Im R·Re t with
+        // s = d + d', t = d − d' for a pair and s = t = d for a real root.
+        let mut coef = DMatrix::zeros(2 * u, 2 * nh);
+        for hh in 1..nh {
+            let om = pr.omegas[hh];
+            for (c, &(k, paired)) in modes.iter().enumerate() {
+                let d = C::new(self.dinv.re[(k, hh)], self.dinv.im[(k, hh)]);
+                let (s, t) = if paired {
+                    let lam = self.lambda[k];
+                    let d2 = C::new(-lam.re, om + lam.im).inv();
+                    (d + d2, d - d2)
+                } else {
+                    (d, d)
+                };
+                coef[(2 * c, hh)] = s.re;
+                coef[(2 * c + 1, hh)] = -t.im;
+                coef[(2 * c, nh + hh)] = s.im;
+                coef[(2 * c + 1, nh + hh)] = t.re;
+            }
+        }
+        let hm = &residues * &coef;
+        let mut h = vec![ZERO; nh * m * m];
+        for hh in 0..nh {
+            for i in 0..m {
+                for j in 0..m {
+                    h[(hh * m + i) * m + j] = if hh == 0 {
+                        C::new(h0[(i, j)], 0.0)
+                    } else {
+                        C::new(hm[(i * m + j, hh)], hm[(i * m + j, nh + hh)])
+                    };
+                }
+            }
+        }
+        h
+    }
+
+    /// The modes the paired receptance sums over, `(k, paired)`: every root with Im λ > 0 (its
+    /// conjugate is implied) and every real root. `None` if the spectrum does not split into
+    /// exact pairs and real roots (then the full sum is used).
+    fn paired_modes(&self) -> Option<Vec<(usize, bool)>> {
+        let scale = self.lambda.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let tol = 1e-10 * scale;
+        let mut upper = vec![];
+        let mut lower = vec![];
+        let mut modes = vec![];
+        for (k, l) in self.lambda.iter().enumerate() {
+            if l.im > tol {
+                upper.push(*l);
+                modes.push((k, true));
+            } else if l.im < -tol {
+                lower.push(l.conj());
+            } else {
+                modes.push((k, false));
+            }
+        }
+        if upper.len() != lower.len() {
+            return None;
+        }
+        // Every upper root has a conjugate partner among the lower ones.
+        let key = |a: &C, b: &C| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im));
+        upper.sort_by(key);
+        lower.sort_by(key);
+        let close = upper
+            .iter()
+            .zip(&lower)
+            .all(|(a, b)| (a - b).norm() <= 1e-8 * scale);
+        close.then_some(modes)
+    }
+
+    /// The receptances as the full modal sum (every root on its own).
+    fn receptance_full(&self, pr: &Problem, h0: &DMatrix<f64>) -> Vec<C> {
         let m = pr.m;
         let nh = pr.grid.nh();
         let nn = self.a_w.re.ncols();
@@ -254,7 +362,6 @@ impl Modal {
             }
         }
         let hm = &big * &bb;
-        let h0 = &pr.wt * self.dc.solve(&pr.w);
         let mut h = vec![ZERO; nh * m * m];
         for hh in 0..nh {
             for i in 0..m {

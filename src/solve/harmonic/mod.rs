@@ -237,6 +237,8 @@ pub struct SteadyState {
     residual: f64,
     block_solver: BlockSolver,
     timings: SolveTimings,
+    /// Eigenvalues of the first-order mean system (modal path only).
+    roots: Option<Vec<C>>,
 }
 
 /// Solves the harmonic balance with the default options (tolerance 1e-10).

@@ -42,6 +42,13 @@ impl SteadyState {
         self.block_solver
     }
 
+    /// Eigenvalues λ of the first-order mean system restricted to the complement of the
+    /// rigid-body rotation (the roots `model::modes::stability` judges), when the modal path
+    /// computed them: a sweep then needs no second eigen-solve for the stability check.
+    pub fn mean_system_roots(&self) -> Option<&[C]> {
+        self.roots.as_deref()
+    }
+
     pub fn timings(&self) -> SolveTimings {
         self.timings
     }

@@ -40,7 +40,7 @@ impl Problem {
         let weights: Vec<f64> = (0..nh * m).map(|i| if i < m { 1.0 } else { 2.0 }).collect();
         let fnorm = weighted_norm_cmat(&self.force);
         if fnorm == 0.0 {
-            return Ok(self.finish(CMat::zeros(n, nh), 0, 0.0, path, timings));
+            return Ok(self.finish(CMat::zeros(n, nh), 0, 0.0, path, timings, blocks.roots()));
         }
 
         let mut x = CMat::zeros(n, nh);
@@ -109,7 +109,7 @@ impl Problem {
             rel = rnorm / fnorm;
             timings.recovery += t3.elapsed().as_secs_f64();
             if rel <= self.options.tolerance {
-                return Ok(self.finish(x, iterations, rel, path, timings));
+                return Ok(self.finish(x, iterations, rel, path, timings, blocks.roots()));
             }
             if !rel.is_finite() {
                 break;
@@ -180,6 +180,7 @@ impl Problem {
         residual: f64,
         path: BlockSolver,
         timings: SolveTimings,
+        roots: Option<Vec<C>>,
     ) -> SteadyState {
         let (n, m) = (self.n, self.m);
         let g = self.grid;
@@ -220,6 +221,7 @@ impl Problem {
             residual,
             block_solver: path,
             timings,
+            roots,
         }
     }
 }
