@@ -486,3 +486,43 @@ impl Direct {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport, assemble};
+    use crate::solve::harmonic::{HarmonicOrders, SolverOptions};
+
+    /// The receptances summed over the conjugate pairs equal the full modal sum (the same
+    /// algebraic quantity computed two ways), and the reference gearbox's spectrum does split
+    /// into pairs and real roots.
+    #[test]
+    fn paired_receptances_equal_the_full_sum() {
+        let gb = Gearbox::reference();
+        for support in [PlanetSupport::Journal, PlanetSupport::Spring] {
+            let config = ModelConfig {
+                planet_support: support,
+                ..ModelConfig::default()
+            };
+            let op = OperatingPoint::from_power(&gb, 3000.0, 1.0e6);
+            let sys = assemble(&gb, &config, &op).unwrap();
+            let pr =
+                Problem::new(&sys, HarmonicOrders::default(), &SolverOptions::default()).unwrap();
+            let modal = Modal::new(&sys, &pr).unwrap();
+            assert!(modal.paired_modes().is_some(), "{support:?}: no pairing");
+            let h0 = &pr.wt * modal.dc.solve(&pr.w);
+            let paired = modal.receptance(&pr);
+            let full = modal.receptance_full(&pr, &h0);
+            let scale = full.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let worst = paired
+                .iter()
+                .zip(&full)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            assert!(
+                worst <= 1e-10 * scale,
+                "{support:?}: {worst} against {scale}"
+            );
+        }
+    }
+}
