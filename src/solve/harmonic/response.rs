@@ -222,11 +222,11 @@ impl SteadyState {
         let spectra: Vec<Spectrum> = (0..self.m).map(|j| self.mesh_force_spectrum(j)).collect();
         let mut stats = Vec::with_capacity(self.m);
         // One torus evaluator per stage (spectra of a stage share their orders).
-        let mut evaluators: [Option<TorusGrid>; 2] = [None, None];
+        let mut evaluators: [Option<std::rc::Rc<TorusGrid>>; 2] = [None, None];
         for (j, mesh) in sys.meshes.iter().enumerate() {
             let sp = &spectra[j];
             let st = self.meshes[j].stage;
-            let ev = evaluators[st].get_or_insert_with(|| TorusGrid::new(sp.p_max, sp.q_max));
+            let ev = evaluators[st].get_or_insert_with(|| TorusGrid::shared(sp.p_max, sp.q_max));
             let fs = mesh.static_force;
             let (max, min, abs_dev) = ev.extremes(sp, fs);
             let mean = sp.mean();

@@ -197,14 +197,20 @@ impl Problem {
                 x[pb * n + i] = v.conj();
             }
         }
+        // δ = Wᵀ X on the half box as one real matrix product, the other half by conjugation.
+        let mut xh = xh;
+        for i in 0..n {
+            xh.im[(i, 0)] = 0.0;
+        }
+        let dh = mul_real_left(&self.wt, &xh);
         let mut delta = vec![ZERO; g.nb * m];
-        for b in 0..g.nb {
+        for hh in 0..g.nh() {
+            let b = g.center + hh;
+            let pb = g.nb - 1 - b;
             for j in 0..m {
-                let mut acc = ZERO;
-                for i in 0..n {
-                    acc += x[b * n + i] * self.w[(i, j)];
-                }
-                delta[b * m + j] = acc;
+                let v = dh.get(j, hh);
+                delta[b * m + j] = v;
+                delta[pb * m + j] = v.conj();
             }
         }
         SteadyState {

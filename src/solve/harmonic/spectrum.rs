@@ -82,7 +82,28 @@ pub(super) struct TorusGrid {
     b_slow: DMatrix<f64>,
 }
 
+thread_local! {
+    /// Grids already built on this thread, by (p_max, q_max): a sweep evaluates thousands of
+    /// spectra of the same orders, and the grid's trigonometric tables cost about as much as
+    /// one evaluation.
+    static GRIDS: std::cell::RefCell<Vec<((usize, usize), std::rc::Rc<TorusGrid>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
 impl TorusGrid {
+    /// The grid for these orders, built once per thread.
+    pub(super) fn shared(p_max: usize, q_max: usize) -> std::rc::Rc<TorusGrid> {
+        GRIDS.with(|grids| {
+            let mut grids = grids.borrow_mut();
+            if let Some((_, g)) = grids.iter().find(|(k, _)| *k == (p_max, q_max)) {
+                return g.clone();
+            }
+            let g = std::rc::Rc::new(TorusGrid::new(p_max, q_max));
+            grids.push(((p_max, q_max), g.clone()));
+            g
+        })
+    }
+
     pub(super) fn new(p_max: usize, q_max: usize) -> TorusGrid {
         let p_fast = p_max >= q_max;
         let (fast, slow) = if p_fast {
