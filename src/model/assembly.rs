@@ -66,10 +66,23 @@ impl Builder {
 
     /// Δ = B q with force on the support K Δ + D Δ': adds Bᵀ K B and Bᵀ D B.
     fn support(&mut self, b: &DMatrix<f64>, k: &Matrix2<f64>, d: &Matrix2<f64>) {
-        let kd = DMatrix::from_fn(2, 2, |i, j| k[(i, j)]);
-        let dd = DMatrix::from_fn(2, 2, |i, j| d[(i, j)]);
-        self.stiffness += b.transpose() * kd * b;
-        self.damping += b.transpose() * dd * b;
+        // bᵀ K b over the few coordinates b touches (b is a 2 × n selector or projection).
+        let cols: Vec<usize> = (0..b.ncols())
+            .filter(|&j| b[(0, j)] != 0.0 || b[(1, j)] != 0.0)
+            .collect();
+        for (m, e) in [(&mut self.stiffness, k), (&mut self.damping, d)] {
+            for &i in &cols {
+                for &j in &cols {
+                    let mut v = 0.0;
+                    for r in 0..2 {
+                        for c in 0..2 {
+                            v += b[(r, i)] * e[(r, c)] * b[(c, j)];
+                        }
+                    }
+                    m[(i, j)] += v;
+                }
+            }
+        }
     }
 
     /// Torsional spring κ between angles a and b (b may be absent: grounded).
@@ -83,9 +96,19 @@ impl Builder {
     }
 
     fn rank_one(&mut self, w: &DVector<f64>, k: f64, c: f64) {
-        let ww = w * w.transpose();
-        self.stiffness += &ww * k;
-        self.damping += ww * c;
+        let nz: Vec<(usize, f64)> = w
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|(_, v)| *v != 0.0)
+            .collect();
+        for &(i, wi) in &nz {
+            for &(j, wj) in &nz {
+                let ww = wi * wj;
+                self.stiffness[(i, j)] += ww * k;
+                self.damping[(i, j)] += ww * c;
+            }
+        }
     }
 
     fn translation_b(&self, start: usize) -> DMatrix<f64> {
