@@ -19,6 +19,7 @@
 //! * Time is t_start + k·h with an integer k: `advance(duration)` covers the interval exactly
 //!   with h = duration / ceil(duration / h_nominal), re-planned after a re-assembly.
 
+mod exact;
 mod reassembly;
 
 use super::galpha::{GeneralizedAlpha, LinearModel, MeshTerm};
@@ -36,6 +37,25 @@ pub enum SpeedMode {
     Free,
 }
 
+/// The mesh fidelity of the time integration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum MeshModel {
+    /// Time-varying mesh stiffness and transmission error, resolved by the step rule.
+    Resolved,
+    /// Mean mesh stiffness without mesh-frequency excitation: the model is linear
+    /// time-invariant between re-assemblies and is advanced exactly (matrix exponential) in
+    /// steps of at most `AVERAGED_MAX_STEP`, for system-level co-simulation. Library only so
+    /// far: shaft speeds and mean mesh forces agree with `Resolved` in the drivetrain scenarios
+    /// of tests/averaged.rs, the output torque's torsional transients do not yet (up to 15 % of
+    /// the peak in a reversal), and the mesh-force statistics of the mesh dynamics are not
+    /// supplied; neither the CLI nor the FMU offers it.
+    Averaged,
+}
+
+/// Longest internal step of the averaged mesh model [s] (re-assembly checks and the rigid-body
+/// speed update happen at this interval in free speed mode).
+pub const AVERAGED_MAX_STEP: f64 = 1e-3;
+
 /// Integrator controls.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
@@ -44,6 +64,7 @@ pub struct Settings {
     /// High-frequency spectral radius ρ∞ ∈ [0, 1]; 1 is the trapezoidal (average acceleration) rule.
     pub rho_inf: f64,
     pub speed_mode: SpeedMode,
+    pub mesh_model: MeshModel,
     /// Relative change of the carrier speed that triggers a re-assembly (relative to the speed,
     /// but at least to the speed at which the fastest journal reaches the low-speed hold).
     pub speed_tolerance: f64,
@@ -63,6 +84,7 @@ impl Default for Settings {
             steps_per_period: 16,
             rho_inf: 0.9,
             speed_mode: SpeedMode::Prescribed,
+            mesh_model: MeshModel::Resolved,
             speed_tolerance: 0.005,
             load_tolerance: 0.01,
             max_input_speed: f64::INFINITY,
@@ -287,6 +309,8 @@ pub struct Simulator {
     inertia: f64,
     forces: ForceBasis,
     state: State,
+    /// The exact step of the averaged mesh model, for the current assembly and step size.
+    propagator: Option<exact::Propagator>,
 }
 
 /// The integrator's linear model of an assembled system: projected static force, meshes in
@@ -324,6 +348,20 @@ pub fn linear_model(sys: &System) -> LinearModel {
             .collect(),
         cycles: sys.mesh_angle_per_carrier_angle,
     }
+}
+
+/// The integrator's linear model for a mesh fidelity: the averaged model keeps the mean mesh
+/// stiffness and damping and drops the stiffness fluctuation and the transmission error.
+pub fn linear_model_for(sys: &System, mesh_model: MeshModel) -> LinearModel {
+    let mut model = linear_model(sys);
+    if mesh_model == MeshModel::Averaged {
+        for m in &mut model.meshes {
+            m.a.iter_mut().for_each(|x| *x = 0.0);
+            m.b.iter_mut().for_each(|x| *x = 0.0);
+            m.error_amplitude = 0.0;
+        }
+    }
+    model
 }
 
 /// P f = f − M r (rᵀf)/J: the part of a force that deforms the train.
@@ -481,7 +519,7 @@ impl Simulator {
         sys: System,
         state: State,
     ) -> Simulator {
-        let model = linear_model(&sys);
+        let model = linear_model_for(&sys, settings.mesh_model);
         let inertia = sys.rigid_body_inertia();
         Simulator {
             gearbox: gearbox.clone(),
@@ -492,6 +530,7 @@ impl Simulator {
             sys,
             inertia,
             state,
+            propagator: None,
         }
     }
 
@@ -663,7 +702,12 @@ impl Simulator {
     /// Near a standstill the mesh harmonic is taken as at least the lowest elastic natural
     /// frequency, so that torque changes still excite resolved modes.
     pub fn nominal_step(&self) -> f64 {
-        1.0 / (self.resolved_frequency() * self.settings.steps_per_period as f64)
+        match self.settings.mesh_model {
+            MeshModel::Resolved => {
+                1.0 / (self.resolved_frequency() * self.settings.steps_per_period as f64)
+            }
+            MeshModel::Averaged => AVERAGED_MAX_STEP,
+        }
     }
 
     /// The frequency the nominal step resolves [Hz].
@@ -792,8 +836,13 @@ impl Simulator {
             }
         };
         let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
-        self.apply_force(t, omega1);
-        let stepped = self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION);
+        let stepped = match self.settings.mesh_model {
+            MeshModel::Resolved => {
+                self.apply_force(t, omega1);
+                self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION)
+            }
+            MeshModel::Averaged => self.exact_step(t, h, [omega0, omega1], phi1),
+        };
         self.state.time = t;
         self.state.steps += 1;
         self.state.carrier_angle = phi1;
@@ -810,6 +859,51 @@ impl Simulator {
             });
         }
         Ok(())
+    }
+}
+
+impl Simulator {
+    /// The averaged model's exact step from the present time to t (nominal size h) with the
+    /// carrier speeds [Ω0, Ω1] at its ends; the core takes the new state (its acceleration and
+    /// mesh forces follow from the equation of motion).
+    fn exact_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        omega: [f64; 2],
+        phi1: f64,
+    ) -> Result<(), crate::solve::galpha::Divergence> {
+        let mut propagator = match self.propagator.take() {
+            Some(p) if p.h == h => p,
+            _ => {
+                let f = &self.forces;
+                exact::Propagator::new(
+                    self.core.model(),
+                    &[&f.base, &f.input, &f.load, &f.centrifugal],
+                    h,
+                )
+            }
+        };
+        let coefficients = |deltas: [f64; 3]| [1.0, deltas[0], deltas[1], deltas[2]];
+        let u0 = coefficients(self.force_deltas(self.state.time, omega[0]));
+        let u1 = coefficients(self.force_deltas(t, omega[1]));
+        let mut d = self.core.displacement().clone();
+        let mut v = self.core.velocity().clone();
+        propagator.advance(&mut d, &mut v, &u0, &u1);
+        self.propagator = Some(propagator);
+        self.apply_force(t, omega[1]);
+        self.core.set_state(&d, &v, phi1, omega[1]);
+        // Written so that a NaN deflection fails.
+        if self
+            .core
+            .mesh_deflections()
+            .iter()
+            .all(|x| x.abs() < DIVERGENCE_DEFLECTION)
+        {
+            Ok(())
+        } else {
+            Err(crate::solve::galpha::Divergence)
+        }
     }
 }
 
