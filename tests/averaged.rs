@@ -44,16 +44,20 @@ fn propeller_run(
         let phi = output_angle(sim);
         let m = sim.system().meshes.len();
         let (mut n, mut torque, mut forces) = (0.0, 0.0, vec![0.0; m]);
-        sim.advance(dt, |v| {
-            n += 1.0;
-            torque += v
-                .system
-                .output_torque(v.displacement.as_slice(), v.velocity.as_slice());
-            for (s, f) in forces.iter_mut().zip(v.mesh_forces) {
-                *s += f;
-            }
-        })
-        .unwrap();
+        // Ten pieces per coupling step, so that the averaged model (one internal step per
+        // piece) is sampled often enough for a step mean; the torques stay those of the step.
+        for _ in 0..10 {
+            sim.advance(dt / 10.0, |v| {
+                n += 1.0;
+                torque += v
+                    .system
+                    .output_torque(v.displacement.as_slice(), v.velocity.as_slice());
+                for (s, f) in forces.iter_mut().zip(v.mesh_forces) {
+                    *s += f;
+                }
+            })
+            .unwrap();
+        }
         omega = (output_angle(sim) - phi) / dt;
         forces.iter_mut().for_each(|f| *f /= n);
         out.push((omega, torque / n, forces));
@@ -156,10 +160,10 @@ mod resolved {
     /// and an engine reversal through zero to astern. Averaged against resolved: the step-mean
     /// output-shaft speed within 0.2 % and the mean mesh forces over the last 100 ms within
     /// 0.5 % (the resolved forces carry the mesh-frequency ripple, which the window averages
-    /// out). The step-mean output torque is printed, not asserted: in the torsional transients
-    /// it differs by 0.26 % (torque step), 2.8 % (run-up) and 15 % (reversal) of its peak, the
-    /// open part of the averaged model (the resolved train's time-averaged compliance is
-    /// mean(1/k), not 1/mean(k), and re-assemblies fall at other instants).
+    /// out) in all three; the step-mean output torque within 0.2 % of its peak in the torque
+    /// step (0.035 %). In the run-up (0.25 %) and the reversal (1.5 %) it is printed, not
+    /// asserted: the open part of the averaged model (re-assemblies at other instants, the
+    /// bearings near the standstill).
     #[test]
     fn averaged_agrees_with_resolved_in_the_loop() {
         let gb = Gearbox::reference();
@@ -178,7 +182,8 @@ mod resolved {
             input_torque: share * share * op.input_torque,
             load_torque: share * share * op.load_torque,
         };
-        let scenarios: [(&str, OperatingPoint, Box<dyn Fn(f64) -> f64>, usize); 3] = [
+        // (name, start, engine torque, coupling steps, output torque asserted)
+        let scenarios: [(&str, OperatingPoint, Box<dyn Fn(f64) -> f64>, usize, bool); 3] = [
             (
                 "torque step",
                 at(0.9),
@@ -190,8 +195,15 @@ mod resolved {
                     }
                 }),
                 700,
+                true,
             ),
-            ("run-up", at(0.6), Box::new(move |_| rated_torque), 700),
+            (
+                "run-up",
+                at(0.6),
+                Box::new(move |_| rated_torque),
+                700,
+                false,
+            ),
             (
                 "reversal",
                 at(0.3),
@@ -203,9 +215,10 @@ mod resolved {
                     }
                 }),
                 600,
+                false,
             ),
         ];
-        for (name, start, engine, steps) in scenarios {
+        for (name, start, engine, steps, torque_asserted) in scenarios {
             let run = |mesh_model: MeshModel| {
                 let settings = Settings {
                     speed_mode: SpeedMode::Free,
@@ -252,6 +265,9 @@ mod resolved {
             );
             assert!(worst_speed < 2e-3, "{name}: speed {worst_speed}");
             assert!(worst_force < 5e-3, "{name}: mean mesh forces {worst_force}");
+            if torque_asserted {
+                assert!(worst_torque < 2e-3, "{name}: output torque {worst_torque}");
+            }
         }
     }
 }
