@@ -402,3 +402,45 @@ fn astern_summaries_mirror_ahead() {
         .unwrap();
     assert!(d > 0.0 && d < 1.0, "{d}");
 }
+
+/// `--mesh-model averaged`: exact 1 ms steps of the mean-stiffness model, and the summary's
+/// mesh-force statistics are the harmonic-balance steady state at the final point — at a held
+/// speed and constant power exactly `edgt steady`'s (expected values: `edgt steady` itself).
+#[test]
+fn simulate_averaged_takes_its_statistics_from_the_steady_state() {
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--duration",
+        "2",
+        "--mesh-model",
+        "averaged",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    check_summary(&j);
+    assert_eq!(j["mesh_model"], "averaged");
+    assert_eq!(j["steps"], 2000, "1 ms steps");
+    assert!(
+        j["notes"].as_array().unwrap().iter().any(|n| n
+            .as_str()
+            .unwrap()
+            .contains("harmonic-balance steady state")),
+        "{}",
+        j["notes"]
+    );
+    let (code, steady, stderr) = edgt(&["steady", "--speed", "3000", "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    for (a, b) in j["meshes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(steady["meshes"].as_array().unwrap())
+    {
+        for key in ["mean", "rms", "rms_dynamic", "max", "min"] {
+            let (x, y) = (a[key].as_f64().unwrap(), b[key].as_f64().unwrap());
+            assert!((x - y).abs() <= 1e-9 * y.abs(), "{key}: {x} vs {y}");
+        }
+    }
+}

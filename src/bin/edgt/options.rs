@@ -158,6 +158,15 @@ pub enum SpeedModeArg {
     Free,
 }
 
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MeshModelArg {
+    /// Time-varying mesh stiffness and transmission error, resolved by the step rule
+    Resolved,
+    /// Mean mesh stiffness, no mesh-frequency excitation, exact 1 ms steps; the summary's
+    /// mesh-force statistics from the harmonic balance at the final operating point
+    Averaged,
+}
+
 #[derive(Args, Debug)]
 pub struct SteadyArgs {
     #[command(flatten)]
@@ -190,6 +199,9 @@ pub struct SimulateArgs {
     /// Prescribed (held) or free input speed
     #[arg(long, value_enum, default_value_t = SpeedModeArg::Prescribed)]
     pub speed_mode: SpeedModeArg,
+    /// Mesh fidelity: resolved (default) or averaged (system level, much faster)
+    #[arg(long, value_enum, default_value_t = MeshModelArg::Resolved)]
+    pub mesh_model: MeshModelArg,
     /// Definition of the dynamic deviation S_e, S_i
     #[arg(long, value_enum, default_value_t = DeviationArg::Rms)]
     pub deviation: DeviationArg,

@@ -6,14 +6,15 @@ use crate::commands::{operating_json, prepare_at};
 use crate::dynamics::{
     contact_loss_note, deviation, deviation_json, meshes_json, stability, summary_text,
 };
-use crate::options::{SimulateArgs, SpeedModeArg};
+use crate::options::{MeshModelArg, SimulateArgs, SpeedModeArg};
 use crate::output::Output;
 use edgt::model::System;
+use edgt::model::assembly::loaded_flank;
 use edgt::model::dofs::THETA;
 use edgt::model::kinematics;
 use edgt::solve::drive::{Drive, Schedule};
 use edgt::solve::driven::{self, Measured};
-use edgt::solve::integrator::{Settings, SimError, Simulator, SpeedMode, StepView};
+use edgt::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, StepView};
 use edgt::solve::metrics::HannWindow;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -165,6 +166,10 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         } else {
             SpeedMode::Prescribed
         },
+        mesh_model: match a.mesh_model {
+            MeshModelArg::Resolved => MeshModel::Resolved,
+            MeshModelArg::Averaged => MeshModel::Averaged,
+        },
         ..Settings::default()
     };
     let mut notes = p.system.notes.clone();
@@ -243,10 +248,29 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         });
     }
     let Measured {
-        stats,
-        contact_loss: loss,
+        mut stats,
+        contact_loss: mut loss,
         input_speed_range: speed_range,
     } = result?;
+    if settings.mesh_model == MeshModel::Averaged {
+        // The averaged run has no mesh dynamics: the statistics come from the harmonic balance
+        // at the final operating point.
+        match final_point_statistics(&sim) {
+            Ok(steady) => {
+                loss = steady.iter().any(|m| m.min * loaded_flank(sim.input_torque()) < 0.0);
+                stats = steady;
+                notes.push(
+                    "averaged mesh model: the mesh-force statistics are the harmonic-balance steady state at the \
+                     final speed and torques"
+                        .into(),
+                );
+            }
+            Err(e) => notes.push(format!(
+                "averaged mesh model: no harmonic-balance statistics at the final operating point ({e}); the \
+                 statistics shown are of the averaged run and carry no mesh dynamics"
+            )),
+        }
+    }
     contact_loss_note(loss, &mut notes);
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
     let final_input_speed = ratio * sim.carrier_speed() + sim.velocity()[sys.layout.sun1 + THETA];
@@ -283,6 +307,10 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
             "window": "hann",
             "wall_seconds": seconds,
             "speed_mode": if free { "free" } else { "prescribed" },
+            "mesh_model": match settings.mesh_model {
+                MeshModel::Resolved => "resolved",
+                MeshModel::Averaged => "averaged",
+            },
             "final_input_speed_rpm": rpm(final_input_speed),
             "final_output_speed_rpm": rpm(final_output_speed),
             "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
@@ -295,6 +323,24 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         notes,
         status: 0,
     })
+}
+
+/// Harmonic-balance mesh statistics at the simulator's final speed and torques (stable points
+/// only).
+fn final_point_statistics(sim: &Simulator) -> Result<Vec<edgt::solve::metrics::MeshStats>, String> {
+    let op = edgt::model::OperatingPoint {
+        input_speed: sim.carrier_speed() * sim.system().ratios.overall,
+        input_torque: sim.input_torque(),
+        load_torque: sim.load_torque(),
+    };
+    let sys = edgt::model::assemble(sim.gearbox(), sim.config(), &op).map_err(|e| e.to_string())?;
+    let st = edgt::model::modes::stability(&sys).map_err(|e| e.to_string())?;
+    if st.unstable {
+        return Err("the averaged system is unstable there".into());
+    }
+    let ss = edgt::solve::harmonic::solve(&sys, edgt::solve::harmonic::HarmonicOrders::default())
+        .map_err(|e| e.to_string())?;
+    Ok(ss.mesh_stats(&sys))
 }
 
 fn sys_output_torque(sim: &Simulator) -> f64 {

@@ -44,11 +44,12 @@ pub enum MeshModel {
     Resolved,
     /// Mean mesh stiffness without mesh-frequency excitation: the model is linear
     /// time-invariant between re-assemblies and is advanced exactly (matrix exponential) in
-    /// steps of at most `AVERAGED_MAX_STEP`, for system-level co-simulation. Library only so
-    /// far: shaft speeds and mean mesh forces agree with `Resolved` in the drivetrain scenarios
-    /// of tests/averaged.rs, the output torque in a torque step too (0.035 %), but not yet in a
-    /// run-up (0.25 %) or through a reversal (1.5 % of the peak), and the mesh-force statistics
-    /// of the mesh dynamics are not supplied; neither the CLI nor the FMU offers it.
+    /// steps of at most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate
+    /// --mesh-model averaged`; not in the FMU yet). Shaft speeds and mean mesh forces agree with
+    /// `Resolved` in the drivetrain scenarios of tests/averaged.rs, the output torque in a
+    /// torque step too (0.035 %), but not yet in a run-up (0.25 %) or through a reversal (1.5 %
+    /// of the peak); the statistics of the mesh dynamics are not part of the run (the CLI takes
+    /// them from the harmonic balance).
     Averaged,
 }
 
