@@ -582,8 +582,16 @@ fn neumann(
             let t = -sigma[r] * next[r];
             term[r] = t;
             x[r] += t;
-            change = change.max(t.abs());
-            size = size.max(x[r].abs());
+            // Not f64::max, which would drop a NaN.
+            if !(t.abs() <= change) {
+                change = t.abs();
+            }
+            if !(x[r].abs() <= size) {
+                size = x[r].abs();
+            }
+        }
+        if !(change.is_finite() && size.is_finite()) {
+            return false;
         }
         if change <= f64::EPSILON * 0.25 * size {
             return true;

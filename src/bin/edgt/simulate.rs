@@ -257,7 +257,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         // at the final operating point.
         match final_point_statistics(&sim) {
             Ok(steady) => {
-                loss = steady.iter().any(|m| m.min * loaded_flank(sim.input_torque()) < 0.0);
+                loss |= steady.iter().any(|m| m.min * loaded_flank(sim.input_torque()) < 0.0);
                 stats = steady;
                 notes.push(
                     "averaged mesh model: the mesh-force statistics are the harmonic-balance steady state at the \

@@ -874,8 +874,10 @@ impl Simulator {
         omega: [f64; 2],
         phi1: f64,
     ) -> Result<(), crate::solve::galpha::Divergence> {
+        // Chunk lengths of a schedule or a coupling interval differ from each other by round-off
+        // of the time (≈ 1e-15 s); a propagator within 1e-9 of h is that step's to 1e-13.
         let mut propagator = match self.propagator.take() {
-            Some(p) if p.h == h => p,
+            Some(p) if (p.h - h).abs() <= 1e-9 * h => p,
             _ => {
                 let f = &self.forces;
                 exact::Propagator::new(
