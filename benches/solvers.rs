@@ -9,6 +9,7 @@
 //!   as the baseline in the same run, with Gaussian elimination at every step (the earlier kernel).
 //! * Harmonic balance at the default orders: ms per operating point (mesh statistics included),
 //!   against the direct block solver (one complex LU per harmonic block) as the baseline.
+//! * The averaged mesh model against the resolved one at rated speed, stepped every 1 ms.
 //! * The drivetrain in a loop (explicit coupling every 1 ms, as a master does): a prescribed-speed
 //!   run at rated speed (the baseline), a free-speed run-up 30 → 100 % against a propeller and a
 //!   crash stop through zero to astern, each 0.5 simulated s: wall time, steps, re-assemblies and
@@ -17,7 +18,7 @@
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, assemble};
 use edgt::solve::galpha::{Alpha, CapacitanceSolver, GeneralizedAlpha};
 use edgt::solve::harmonic::{self, BlockSolver, HarmonicOrders, SolverOptions};
-use edgt::solve::integrator::{Settings, Simulator, SpeedMode};
+use edgt::solve::integrator::{MeshModel, Settings, Simulator, SpeedMode};
 use nalgebra::{DMatrix, DVector};
 use std::time::Instant;
 
@@ -136,6 +137,44 @@ fn main() {
     }
     kernels(&gb);
     drivetrain(&gb);
+    averaged(&gb);
+}
+
+/// The averaged mesh model against the resolved one: 2 simulated s at rated 3000 r/min in free
+/// speed mode with balanced torques set every 1 ms (as a master steps the FMU), one thread.
+fn averaged(gb: &Gearbox) {
+    println!("\nmesh models, 2 simulated s at 3000 r/min, torques set every 1 ms:");
+    println!(
+        "{:<10} {:>9} {:>12} {:>12} {:>9}",
+        "model", "wall [s]", "µs per 1 ms", "sim s/s", "ratio"
+    );
+    let op = OperatingPoint::from_power(gb, 3000.0, 1.0e6);
+    let mut base = None;
+    for (name, mesh_model) in [
+        ("resolved", MeshModel::Resolved),
+        ("averaged", MeshModel::Averaged),
+    ] {
+        let settings = Settings {
+            speed_mode: SpeedMode::Free,
+            mesh_model,
+            ..Settings::default()
+        };
+        let mut sim = Simulator::new(gb, &ModelConfig::default(), settings, &op).unwrap();
+        sim.advance(1e-3, |_| {}).unwrap();
+        let t = Instant::now();
+        for _ in 0..2000 {
+            sim.set_torques(op.input_torque, op.load_torque).unwrap();
+            sim.advance(1e-3, |_| {}).unwrap();
+        }
+        let wall = t.elapsed().as_secs_f64();
+        let b = *base.get_or_insert(wall);
+        println!(
+            "{name:<10} {wall:>9.4} {:>12.2} {:>12.0} {:>9.4}",
+            wall / 2000.0 * 1e6,
+            2.0 / wall,
+            wall / b
+        );
+    }
 }
 
 /// The generalized-α kernel alone: the Neumann-series capacitance solve against elimination at

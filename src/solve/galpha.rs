@@ -116,6 +116,9 @@ pub struct GeneralizedAlpha {
     /// capacitance system is solved by the Neumann series or by elimination.
     g_norm: f64,
     capacitance: CapacitanceSolver,
+    /// No mesh has a stiffness fluctuation or a transmission error (the averaged model): the
+    /// mesh terms are zero at every angle.
+    constant_meshes: bool,
     /// Steps whose capacitance system the Neumann series solved.
     series_steps: u64,
     buf: Buffers,
@@ -133,6 +136,10 @@ pub struct Divergence;
 
 impl GeneralizedAlpha {
     pub fn new(model: LinearModel, rho_inf: f64) -> GeneralizedAlpha {
+        let constant_meshes = model
+            .meshes
+            .iter()
+            .all(|m| m.error_amplitude == 0.0 && m.a.iter().chain(&m.b).all(|x| *x == 0.0));
         let n = model.mass.len();
         let m = model.meshes.len();
         GeneralizedAlpha {
@@ -155,6 +162,7 @@ impl GeneralizedAlpha {
             g_rows: vec![0.0; m * m],
             g_norm: 0.0,
             capacitance: CapacitanceSolver::Auto,
+            constant_meshes,
             series_steps: 0,
             buf: Buffers::new(n, m),
             d: DVector::zeros(n),
@@ -218,6 +226,20 @@ impl GeneralizedAlpha {
         self.d.copy_from(d);
         self.v.copy_from(v);
         self.reinitialize(phi, omega);
+    }
+
+    /// Displacement and velocity for a caller that advances them itself (the exact step of the
+    /// averaged model); `refresh_outputs` must follow. The acceleration and the history term
+    /// are left as they were: only `step` reads them, and a caller that mixes both calls
+    /// `set_state` instead.
+    pub fn motion_mut(&mut self) -> (&mut DVector<f64>, &mut DVector<f64>) {
+        (&mut self.d, &mut self.v)
+    }
+
+    /// Mesh deflections and forces of the current displacement and velocity at angle Φ and
+    /// speed Ω.
+    pub fn refresh_outputs(&mut self, phi: f64, omega: f64) {
+        self.update_forces(phi, omega);
     }
 
     /// Restores a full state saved from `displacement`, `velocity`, `acceleration`, `history`.
@@ -392,6 +414,9 @@ impl GeneralizedAlpha {
     /// D_j, e_j, e_j' of every mesh at driving angle φ and speed Ω: one sin/cos per stage,
     /// each mesh rotates it by its own phase.
     fn mesh_terms(&mut self, phi: f64, omega: f64) {
+        if self.constant_meshes {
+            return; // the buffers hold zeros from construction
+        }
         let c = self.model.cycles;
         let base = [(c[0] * phi).sin_cos(), (c[1] * phi).sin_cos()];
         let b = &mut self.buf;
@@ -444,7 +469,7 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
 }
 
 /// out = A x for a row-major A with x.len() columns.
-fn mat_vec(a: &[f64], x: &[f64], out: &mut [f64]) {
+pub(crate) fn mat_vec(a: &[f64], x: &[f64], out: &mut [f64]) {
     if x.is_empty() {
         out.fill(0.0);
         return;

@@ -12,18 +12,17 @@
 //! The velocity is scaled by ω0 = sqrt(mean(K̄_ii/m_i)) so that the blocks of A are of one size
 //! and the scaling-and-squaring of the exponential needs few squarings.
 
-use crate::solve::galpha::LinearModel;
+use crate::solve::galpha::{LinearModel, mat_vec};
 use nalgebra::{DMatrix, DVector};
 
-/// Φ, Γ0, Γ1 of one step size and one assembly.
+/// [Φ | Γ0 | Γ1] of one step size and one assembly, row-major, so that a step is one
+/// matrix-vector product with [z; u0; u1 − u0].
 pub(super) struct Propagator {
     pub(super) h: f64,
     omega0: f64,
-    phi: DMatrix<f64>,
-    gamma0: DMatrix<f64>,
-    gamma1: DMatrix<f64>,
-    z: DVector<f64>,
-    next: DVector<f64>,
+    rows: Vec<f64>,
+    z: Vec<f64>,
+    next: Vec<f64>,
 }
 
 impl Propagator {
@@ -59,14 +58,13 @@ impl Propagator {
             a[(2 * n + c, 2 * n + k + c)] = 1.0;
         }
         let e = a.exp();
+        let top = e.rows(0, 2 * n);
         Propagator {
             h,
             omega0,
-            phi: e.view((0, 0), (2 * n, 2 * n)).into_owned(),
-            gamma0: e.view((0, 2 * n), (2 * n, k)).into_owned(),
-            gamma1: e.view((0, 2 * n + k), (2 * n, k)).into_owned(),
-            z: DVector::zeros(2 * n),
-            next: DVector::zeros(2 * n),
+            rows: top.transpose().as_slice().to_vec(),
+            z: vec![0.0; size],
+            next: vec![0.0; 2 * n],
         }
     }
 
@@ -80,14 +78,20 @@ impl Propagator {
         u1: &[f64],
     ) {
         let n = d.len();
-        self.z.rows_mut(0, n).copy_from(d);
-        self.z.rows_mut(n, n).copy_from(&(&*v / self.omega0));
-        self.next.gemv(1.0, &self.phi, &self.z, 0.0);
-        for (c, (a, b)) in u0.iter().zip(u1).enumerate() {
-            self.next.axpy(*a, &self.gamma0.column(c), 1.0);
-            self.next.axpy(b - a, &self.gamma1.column(c), 1.0);
+        let inv = 1.0 / self.omega0;
+        for i in 0..n {
+            self.z[i] = d[i];
+            self.z[n + i] = v[i] * inv;
         }
-        d.copy_from(&self.next.rows(0, n));
-        v.copy_from(&(self.next.rows(n, n) * self.omega0));
+        let k = u0.len();
+        for c in 0..k {
+            self.z[2 * n + c] = u0[c];
+            self.z[2 * n + k + c] = u1[c] - u0[c];
+        }
+        mat_vec(&self.rows, &self.z, &mut self.next);
+        for i in 0..n {
+            d[i] = self.next[i];
+            v[i] = self.next[n + i] * self.omega0;
+        }
     }
 }

@@ -890,12 +890,11 @@ impl Simulator {
         let coefficients = |deltas: [f64; 3]| [1.0, deltas[0], deltas[1], deltas[2]];
         let u0 = coefficients(self.force_deltas(self.state.time, omega[0]));
         let u1 = coefficients(self.force_deltas(t, omega[1]));
-        let mut d = self.core.displacement().clone();
-        let mut v = self.core.velocity().clone();
-        propagator.advance(&mut d, &mut v, &u0, &u1);
+        let (d, v) = self.core.motion_mut();
+        propagator.advance(d, v, &u0, &u1);
         self.propagator = Some(propagator);
         self.apply_force(t, omega[1]);
-        self.core.set_state(&d, &v, phi1, omega[1]);
+        self.core.refresh_outputs(phi1, omega[1]);
         // Written so that a NaN deflection fails.
         if self
             .core
