@@ -5,7 +5,7 @@
 //! (the accuracy contract: speeds and output torque within 0.2 %, mean mesh forces within
 //! 0.5 %).
 
-use edgt::model::{Gearbox, ModelConfig, OperatingPoint};
+use edgt::model::{CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport};
 use edgt::solve::integrator::{MeshModel, Settings, Simulator, SpeedMode};
 
 fn averaged(speed_mode: SpeedMode) -> Settings {
@@ -157,24 +157,46 @@ mod resolved {
 
     /// Three drivetrain scenarios with a propeller coupled every 1 ms (shaft-line inertias
     /// 20 / 400 kg·m²): a +10 % engine-torque step from 90 % speed, a run-up from 60 % speed,
-    /// and an engine reversal through zero to astern. Averaged against resolved: the step-mean
-    /// output-shaft speed within 0.2 % and the mean mesh forces over the last 100 ms within
-    /// 0.5 % (the resolved forces carry the mesh-frequency ripple, which the window averages
-    /// out) in all three; the step-mean output torque within 0.2 % of its peak in the torque
-    /// step (0.035 %). In the run-up (0.25 %) and the reversal (1.5 %) it is printed, not
-    /// asserted: the open part of the averaged model (re-assemblies at other instants, the
-    /// bearings near the standstill).
+    /// and an engine reversal, with journal bearings and with spring supports. Averaged against
+    /// resolved: the step-mean output-shaft speed within 0.2 % and the mean mesh forces over
+    /// the last 100 ms within 0.5 % (the resolved forces carry the mesh-frequency ripple, which
+    /// the window averages out) everywhere; the step-mean output torque within 0.2 % of its
+    /// peak in the torque step (journals 0.035 %, springs 0.005 %) and, with springs, the
+    /// run-up (0.04 %). Printed, not asserted: the journal run-up (0.25 %), the reversals
+    /// (journals 1.5 %, springs 0.21 %). The difference follows the re-assemblies of the
+    /// speed-dependent bearings (none with springs but the flank change of the reversal): each
+    /// quasi-static transfer kicks the torsion, and the two models re-assemble at other
+    /// instants.
     #[test]
     fn averaged_agrees_with_resolved_in_the_loop() {
         let gb = Gearbox::reference();
         let op = rated(&gb, 3000.0);
         let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
         let k = op.load_torque / (op.input_speed / ratio).powi(2);
-        let config = ModelConfig {
-            input_inertia: 20.0,
-            output_inertia: 400.0,
-            ..ModelConfig::default()
-        };
+        for (support, carrier) in [
+            (PlanetSupport::Journal, CarrierSupport::Journal),
+            (PlanetSupport::Spring, CarrierSupport::Spring),
+        ] {
+            let config = ModelConfig {
+                input_inertia: 20.0,
+                output_inertia: 400.0,
+                planet_support: support,
+                carrier_support: carrier,
+                ..ModelConfig::default()
+            };
+            let springs = support == PlanetSupport::Spring;
+            check_scenarios(&gb, &op, k, &config, springs);
+        }
+    }
+
+    fn check_scenarios(
+        gb: &Gearbox,
+        op: &OperatingPoint,
+        k: f64,
+        config: &ModelConfig,
+        springs: bool,
+    ) {
+        let op = *op;
         let rated_torque = op.input_torque;
         // Start in propeller equilibrium at a share of the rated speed.
         let at = |share: f64| OperatingPoint {
@@ -225,13 +247,14 @@ mod resolved {
                     mesh_model,
                     ..Settings::default()
                 };
-                let mut sim = Simulator::new(&gb, &config, settings, &start).unwrap();
+                let mut sim = Simulator::new(gb, config, settings, &start).unwrap();
                 let t = std::time::Instant::now();
                 let out = propeller_run(&mut sim, k, &engine, 1e-3, steps);
                 (out, t.elapsed().as_secs_f64(), sim.reassemblies())
             };
             let (a, wall_a, re_a) = run(MeshModel::Averaged);
             let (r, wall_r, re_r) = run(MeshModel::Resolved);
+            let name = format!("{name}, {}", if springs { "springs" } else { "journals" });
             eprintln!(
                 "{name}: averaged {wall_a:.3} s wall ({re_a} re-assemblies), resolved {wall_r:.3} s ({re_r})"
             );
