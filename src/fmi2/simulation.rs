@@ -13,7 +13,8 @@ use crate::model::kinematics;
 use crate::model::{
     CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
 };
-use crate::solve::integrator::{Settings, SimError, Simulator, SpeedMode, State};
+use crate::solve::envelope::{EnvelopeCache, MeshEnvelope};
+use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, State};
 use crate::solve::metrics::GROUPS;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -83,6 +84,30 @@ impl Statistics {
             for ((s, f), k) in self.deviation_sq.iter_mut().zip(forces).zip(stage) {
                 let r = (f - fs[*k]) / fs[*k];
                 *s += w * r * r;
+            }
+        }
+    }
+
+    /// Adds the dynamic mean square of the steady state (averaged mesh model) over the same
+    /// internal step: mean(F²) and mean((F − F_s)²) gain mean((F − F̄)²), the mesh dynamics
+    /// the averaged forces do not carry.
+    fn add_dynamic(
+        &mut self,
+        t: f64,
+        w: f64,
+        envelopes: &[MeshEnvelope],
+        stage: &[usize],
+        fs: [f64; 2],
+    ) {
+        if t + 1e-12 * t.abs().max(1.0) < self.start {
+            return;
+        }
+        for (s, e) in self.sum_sq.iter_mut().zip(envelopes) {
+            *s += w * e.dynamic_mean_square;
+        }
+        if fs[0] != 0.0 && fs[1] != 0.0 && fs[0].is_finite() && fs[1].is_finite() {
+            for ((s, e), k) in self.deviation_sq.iter_mut().zip(envelopes).zip(stage) {
+                *s += w * e.dynamic_mean_square / (fs[*k] * fs[*k]);
             }
         }
     }
@@ -186,6 +211,10 @@ struct Run {
     step: StepRecord,
     /// Shaft angles at the start (the static wind-up): the angle outputs count from there.
     angle_origin: [f64; 2],
+    /// Averaged mesh model: the steady-state envelopes in use, and whether their absence has
+    /// been reported.
+    envelope: EnvelopeCache,
+    envelope_missing_reported: bool,
 }
 
 /// Positions in the table of the variables the model side reads.
@@ -194,6 +223,7 @@ struct Slots {
     input_torque: usize,
     load_torque: usize,
     planet_bearing_model: usize,
+    mesh_model: usize,
     steps_per_period: usize,
     rho_inf: usize,
     initial_speed: usize,
@@ -259,6 +289,7 @@ impl Slave {
             input_torque: find(Role::Input(InputId::InputTorque)),
             load_torque: find(Role::Input(InputId::LoadTorque)),
             planet_bearing_model: find(Role::Control(Control::PlanetBearingModel)),
+            mesh_model: find(Role::Control(Control::MeshModel)),
             steps_per_period: find(Role::Control(Control::StepsPerPeriod)),
             rho_inf: find(Role::Control(Control::RhoInf)),
             initial_speed: find(Role::Control(Control::InitialSpeed)),
@@ -536,6 +567,11 @@ impl Slave {
             steps_per_period: values[self.slots.steps_per_period] as usize,
             rho_inf: values[self.slots.rho_inf],
             speed_mode,
+            mesh_model: if values[self.slots.mesh_model] == 0.0 {
+                MeshModel::Resolved
+            } else {
+                MeshModel::Averaged
+            },
             // The overspeed limit guards the free speed only.
             max_input_speed: match speed_mode {
                 SpeedMode::Free => values[self.slots.max_speed],
@@ -590,6 +626,8 @@ impl Slave {
             last_good,
             step,
             angle_origin,
+            envelope: EnvelopeCache::default(),
+            envelope_missing_reported: false,
         })
     }
 
@@ -658,7 +696,7 @@ impl Slave {
                 )));
             }
         }
-        let warning = None;
+        let mut warning = None;
         let (input_torque, load_torque) = (
             self.values[self.slots.input_torque],
             self.values[self.slots.load_torque],
@@ -677,6 +715,31 @@ impl Slave {
         // Samples at (near) zero torque are left out of the running deviation: (F − F_s)/F_s has
         // no meaning there and would dominate the average (e.g. an engine ramping up from 0).
         let min_deviation_torque = DEVIATION_MIN_LOAD * rated_input_torque();
+        let averaged = run.sim.settings().mesh_model == MeshModel::Averaged;
+        if averaged {
+            let op = OperatingPoint {
+                input_speed: run.sim.carrier_speed() * run.sim.system().ratios.overall,
+                input_torque,
+                load_torque,
+            };
+            let failed = run.envelope.refresh(
+                run.sim.gearbox(),
+                run.sim.config(),
+                &op,
+                rated_input_torque(),
+            );
+            if let Some(e) = failed {
+                if !run.envelope_missing_reported {
+                    run.envelope_missing_reported = true;
+                    warning = Some(format!(
+                        "mesh_model = 1 (averaged): no harmonic-balance steady state at t = {t} s (input speed \
+                         {} rad/s, input torque {input_torque} N·m: {e}); the mesh-force envelopes and RMS values \
+                         carry no mesh dynamics until there is one (reported once)",
+                        op.input_speed
+                    ));
+                }
+            }
+        }
         let start_angles = shaft_angles(run.sim.system(), &View::of(&run.sim));
         let Run {
             sim,
@@ -685,8 +748,10 @@ impl Slave {
             static_force_per_torque: per_torque,
             last_good,
             step,
+            envelope,
             ..
         } = run;
+        let dynamic = envelope.current().filter(|_| averaged);
         let offset = *time_offset;
         let stats = &mut self.stats;
         let sim_start = sim.time();
@@ -723,10 +788,23 @@ impl Slave {
                 mesh_stage,
                 deviation_fs,
             );
+            if let Some(env) = dynamic {
+                stats.add_dynamic(
+                    offset + view.time,
+                    view.time - previous,
+                    &env.meshes,
+                    mesh_stage,
+                    deviation_fs,
+                );
+            }
             for (j, &f) in view.mesh_forces.iter().enumerate() {
-                record.force_max[j] = record.force_max[j].max(f);
-                record.force_min[j] = record.force_min[j].min(f);
-                record.contact_loss |= f * flank < 0.0;
+                // The averaged model's mean force plus the steady state's excursions.
+                let (hi, lo) = dynamic.map_or((f, f), |env| {
+                    (f + env.meshes[j].above, f + env.meshes[j].below)
+                });
+                record.force_max[j] = record.force_max[j].max(hi);
+                record.force_min[j] = record.force_min[j].min(lo);
+                record.contact_loss |= hi * flank < 0.0 || lo * flank < 0.0;
             }
             previous = view.time;
             last_good.time = view.time;

@@ -100,6 +100,8 @@ pub enum InputId {
 pub enum Control {
     /// 0 = journal bearings, 1 = isotropic springs.
     PlanetBearingModel,
+    /// 0 = resolved meshes, 1 = averaged meshes.
+    MeshModel,
     StepsPerPeriod,
     RhoInf,
     /// Input speed at the start [rad/s].
@@ -938,6 +940,24 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             ),
         ));
     }
+    // Added after the first release: last, so that every earlier value reference stays.
+    rows.push(
+        Row::integer(
+            "mesh_model",
+            Role::Control(Control::MeshModel),
+            "Mesh fidelity: 0 = resolved (time-varying mesh stiffness and transmission error, internal \
+             steps of a few microseconds), 1 = averaged (mean mesh stiffness without mesh-frequency \
+             excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, \
+             hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the \
+             dynamic part of the harmonic-balance steady state at the current speed and torque \
+             (recomputed after 1 % speed or 2 % torque changes); where there is none (standstill, \
+             astern, an unstable point) a warning says so and they carry no mesh dynamics. See \
+             documentation/model.md."
+                .into(),
+        )
+        .range(In(0.0), In(1.0))
+        .start(0.0),
+    );
     Ok(Table {
         variables: rows.variables,
         meshes,

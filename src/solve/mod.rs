@@ -6,6 +6,7 @@
 
 pub mod drive;
 pub mod driven;
+pub mod envelope;
 pub mod galpha;
 pub mod harmonic;
 pub mod integrator;

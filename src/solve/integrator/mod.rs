@@ -45,11 +45,11 @@ pub enum MeshModel {
     /// Mean mesh stiffness without mesh-frequency excitation: the model is linear
     /// time-invariant between re-assemblies and is advanced exactly (matrix exponential) in
     /// steps of at most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate
-    /// --mesh-model averaged`; not in the FMU yet). Shaft speeds and mean mesh forces agree with
+    /// --mesh-model averaged`, the FMU's `mesh_model = 1`). Shaft speeds and mean mesh forces agree with
     /// `Resolved` in the drivetrain scenarios of tests/averaged.rs, the output torque in a
     /// torque step too (0.035 %), but not yet in a run-up (0.25 %) or through a reversal (1.5 %
-    /// of the peak); the statistics of the mesh dynamics are not part of the run (the CLI takes
-    /// them from the harmonic balance).
+    /// of the peak); the statistics of the mesh dynamics are not part of the run (the CLI and
+    /// the FMU take them from the harmonic balance, `solve::envelope`).
     Averaged,
 }
 

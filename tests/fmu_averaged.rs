@@ -1,0 +1,127 @@
+//! The packaged FMU with `mesh_model = 1` (averaged meshes) against `mesh_model = 0` (resolved),
+//! through the `fmi` importer: the same operating point, the envelopes and RMS values with the
+//! steady state's mesh dynamics added, and a warning where there is no steady state.
+
+mod importer;
+
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use importer::*;
+
+const MESHES: [&str; 4] = [
+    "differential_external_1",
+    "differential_internal_2",
+    "encased_external_3",
+    "encased_internal_5",
+];
+
+/// Steps a fresh instance 400 × 1 ms at rated input speed and torque (prescribed speed, the
+/// statistics from 0.3 s); returns per mesh (max of mesh_force_max over the last 100 steps, min
+/// of mesh_force_min, mesh_force_rms at the end) and the dynamic deviations.
+fn settled(mesh_model: i32) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
+    let mut inst = new_instance(&format!("mesh-model-{mesh_model}"));
+    inst.set_integer(&[vr("mesh_model")], &[mesh_model])
+        .unwrap();
+    set(&mut inst, "statistics_start_time", 0.3).unwrap();
+    init(&mut inst);
+    let h = 1e-3;
+    let mut t = 0.0;
+    let mut extremes = vec![[f64::NEG_INFINITY, f64::INFINITY, 0.0]; MESHES.len()];
+    let wall = std::time::Instant::now();
+    for k in 0..400 {
+        inst.do_step(t, h, true).unwrap();
+        t += h;
+        if k >= 300 {
+            for (e, m) in extremes.iter_mut().zip(MESHES) {
+                e[0] = e[0].max(get(&mut inst, &format!("mesh_force_max_{m}")));
+                e[1] = e[1].min(get(&mut inst, &format!("mesh_force_min_{m}")));
+            }
+        }
+    }
+    let wall = wall.elapsed().as_secs_f64();
+    for (e, m) in extremes.iter_mut().zip(MESHES) {
+        e[2] = get(&mut inst, &format!("mesh_force_rms_{m}"));
+    }
+    let deviations = [
+        "differential_external",
+        "differential_internal",
+        "encased_external",
+        "encased_internal",
+    ]
+    .iter()
+    .map(|g| get(&mut inst, &format!("dynamic_deviation_{g}")))
+    .collect();
+    (extremes, deviations, wall)
+}
+
+/// Settled at rated speed and torque, the averaged FMU's per-step envelopes, RMS values and
+/// dynamic deviations agree with the resolved FMU's within 5 % of the resolved dynamic part
+/// (the contract for the envelope statistics; expected values: the resolved FMU, whose
+/// window of 100 ms sees most but not all of the quasi-periodic torus the steady state covers).
+#[test]
+fn averaged_envelopes_follow_the_resolved_model() {
+    let (resolved, dev_r, wall_r) = settled(0);
+    let (averaged, dev_a, wall_a) = settled(1);
+    eprintln!("wall: resolved {wall_r:.3} s, averaged {wall_a:.3} s for 0.4 simulated s");
+    for ((r, a), m) in resolved.iter().zip(&averaged).zip(MESHES) {
+        let span = r[0] - r[1];
+        eprintln!(
+            "{m}: max {:.1} / {:.1}, min {:.1} / {:.1}, rms {:.2} / {:.2} (resolved / averaged)",
+            r[0], a[0], r[1], a[1], r[2], a[2]
+        );
+        assert!(
+            (a[0] - r[0]).abs() <= 0.05 * span,
+            "{m}: max {} vs {}",
+            a[0],
+            r[0]
+        );
+        assert!(
+            (a[1] - r[1]).abs() <= 0.05 * span,
+            "{m}: min {} vs {}",
+            a[1],
+            r[1]
+        );
+        assert!(
+            (a[2] / r[2] - 1.0).abs() < 2e-3,
+            "{m}: rms {} vs {}",
+            a[2],
+            r[2]
+        );
+    }
+    for (r, a) in dev_r.iter().zip(&dev_a) {
+        eprintln!("dynamic deviation {r:.5} / {a:.5}");
+        assert!((a / r - 1.0).abs() < 0.05, "deviation {a} vs {r}");
+    }
+}
+
+/// Astern there is no harmonic-balance steady state (it assumes forward drive): the first step
+/// ends with fmi2Warning and a logged message naming mesh_model, later steps with fmi2OK, and
+/// every output stays finite.
+#[test]
+fn astern_the_averaged_fmu_warns_once() {
+    init_log();
+    let name = "averaged-astern";
+    let mut inst = new_instance(name);
+    inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
+    let rated = edgt::fmi2::variables::rated_input_torque();
+    set(&mut inst, "initial_speed", -314.159).unwrap();
+    set(&mut inst, "input_torque", -rated).unwrap();
+    let ratio = edgt::model::kinematics::Ratios::new(&edgt::model::Gearbox::reference()).overall;
+    set(&mut inst, "load_torque", -ratio * rated).unwrap();
+    init(&mut inst);
+    let first = inst.do_step(0.0, 1e-3, true).unwrap();
+    assert!(matches!(first, fmi::fmi2::Fmi2Res::Warning), "{first:?}");
+    assert!(
+        messages(name)
+            .iter()
+            .any(|m| m.contains("mesh_model = 1") && m.contains("reported once")),
+        "{:?}",
+        messages(name)
+    );
+    let mut t = 1e-3;
+    for _ in 0..20 {
+        let r = inst.do_step(t, 1e-3, true).unwrap();
+        assert!(matches!(r, fmi::fmi2::Fmi2Res::OK), "{r:?}");
+        t += 1e-3;
+    }
+    assert!(outputs(&mut inst).iter().all(|v| v.is_finite()));
+}
