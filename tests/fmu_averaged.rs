@@ -5,6 +5,7 @@
 mod importer;
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiStatus;
 use importer::*;
 
 const MESHES: [&str; 4] = [
@@ -113,7 +114,7 @@ fn astern_the_averaged_fmu_warns_once() {
     assert!(
         messages(name)
             .iter()
-            .any(|m| m.contains("mesh_model = 1") && m.contains("reported once")),
+            .any(|m| m.contains("mesh_model = 1") && m.contains("no harmonic-balance steady state")),
         "{:?}",
         messages(name)
     );
@@ -124,4 +125,77 @@ fn astern_the_averaged_fmu_warns_once() {
         t += 1e-3;
     }
     assert!(outputs(&mut inst).iter().all(|v| v.is_finite()));
+}
+
+/// In averaged mode a saved state continues bit-identically, in the same instance and, from
+/// its serialized bytes, in another one: the state records the operating point of the envelope
+/// in use, and the envelope is recomputed there. The torque moves by 3 % after the save, so the
+/// continuation computes a new envelope too.
+#[test]
+fn averaged_state_round_trip_continues_bit_identically() {
+    let start = |name: &str| {
+        let mut inst = new_instance(name);
+        inst.set_integer(&[vr("mesh_model"), vr("speed_mode")], &[1, 1])
+            .unwrap();
+        init(&mut inst);
+        inst
+    };
+    let mut inst = start("averaged-state");
+    let mut t = 0.0;
+    run(&mut inst, &mut t, 1e-3, 30);
+    let saved = inst.get_fmu_state().unwrap();
+    let t_saved = t;
+    let rated = edgt::fmi2::variables::rated_input_torque();
+    let continue_from = |inst: &mut InstanceCS, t: &mut f64| {
+        run(inst, t, 1e-3, 10);
+        set(inst, "input_torque", 1.03 * rated).unwrap();
+        run(inst, t, 1e-3, 10);
+        outputs(inst)
+    };
+    let a = continue_from(&mut inst, &mut t);
+    assert!(inst.set_fmu_state(&saved).ok().is_ok());
+    set(&mut inst, "input_torque", rated).unwrap();
+    let mut t = t_saved;
+    assert_eq!(bits(&continue_from(&mut inst, &mut t)), bits(&a));
+    let bytes = inst.serialize_fmu_state(&saved).unwrap();
+    let mut other = start("averaged-state-other");
+    let restored = other.deserialize_fmu_state(&bytes).unwrap();
+    assert!(other.set_fmu_state(&restored).ok().is_ok());
+    set(&mut other, "input_torque", rated).unwrap();
+    let mut t = t_saved;
+    assert_eq!(bits(&continue_from(&mut other, &mut t)), bits(&a));
+}
+
+/// The warning comes again after a later loss: from rest (no steady state) it warns, once
+/// running ahead the envelope returns, and an astern torque warns again.
+#[test]
+fn a_later_loss_of_the_steady_state_warns_again() {
+    let rated = edgt::fmi2::variables::rated_input_torque();
+    let mut inst = new_instance("averaged-warn-again");
+    inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
+    set(&mut inst, "initial_speed", 0.0).unwrap();
+    init(&mut inst);
+    let warning = |r: fmi::fmi2::Fmi2Res| matches!(r, fmi::fmi2::Fmi2Res::Warning);
+    assert!(warning(inst.do_step(0.0, 1e-3, true).unwrap()), "from rest");
+    let mut inst = new_instance("averaged-warn-again-2");
+    inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
+    init(&mut inst);
+    let mut t = 0.0;
+    let mut warnings = 0;
+    for k in 0..40 {
+        if k == 20 {
+            set(&mut inst, "input_torque", -rated).unwrap();
+        }
+        if k == 30 {
+            set(&mut inst, "input_torque", rated).unwrap();
+        }
+        warnings += usize::from(warning(inst.do_step(t, 1e-3, true).unwrap()));
+        t += 1e-3;
+    }
+    assert_eq!(warnings, 1, "one warning for the astern torque");
+    set(&mut inst, "input_torque", -rated).unwrap();
+    assert!(
+        warning(inst.do_step(t, 1e-3, true).unwrap()),
+        "and again after the envelope returned"
+    );
 }

@@ -7,13 +7,15 @@
 use super::description::Description;
 pub use super::model::SlaveError;
 use super::model::{Model, layout_of};
-use super::variables::{Control, InputId, OutputId, Role, VarType, Variable, rated_input_torque};
+use super::variables::{
+    Control, InputId, OutputId, Role, VarType, Variable, rated_input_speed, rated_input_torque,
+};
 use crate::model::assembly::loaded_flank;
 use crate::model::kinematics;
 use crate::model::{
     CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
 };
-use crate::solve::envelope::{EnvelopeCache, MeshEnvelope};
+use crate::solve::envelope::{EnvelopeCache, MeshEnvelope, Rated};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, State};
 use crate::solve::metrics::GROUPS;
 use nalgebra::DVector;
@@ -251,6 +253,9 @@ pub struct Snapshot {
     pub input_rates: [f64; 2],
     pub stats: Statistics,
     pub last_successful_time: f64,
+    /// Averaged mesh model: the operating point of the envelope in use (input speed, input and
+    /// load torque) and whether its absence has been reported.
+    pub envelope: Option<([f64; 3], bool)>,
 }
 
 pub struct Slave {
@@ -722,19 +727,23 @@ impl Slave {
                 input_torque,
                 load_torque,
             };
-            let failed = run.envelope.refresh(
-                run.sim.gearbox(),
-                run.sim.config(),
-                &op,
-                rated_input_torque(),
-            );
+            let rated = Rated {
+                input_speed: rated_input_speed(),
+                input_torque: rated_input_torque(),
+            };
+            let failed = run
+                .envelope
+                .refresh(run.sim.gearbox(), run.sim.config(), &op, rated);
+            if run.envelope.current().is_some() {
+                run.envelope_missing_reported = false;
+            }
             if let Some(e) = failed {
                 if !run.envelope_missing_reported {
                     run.envelope_missing_reported = true;
                     warning = Some(format!(
                         "mesh_model = 1 (averaged): no harmonic-balance steady state at t = {t} s (input speed \
                          {} rad/s, input torque {input_torque} N·m: {e}); the mesh-force envelopes and RMS values \
-                         carry no mesh dynamics until there is one (reported once)",
+                         carry no mesh dynamics until there is one (reported again after the next loss)",
                         op.input_speed
                     ));
                 }
@@ -960,6 +969,18 @@ impl Slave {
             input_rates: self.input_rates,
             stats: self.stats.clone(),
             last_successful_time: self.last_successful_time,
+            envelope: self
+                .run
+                .as_ref()
+                .filter(|_| !self.provisional)
+                .and_then(|r| {
+                    r.envelope.attempted().map(|p| {
+                        (
+                            [p.input_speed, p.input_torque, p.load_torque],
+                            r.envelope_missing_reported,
+                        )
+                    })
+                }),
         }
     }
 
@@ -1000,6 +1021,7 @@ impl Slave {
         numbers.extend(&s.input_rates);
         numbers.extend(&stats.sum_sq);
         numbers.extend(&stats.deviation_sq);
+        numbers.extend(s.envelope.iter().flat_map(|(p, _)| *p));
         if let Some((_, offset, step, origin)) = &s.run {
             numbers.push(*offset);
             numbers.extend(origin);
@@ -1032,6 +1054,16 @@ impl Slave {
                 let mut run = self.finish_run(gearbox, sim, *offset)?;
                 run.step = step.clone();
                 run.angle_origin = *origin;
+                if let Some(([input_speed, input_torque, load_torque], reported)) = s.envelope {
+                    let point = OperatingPoint {
+                        input_speed,
+                        input_torque,
+                        load_torque,
+                    };
+                    run.envelope
+                        .restore(run.sim.gearbox(), run.sim.config(), Some(point));
+                    run.envelope_missing_reported = reported;
+                }
                 Some(run)
             }
         };

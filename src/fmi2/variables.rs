@@ -36,6 +36,11 @@ pub const RATED_POWER: f64 = 1.0e6;
 pub const DEFAULT_SPEED_RPM: f64 = 3000.0;
 
 /// Rated input torque [N·m]: `RATED_POWER` at `DEFAULT_SPEED_RPM`.
+/// Rated input speed [rad/s] (the default speed of the variable table).
+pub fn rated_input_speed() -> f64 {
+    kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM)
+}
+
 pub fn rated_input_torque() -> f64 {
     kinematics::input_torque(RATED_POWER, kinematics::rpm_to_rad_s(DEFAULT_SPEED_RPM))
 }
@@ -950,7 +955,9 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
              excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, \
              hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the \
              dynamic part of the harmonic-balance steady state at the current speed and torque \
-             (recomputed after 1 % speed or 2 % torque changes); where there is none (standstill, \
+             (recomputed after 1 % speed or 2 % torque changes): mesh_force_max_/min_ are the mean \
+             force plus the steady state's whole excursion (not only that of the last step), \
+             load_sharing_* is that of the mean forces; where there is no steady state (standstill, \
              astern, an unstable point) a warning says so and they carry no mesh dynamics. See \
              documentation/model.md."
                 .into(),

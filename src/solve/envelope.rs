@@ -36,8 +36,9 @@ pub enum EnvelopeError {
     Harmonic(#[from] crate::solve::harmonic::HarmonicError),
 }
 
-/// Relative speed and torque changes within which an envelope stands for a new point (the
-/// torque change relative to at least a tenth of `rated_torque`).
+/// Relative speed and torque changes within which an envelope stands for a new point (relative
+/// to at least a tenth of the rated speed and torque, so that a run through a standstill does
+/// not recompute at every step).
 pub const SPEED_TOLERANCE: f64 = 0.01;
 pub const TORQUE_TOLERANCE: f64 = 0.02;
 
@@ -69,8 +70,8 @@ impl Envelope {
     }
 
     /// Whether this envelope stands for a point at input speed ω [rad/s] and input torque T.
-    pub fn covers(&self, input_speed: f64, input_torque: f64, rated_torque: f64) -> bool {
-        covers(&self.point, input_speed, input_torque, rated_torque)
+    pub fn covers(&self, input_speed: f64, input_torque: f64, rated: Rated) -> bool {
+        covers(&self.point, input_speed, input_torque, rated)
     }
 }
 
@@ -90,11 +91,11 @@ impl EnvelopeCache {
         gb: &Gearbox,
         config: &ModelConfig,
         op: &OperatingPoint,
-        rated_torque: f64,
+        rated: Rated,
     ) -> Option<EnvelopeError> {
         if self
             .attempted
-            .is_some_and(|p| covers(&p, op.input_speed, op.input_torque, rated_torque))
+            .is_some_and(|p| covers(&p, op.input_speed, op.input_torque, rated))
         {
             return None;
         }
@@ -114,10 +115,35 @@ impl EnvelopeCache {
     pub fn current(&self) -> Option<&Envelope> {
         self.envelope.as_ref()
     }
+
+    /// The operating point of the last attempt (what a saved state records).
+    pub fn attempted(&self) -> Option<OperatingPoint> {
+        self.attempted
+    }
+
+    /// Recomputes the cache at a recorded attempt, so that a restored state continues with the
+    /// same envelope as the run it was saved from.
+    pub fn restore(
+        &mut self,
+        gb: &Gearbox,
+        config: &ModelConfig,
+        attempted: Option<OperatingPoint>,
+    ) {
+        self.attempted = attempted;
+        self.envelope = attempted.and_then(|op| Envelope::at(gb, config, &op).ok());
+    }
 }
 
-fn covers(p: &OperatingPoint, input_speed: f64, input_torque: f64, rated_torque: f64) -> bool {
-    (input_speed - p.input_speed).abs() <= SPEED_TOLERANCE * p.input_speed.abs()
+/// Rated input speed [rad/s] and torque [N·m]: the floors of the refresh tolerances.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rated {
+    pub input_speed: f64,
+    pub input_torque: f64,
+}
+
+fn covers(p: &OperatingPoint, input_speed: f64, input_torque: f64, rated: Rated) -> bool {
+    (input_speed - p.input_speed).abs()
+        <= SPEED_TOLERANCE * p.input_speed.abs().max(0.1 * rated.input_speed.abs())
         && (input_torque - p.input_torque).abs()
-            <= TORQUE_TOLERANCE * p.input_torque.abs().max(0.1 * rated_torque.abs())
+            <= TORQUE_TOLERANCE * p.input_torque.abs().max(0.1 * rated.input_torque.abs())
 }
