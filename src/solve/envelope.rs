@@ -50,13 +50,24 @@ impl Envelope {
         op: &OperatingPoint,
     ) -> Result<Envelope, EnvelopeError> {
         let sys = assemble(gb, config, op)?;
-        let st = modes::stability(&sys)?;
+        let steady = harmonic::solve(&sys, HarmonicOrders::default());
+        // The harmonic balance's modal path has the roots of the averaged system already; the
+        // reference eigen-solve decides near the threshold or without them.
+        let st = match steady
+            .as_ref()
+            .ok()
+            .and_then(|ss| ss.mean_system_roots())
+            .map(modes::stability_of_roots)
+        {
+            Some(st) if st.max_relative_growth < modes::INSTABILITY_THRESHOLD - 1e-4 => st,
+            _ => modes::stability(&sys)?,
+        };
         if st.unstable {
             return Err(EnvelopeError::Unstable {
                 growth: st.max_relative_growth,
             });
         }
-        let ss = harmonic::solve(&sys, HarmonicOrders::default())?;
+        let ss = steady?;
         let meshes = ss
             .mesh_stats(&sys)
             .iter()
