@@ -7,8 +7,10 @@
 //! over the meshes: how much accuracy the default of 16 steps per period buys, per case.
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport};
+use edgt::solve::drive::Drive;
+use edgt::solve::driven;
 use edgt::solve::integrator::{Settings, Simulator};
-use edgt::solve::metrics::{Accumulator, HannWindow};
+use edgt::solve::metrics::HannWindow;
 
 const STEPS_PER_PERIOD: [usize; 8] = [4, 5, 6, 8, 10, 12, 16, 32];
 
@@ -41,14 +43,11 @@ fn main() {
                     ..Settings::default()
                 };
                 let mut s = Simulator::from_state(&gb, &config, settings, settled.clone()).unwrap();
-                let mut acc = Accumulator::new(s.system());
-                s.advance(window.length, |v| {
-                    if let Some(w) = window.weight(v.time) {
-                        acc.add(v.mesh_forces, w)
-                    }
-                })
-                .unwrap();
-                acc.finish(s.system())
+                let torques = [s.input_torque(), s.load_torque()];
+                let end = s.time() + window.length;
+                driven::run(&mut s, &Drive::constant(torques), end, window, |_| {})
+                    .unwrap()
+                    .stats
                     .iter()
                     .map(|m| m.rms_dynamic)
                     .collect::<Vec<f64>>()

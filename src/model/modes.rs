@@ -97,6 +97,19 @@ pub fn stability(sys: &System) -> Result<Stability, ModalError> {
     Ok(stability_of_roots(&roots))
 }
 
+/// Stability from roots another solver already computed (the harmonic balance's modal path),
+/// when they are clearly below the threshold; otherwise, or without roots, the reference
+/// eigen-solve of `stability` decides (the other solver may have deflated at a looser tolerance).
+pub fn stability_reusing(
+    sys: &System,
+    roots: Option<&[Complex64]>,
+) -> Result<Stability, ModalError> {
+    match roots.map(stability_of_roots) {
+        Some(st) if st.max_relative_growth < INSTABILITY_THRESHOLD - 1e-4 => Ok(st),
+        _ => stability(sys),
+    }
+}
+
 /// The stability measures of the roots λ of the averaged system (in the complement of the
 /// rigid-body rotation), however they were computed.
 pub fn stability_of_roots(roots: &[Complex64]) -> Stability {

@@ -5,6 +5,7 @@
 
 use crate::model::{Gearbox, ModelConfig, OperatingPoint, assemble, modes};
 use crate::solve::harmonic::{self, HarmonicOrders};
+use crate::solve::metrics::MeshStats;
 use thiserror::Error;
 
 /// One mesh's dynamic part at the steady state.
@@ -49,27 +50,7 @@ impl Envelope {
         config: &ModelConfig,
         op: &OperatingPoint,
     ) -> Result<Envelope, EnvelopeError> {
-        let sys = assemble(gb, config, op)?;
-        let steady = harmonic::solve(&sys, HarmonicOrders::default());
-        // The harmonic balance's modal path has the roots of the averaged system already; the
-        // reference eigen-solve decides near the threshold or without them.
-        let st = match steady
-            .as_ref()
-            .ok()
-            .and_then(|ss| ss.mean_system_roots())
-            .map(modes::stability_of_roots)
-        {
-            Some(st) if st.max_relative_growth < modes::INSTABILITY_THRESHOLD - 1e-4 => st,
-            _ => modes::stability(&sys)?,
-        };
-        if st.unstable {
-            return Err(EnvelopeError::Unstable {
-                growth: st.max_relative_growth,
-            });
-        }
-        let ss = steady?;
-        let meshes = ss
-            .mesh_stats(&sys)
+        let meshes = steady_statistics(gb, config, op)?
             .iter()
             .map(|m| MeshEnvelope {
                 dynamic_mean_square: m.rms_dynamic * m.rms_dynamic,
@@ -79,11 +60,25 @@ impl Envelope {
             .collect();
         Ok(Envelope { point: *op, meshes })
     }
+}
 
-    /// Whether this envelope stands for a point at input speed ω [rad/s] and input torque T.
-    pub fn covers(&self, input_speed: f64, input_torque: f64, rated: Rated) -> bool {
-        covers(&self.point, input_speed, input_torque, rated)
+/// Mesh-force statistics of the harmonic-balance steady state at `op` (default orders), for a
+/// stable averaged system only.
+pub fn steady_statistics(
+    gb: &Gearbox,
+    config: &ModelConfig,
+    op: &OperatingPoint,
+) -> Result<Vec<MeshStats>, EnvelopeError> {
+    let sys = assemble(gb, config, op)?;
+    let steady = harmonic::solve(&sys, HarmonicOrders::default());
+    let roots = steady.as_ref().ok().and_then(|ss| ss.mean_system_roots());
+    let st = modes::stability_reusing(&sys, roots)?;
+    if st.unstable {
+        return Err(EnvelopeError::Unstable {
+            growth: st.max_relative_growth,
+        });
     }
+    Ok(steady?.mesh_stats(&sys))
 }
 
 /// The envelope of the last operating point tried, refreshed when the point moves beyond the

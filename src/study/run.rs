@@ -264,12 +264,7 @@ fn solve_inner(
         .as_ref()
         .and_then(|hb| hb.as_ref().ok())
         .and_then(|ss| ss.mean_system_roots());
-    // Near the threshold the reference eigen-solve decides (the harmonic balance's Schur may
-    // have deflated at a looser tolerance).
-    let st = match roots.map(modes::stability_of_roots) {
-        Some(st) if st.max_relative_growth < modes::INSTABILITY_THRESHOLD - 1e-4 => st,
-        _ => modes::stability(&sys).map_err(failed)?,
-    };
+    let st = modes::stability_reusing(&sys, roots).map_err(failed)?;
     result.max_relative_growth = st.max_relative_growth;
     if st.max_relative_growth > modes::INSTABILITY_THRESHOLD {
         return Err((PointStatus::Unstable, None));

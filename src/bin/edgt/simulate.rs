@@ -327,20 +327,15 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
 
 /// Harmonic-balance mesh statistics at the simulator's final speed and torques (stable points
 /// only).
-fn final_point_statistics(sim: &Simulator) -> Result<Vec<edgt::solve::metrics::MeshStats>, String> {
+fn final_point_statistics(
+    sim: &Simulator,
+) -> Result<Vec<edgt::solve::metrics::MeshStats>, edgt::solve::envelope::EnvelopeError> {
     let op = edgt::model::OperatingPoint {
         input_speed: sim.carrier_speed() * sim.system().ratios.overall,
         input_torque: sim.input_torque(),
         load_torque: sim.load_torque(),
     };
-    let sys = edgt::model::assemble(sim.gearbox(), sim.config(), &op).map_err(|e| e.to_string())?;
-    let st = edgt::model::modes::stability(&sys).map_err(|e| e.to_string())?;
-    if st.unstable {
-        return Err("the averaged system is unstable there".into());
-    }
-    let ss = edgt::solve::harmonic::solve(&sys, edgt::solve::harmonic::HarmonicOrders::default())
-        .map_err(|e| e.to_string())?;
-    Ok(ss.mesh_stats(&sys))
+    edgt::solve::envelope::steady_statistics(sim.gearbox(), sim.config(), &op)
 }
 
 fn sys_output_torque(sim: &Simulator) -> f64 {

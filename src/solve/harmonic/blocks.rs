@@ -286,19 +286,9 @@ impl Modal {
             }
         }
         let hm = &residues * &coef;
-        let mut h = vec![ZERO; nh * m * m];
-        for hh in 0..nh {
-            for i in 0..m {
-                for j in 0..m {
-                    h[(hh * m + i) * m + j] = if hh == 0 {
-                        C::new(h0[(i, j)], 0.0)
-                    } else {
-                        C::new(hm[(i * m + j, hh)], hm[(i * m + j, nh + hh)])
-                    };
-                }
-            }
-        }
-        h
+        blocks_of(nh, m, &h0, |hh, i, j| {
+            C::new(hm[(i * m + j, hh)], hm[(i * m + j, nh + hh)])
+        })
     }
 
     /// The modes the paired receptance sums over, `(k, paired)`: every root with Im λ > 0 (its
@@ -362,19 +352,9 @@ impl Modal {
             }
         }
         let hm = &big * &bb;
-        let mut h = vec![ZERO; nh * m * m];
-        for hh in 0..nh {
-            for i in 0..m {
-                for j in 0..m {
-                    h[(hh * m + i) * m + j] = if hh == 0 {
-                        C::new(h0[(i, j)], 0.0)
-                    } else {
-                        C::new(hm[(hh * m + i, j)], hm[(hh * m + i, m + j)])
-                    };
-                }
-            }
-        }
-        h
+        blocks_of(nh, m, h0, |hh, i, j| {
+            C::new(hm[(hh * m + i, j)], hm[(hh * m + i, m + j)])
+        })
     }
 
     fn solve(&self, rhs: &CMat) -> CMat {
@@ -392,6 +372,29 @@ impl Modal {
         x.re.set_column(0, &x0.column(0));
         x
     }
+}
+
+/// The receptances of every half-box block, block-major m × m: the static block from `h0`, the
+/// others from `entry(block, i, j)`.
+fn blocks_of(
+    nh: usize,
+    m: usize,
+    h0: &DMatrix<f64>,
+    entry: impl Fn(usize, usize, usize) -> C,
+) -> Vec<C> {
+    let mut h = vec![ZERO; nh * m * m];
+    for hh in 0..nh {
+        for i in 0..m {
+            for j in 0..m {
+                h[(hh * m + i) * m + j] = if hh == 0 {
+                    C::new(h0[(i, j)], 0.0)
+                } else {
+                    entry(hh, i, j)
+                };
+            }
+        }
+    }
+    h
 }
 
 /// One complex LU per half-box block; (0,0) bordered with (M r)ᵀ X = 0.
