@@ -82,7 +82,7 @@ fn averaged_envelopes_follow_the_resolved_model() {
             r[1]
         );
         assert!(
-            (a[2] / r[2] - 1.0).abs() < 2e-3,
+            (a[2] / r[2] - 1.0).abs() < 1e-3,
             "{m}: rms {} vs {}",
             a[2],
             r[2]
