@@ -18,6 +18,16 @@ pub enum SlaveError {
     Failed(String),
 }
 
+impl SlaveError {
+    /// A fixed parameter set after fmi2ExitInitializationMode (`state`: the instance state).
+    pub fn fixed_parameter(name: &str, vr: u32, state: &str) -> SlaveError {
+        SlaveError::Rejected(format!(
+            "{name} (value reference {vr}) is a fixed parameter: it can only be set before \
+             fmi2ExitInitializationMode (the instance is in state {state}); the value was not applied"
+        ))
+    }
+}
+
 pub trait Model: Send {
     /// The GUID of the rendered model description.
     fn guid(&self) -> &str;

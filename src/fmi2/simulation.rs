@@ -434,11 +434,7 @@ impl Slave {
                 Role::GearboxField(_) | Role::Control(_)
                     if !before_run && v.variability == super::variables::Variability::Fixed =>
                 {
-                    return Err(SlaveError::Rejected(format!(
-                        "{} (value reference {vr}) is a fixed parameter: it can only be set before \
-                         fmi2ExitInitializationMode (the instance is in state {state}); the value was not applied",
-                        v.name
-                    )));
+                    return Err(SlaveError::fixed_parameter(&v.name, vr, state));
                 }
                 _ => {}
             }

@@ -276,11 +276,7 @@ impl Model for PartnerSlave {
                     )));
                 }
                 Causality::Parameter if !before_run => {
-                    return Err(SlaveError::Rejected(format!(
-                        "{} (value reference {vr}) is a fixed parameter: it can only be set before \
-                         fmi2ExitInitializationMode (the instance is in state {state}); the value was not applied",
-                        v.name
-                    )));
+                    return Err(SlaveError::fixed_parameter(&v.name, vr, state));
                 }
                 _ => {}
             }
