@@ -66,7 +66,7 @@ fn the_compliance_checker_passes_every_variant() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compliance");
     std::fs::create_dir_all(&dir).unwrap();
     // Rated torques, then a +10 % input torque step (the checker re-applies them every step).
-    let td = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let td = edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     let tl = edgt::model::kinematics::Ratios::new(&edgt::model::Gearbox::reference()).overall * td;
     let inputs = dir.join("inputs.csv");
     std::fs::write(

@@ -103,7 +103,8 @@ fn astern_the_averaged_fmu_warns_once() {
     let name = "averaged-astern";
     let mut inst = new_instance(name);
     inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
-    let rated = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     set(&mut inst, "initial_speed", -314.159).unwrap();
     set(&mut inst, "input_torque", -rated).unwrap();
     let ratio = edgt::model::kinematics::Ratios::new(&edgt::model::Gearbox::reference()).overall;
@@ -145,7 +146,8 @@ fn averaged_state_round_trip_continues_bit_identically() {
     run(&mut inst, &mut t, 1e-3, 30);
     let saved = inst.get_fmu_state().unwrap();
     let t_saved = t;
-    let rated = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     let continue_from = |inst: &mut InstanceCS, t: &mut f64| {
         run(inst, t, 1e-3, 10);
         set(inst, "input_torque", 1.03 * rated).unwrap();
@@ -170,7 +172,8 @@ fn averaged_state_round_trip_continues_bit_identically() {
 /// running ahead the envelope returns, and an astern torque warns again.
 #[test]
 fn a_later_loss_of_the_steady_state_warns_again() {
-    let rated = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     let mut inst = new_instance("averaged-warn-again");
     inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
     set(&mut inst, "initial_speed", 0.0).unwrap();

@@ -4,7 +4,7 @@
 mod common;
 use common::library;
 
-use edgt::fmi2::description::describe;
+use edgt::fmi2::gearbox::description::describe;
 use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;
 use serde_json::Value;

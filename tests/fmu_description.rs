@@ -8,9 +8,11 @@
 mod common;
 use common::library;
 
-use edgt::fmi2::description::{describe, guid_of, render};
+use edgt::fmi2::core::description::guid_of;
+use edgt::fmi2::core::variable::{Causality, UNITS};
 use edgt::fmi2::exports::EXPORTED;
-use edgt::fmi2::variables::{Causality, Role, UNITS};
+use edgt::fmi2::gearbox::description::{describe, render};
+use edgt::fmi2::gearbox::variables::Role;
 use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;
 use edgt::package::{FMU_FILE, PackageError, describe_gearbox, package};
@@ -445,7 +447,7 @@ fn the_library_exports_exactly_the_34_fmi2_functions() {
     let mut expected: BTreeSet<String> = EXPORTED.iter().map(|s| s.to_string()).collect();
     assert_eq!(expected.len(), 34);
     // And the packager's GUID check (not an FMI function).
-    expected.insert("edgt_guid".to_string());
+    expected.insert("edgt_resource_guid".to_string());
     assert_eq!(exported, expected);
     // Cross-check with binutils where it is installed.
     if let Ok(out) = std::process::Command::new("nm")
@@ -467,7 +469,7 @@ fn the_library_exports_exactly_the_34_fmi2_functions() {
 /// input_power (= input_torque × input_speed) depends on an input there.
 #[test]
 fn output_dependencies_are_the_direct_feedthrough() {
-    let d = edgt::fmi2::description::describe(&edgt::model::Gearbox::reference()).unwrap();
+    let d = edgt::fmi2::gearbox::description::describe(&edgt::model::Gearbox::reference()).unwrap();
     let outputs = d
         .xml
         .split("<Outputs>")

@@ -29,7 +29,8 @@ fn free_start(inst: &mut InstanceCS, input_torque: f64) {
 #[test]
 fn from_rest_through_a_stop_to_astern() {
     let mut inst = new_instance("reversal");
-    let rated = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     free_start(&mut inst, rated);
     let ratio = get(&mut inst, "ratio");
     let j = get(&mut inst, "train_inertia_output") + 500.0 + ratio * ratio * 20.0;
@@ -95,7 +96,7 @@ fn per_step_extremes_and_static_forces() {
     let sys = assemble(
         &gb,
         &ModelConfig::default(),
-        &edgt::fmi2::variables::default_operating_point(&gb),
+        &edgt::fmi2::gearbox::variables::default_operating_point(&gb),
     )
     .unwrap();
     let mut t = 0.0;
@@ -154,7 +155,7 @@ fn calculated_parameters() {
     let sys = assemble(
         &gb,
         &ModelConfig::default(),
-        &edgt::fmi2::variables::default_operating_point(&gb),
+        &edgt::fmi2::gearbox::variables::default_operating_point(&gb),
     )
     .unwrap();
     let i = sys.ratios.overall;
@@ -173,7 +174,8 @@ fn calculated_parameters() {
 #[test]
 fn a_start_astern() {
     let mut inst = new_instance("astern");
-    let rated = edgt::fmi2::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     let ratio = edgt::model::kinematics::Ratios::new(&Gearbox::reference()).overall;
     let omega = -3000.0 * std::f64::consts::PI / 30.0;
     for (name, value) in [

@@ -9,9 +9,10 @@
 
 mod inprocess;
 
+use edgt::fmi2::core::variable::VarType;
 use edgt::fmi2::exports::*;
+use edgt::fmi2::gearbox::variables::table;
 use edgt::fmi2::types::*;
-use edgt::fmi2::variables::{VarType, table};
 use edgt::model::Gearbox;
 use inprocess::*;
 use std::ffi::CString;

@@ -46,8 +46,8 @@ fn a_fifo_as_the_parameter_file_is_refused() {
     }
     let started = Instant::now();
     let e = edgt::fmi2::resources::load_model(&format!("file://{}", dir.display()))
-        .unwrap_err()
-        .to_string();
+        .err()
+        .expect("a FIFO is refused");
     assert!(started.elapsed() < Duration::from_secs(1));
     assert!(e.contains("not a regular file"), "{e}");
     let e = Gearbox::load(&fifo, &[]).unwrap_err().to_string();
@@ -176,14 +176,32 @@ fn a_subnormal_initial_speed_runs() {
 }
 
 /// The packager asks the library it ships for the GUID of the parameter file
-/// (`edgt_guid`): the test run's library agrees; a library without it is named as such.
+/// (`edgt_resource_guid`): the test run's library agrees; a library without it is named as such.
 #[test]
 fn the_packager_checks_the_library_it_ships() {
     let (_, desc) = edgt::package::describe_gearbox(REFERENCE_TOML, None).unwrap();
+    use edgt::package::smoke::{SmokeError, library_guid};
     assert_eq!(
-        edgt::package::smoke::library_guid(&library(), REFERENCE_TOML).unwrap(),
+        library_guid(&library(), "gearbox.toml", REFERENCE_TOML).unwrap(),
         desc.guid
     );
+    // The same dispatch as fmi2Instantiate's: by the resource file's name.
+    let propeller = edgt::fmi2::partner::Kind::Propeller;
+    assert_eq!(
+        library_guid(&library(), "partner.toml", &propeller.resource_text()).unwrap(),
+        edgt::fmi2::partner::describe(propeller).1
+    );
+    for (name, text) in [
+        ("gearbox.toml", propeller.resource_text()),
+        ("partner.toml", REFERENCE_TOML.to_string()),
+        ("other.toml", REFERENCE_TOML.to_string()),
+    ] {
+        assert_eq!(
+            library_guid(&library(), name, &text),
+            Err(SmokeError::Refused),
+            "{name}"
+        );
+    }
     // Its dynamic symbols read as the FMU's library's, without the marks of a Python extension
     // (the packager's check, src/package/elf.rs; tests/python runs it on the wheel's extension).
     use edgt::package::elf::{dynamic_symbols, python_extension};
@@ -200,14 +218,17 @@ fn the_packager_checks_the_library_it_ships() {
         let symbols = dynamic_symbols(&std::fs::read(libm).unwrap()).expect("an ELF64 library");
         assert!(symbols.iter().any(|s| s.defined && s.name == "cos"));
         assert_eq!(python_extension(&symbols), None);
-        let e = edgt::package::smoke::library_guid(libm, REFERENCE_TOML)
+        let e = library_guid(libm, "gearbox.toml", REFERENCE_TOML)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("does not export edgt_guid"), "{e}");
+        assert!(e.contains("does not export edgt_resource_guid"), "{e}");
     }
-    let e =
-        edgt::package::smoke::library_guid(std::path::Path::new("/nonexistent.so"), REFERENCE_TOML)
-            .unwrap_err()
-            .to_string();
+    let e = library_guid(
+        std::path::Path::new("/nonexistent.so"),
+        "gearbox.toml",
+        REFERENCE_TOML,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("cannot load it"), "{e}");
 }

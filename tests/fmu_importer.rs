@@ -49,7 +49,7 @@ impl Reference {
         speed: f64,
         stats_start: f64,
     ) -> Reference {
-        let op0 = edgt::fmi2::variables::default_operating_point(gb);
+        let op0 = edgt::fmi2::gearbox::variables::default_operating_point(gb);
         let op = OperatingPoint {
             input_speed: speed,
             ..op0
@@ -270,7 +270,7 @@ impl Reference {
 fn assert_close(inst: &mut InstanceCS, expected: &HashMap<String, f64>, label: &str) {
     static UNITS: OnceLock<HashMap<String, String>> = OnceLock::new();
     let units = UNITS.get_or_init(|| {
-        edgt::fmi2::variables::table(&Gearbox::reference())
+        edgt::fmi2::gearbox::variables::table(&Gearbox::reference())
             .unwrap()
             .variables
             .into_iter()
@@ -585,7 +585,7 @@ fn pin_errors_as_parameters_give_the_running_load_sharing_factor() {
         &["encased.pin_tangential_errors=[2e-5, 0, 0, 0, 0]".into()],
     )
     .unwrap();
-    let op = edgt::fmi2::variables::default_operating_point(&gb);
+    let op = edgt::fmi2::gearbox::variables::default_operating_point(&gb);
     let sys = assemble(&gb, &ModelConfig::default(), &op).unwrap();
     let expected = statics::solve(&sys).unwrap().load_sharing[1];
     assert!(expected > 1.05, "{expected}");

@@ -7,12 +7,13 @@
 
 mod inprocess;
 
-use edgt::fmi2::description::describe;
+use edgt::fmi2::core::fmustate::FmuState;
+use edgt::fmi2::core::instance::Done;
+use edgt::fmi2::core::state_machine::{Call, Mode};
+use edgt::fmi2::core::uri::resource_directory;
 use edgt::fmi2::exports::*;
-use edgt::fmi2::fmustate::FmuState;
-use edgt::fmi2::instance::{Done, guard};
-use edgt::fmi2::resources::resource_directory;
-use edgt::fmi2::state_machine::{Call, Mode};
+use edgt::fmi2::ffi::component::guard;
+use edgt::fmi2::gearbox::description::describe;
 use edgt::fmi2::types::*;
 use edgt::model::Gearbox;
 use inprocess::*;
@@ -312,7 +313,7 @@ fn instances_on_many_threads() {
                         .table
                         .variables
                         .iter()
-                        .filter(|v| v.var_type == edgt::fmi2::variables::VarType::Real)
+                        .filter(|v| v.var_type == edgt::fmi2::core::variable::VarType::Real)
                         .map(|v| v.value_reference)
                         .collect();
                     let mut y = vec![0.0; vr.len()];
@@ -343,7 +344,7 @@ fn empty_instance_name_is_refused() {
 /// torques for the next. Wrong orders and variables are refused, the instance goes on.
 #[test]
 fn input_derivatives_ramp_the_torques_inside_one_step() {
-    use edgt::fmi2::variables::table;
+    use edgt::fmi2::gearbox::variables::table;
     use edgt::model::{ModelConfig, OperatingPoint};
     use edgt::solve::integrator::{Settings, Simulator};
     let gb = Gearbox::reference();
@@ -351,7 +352,7 @@ fn input_derivatives_ramp_the_torques_inside_one_step() {
     let vr = |n: &str| t.by_name(n).unwrap().value_reference;
     let c = instantiate("ramps");
     start(&c);
-    let op = edgt::fmi2::variables::default_operating_point(&gb);
+    let op = edgt::fmi2::gearbox::variables::default_operating_point(&gb);
     let (rate_in, rate_load) = (2.0e5, -1.0e6);
     let h = 1e-3;
     let force = vr("mesh_force_differential_external_1");
@@ -411,7 +412,7 @@ fn input_derivatives_ramp_the_torques_inside_one_step() {
 /// fmi2ExitInitializationMode).
 #[test]
 fn input_derivatives_set_before_the_start_apply_to_the_first_step() {
-    use edgt::fmi2::variables::table;
+    use edgt::fmi2::gearbox::variables::table;
     use edgt::model::ModelConfig;
     use edgt::solve::integrator::{Settings, Simulator};
     let gb = Gearbox::reference();
@@ -436,7 +437,7 @@ fn input_derivatives_set_before_the_start_apply_to_the_first_step() {
         assert_eq!(fmi2DoStep(c.0, 0.0, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
         assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
     }
-    let op = edgt::fmi2::variables::default_operating_point(&gb);
+    let op = edgt::fmi2::gearbox::variables::default_operating_point(&gb);
     let config = ModelConfig::default();
     let first = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
     let mut sim = Simulator::from_state(&gb, &config, Settings::default(), first.state()).unwrap();

@@ -14,10 +14,11 @@
 
 mod inprocess;
 
+use edgt::fmi2::core::variable::{Bound, Causality, VarType};
 use edgt::fmi2::exports::*;
+use edgt::fmi2::partner::Variable;
 use edgt::fmi2::partner::{Kind, describe, variables};
 use edgt::fmi2::types::*;
-use edgt::fmi2::variables::{Bound, Causality, VarType, Variable};
 use inprocess::*;
 use std::collections::HashMap;
 use std::ffi::CString;

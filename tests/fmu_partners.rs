@@ -6,8 +6,10 @@
 
 mod importer;
 
-use edgt::fmi2::osp::{self, GEARBOX_PORTS, Port, partner_ports};
+use edgt::fmi2::core::osp::{self, Port};
+use edgt::fmi2::gearbox::PORTS as GEARBOX_PORTS;
 use edgt::fmi2::partner::Kind;
+use edgt::fmi2::partner::ports as partner_ports;
 use edgt::model::params::REFERENCE_TOML;
 use edgt::propulsion::hull::HullParams;
 use fmi::fmi2::Fmi2Error;

@@ -8,7 +8,7 @@
 use crate::cli::Failure;
 use crate::cli::options::{DEFAULT_CONFIG, PackageArgs};
 use crate::cli::output::Output;
-use crate::fmi2::osp;
+use crate::fmi2::core::osp;
 use crate::fmi2::partner::Kind;
 use crate::model::Gearbox;
 use crate::model::params::REFERENCE_TOML;

@@ -1,30 +1,25 @@
-//! FMI 2.0 Co-Simulation export, in two halves:
+//! FMI 2.0 Co-Simulation export, in three parts and a shell:
 //!
-//! * `ffi/` — the C shell, the only code with `unsafe`: `types` (the standard's C types),
-//!   `exports` (the 34 `extern "C"` functions, each a few lines into `instance::guard`),
-//!   `instance` (the mapping of outcomes to `fmi2Status`, fmi2Instantiate), `registry` (the
-//!   `fmi2FMUstate` pointers), `logger` (the host's variadic logger);
-//! * the safe FMU model, each module `#![forbid(unsafe_code)]`: `state_machine` (one mask per
-//!   call), `resources` (resource URI, which model), `variables` (the variable table, single
-//!   source of truth for the interface), `description` (modelDescription.xml, documentation,
-//!   GUID), `simulation` (values, the `Simulator`, outputs, running statistics), `fmustate`
-//!   (FMU states in memory and serialized), `model` (the trait the shell drives), `partner`
-//!   (the propulsion partners), `osp` (OSP-IS model descriptions).
+//! * `core/` — generic FMI, safe code only: the instance and its state machine, logging
+//!   categories, the `Model` trait, variables and rows, the XML writer and the shared parts of a
+//!   model description, FMU states, resource URIs, OSP-IS descriptions;
+//! * `gearbox/` — the gearbox's FMU: its variable table, modelDescription.xml and model side;
+//! * `partner/` — the propulsion partners' FMUs (engine, propeller, hull) on the same core;
+//! * `ffi/` — the C shell, the only code with `unsafe`: the 34 exports, the component pointer,
+//!   the host's logger.
 //!
-//! ARCHITECTURE.md traces a call from fmi2DoStep to the integrator.
+//! The gearbox and the partners import nothing from each other; `resources` is the one place
+//! that chooses between them (by the file the resources hold) and `chain` holds the ranges their
+//! connected variables share. ARCHITECTURE.md traces a call from fmi2DoStep to the integrator.
 
-pub mod description;
+pub mod chain;
+pub mod core;
 pub mod ffi;
-pub mod fmustate;
-pub mod model;
-pub mod osp;
+pub mod gearbox;
 pub mod partner;
 pub mod resources;
-pub mod simulation;
-pub mod state_machine;
-pub mod variables;
 
-pub use ffi::{exports, instance, logger, types};
+pub use ffi::{exports, types};
 
 /// The FMU's model identifier: the name of the shared library and the `modelName`.
 pub const MODEL_IDENTIFIER: &str = "EncasedDifferentialGearbox";

@@ -1,46 +1,39 @@
-//! What an FMU's resources hold: the location URI the master passes to fmi2Instantiate, and the
-//! model it implies (a propulsion partner for `partner.toml`, else the gearbox of
-//! `gearbox.toml` with its rendered interface).
+//! What an FMU's resources hold, and the one place that tells a gearbox FMU from a partner's:
+//! `partner.toml` makes a propulsion partner, `gearbox.toml` (with an optional
+//! `model_identifier.txt`) the gearbox. fmi2Instantiate (through `load_model`), the packager and
+//! the library's `edgt_resource_guid` all go through `Resources`.
 
 #![forbid(unsafe_code)]
 
-use super::description::{Description, describe_as, valid_identifier};
-use super::model::Model;
-use super::partner::PartnerLoadError;
-use super::simulation::Slave;
+use super::core::description::valid_identifier;
+use super::core::model::Model;
+use super::core::uri::{UriError, resource_directory};
+use super::gearbox::description::{Description, describe_as};
+use super::gearbox::simulation::Slave;
+use super::partner::{self, Kind, PARTNER_FILE, PartnerLoadError, PartnerSlave};
 use crate::model::Gearbox;
 use crate::model::assembly::AssemblyError;
 use crate::model::params::ParamError;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Name of the gearbox parameter file inside `resources/`.
+pub const GEARBOX_FILE: &str = "gearbox.toml";
+
+/// Optional file inside `resources/` with the model identifier the FMU was packaged under when
+/// it is not the one its design name gives (`edgt package --model-identifier`).
+pub const IDENTIFIER_FILE: &str = "model_identifier.txt";
 
 /// Why the resources of an FMU cannot be used: the location URI, the gearbox parameter file or
 /// the partner file it holds.
 #[derive(Debug, thiserror::Error)]
 pub enum ResourceError {
-    #[error(
-        "fmuResourceLocation = '{uri}' is not usable: not a file: URI (expected a file URI such as file:///path/to/resources)"
-    )]
-    NotFileUri { uri: String },
-    #[error(
-        "fmuResourceLocation = '{uri}' is not usable: the host '{host}' is not this machine (expected a file URI such as file:///path/to/resources)"
-    )]
-    ForeignHost { uri: String, host: String },
-    #[error(
-        "fmuResourceLocation = '{uri}' is not usable: the path is not absolute (expected a file URI such as file:///path/to/resources)"
-    )]
-    RelativePath { uri: String },
-    #[error(
-        "fmuResourceLocation = '{uri}' is not usable: the decoded path is not UTF-8 (expected a file URI such as file:///path/to/resources)"
-    )]
-    NotUtf8 {
-        uri: String,
-        #[source]
-        source: std::string::FromUtf8Error,
-    },
-    #[error("the gearbox parameter file {path} is not a regular file")]
-    NotRegularFile { path: PathBuf },
-    #[error("cannot read the gearbox parameter file {path}: {source}")]
+    #[error(transparent)]
+    Location(#[from] UriError),
+    #[error("the {what} {path} is not a regular file")]
+    NotRegularFile { what: &'static str, path: PathBuf },
+    #[error("cannot read the {what} {path}: {source}")]
     Read {
+        what: &'static str,
         path: PathBuf,
         #[source]
         source: std::io::Error,
@@ -64,110 +57,115 @@ pub enum ResourceError {
     /// The resources hold `partner.toml` and it cannot be used.
     #[error(transparent)]
     Partner(#[from] PartnerLoadError),
+    #[error(
+        "'{name}' is not a resource file of this FMU (expected {GEARBOX_FILE} or {PARTNER_FILE})"
+    )]
+    UnknownFile { name: String },
 }
 
-/// `fmuResourceLocation` → directory: `file:///abs`, `file:/abs` or `file://localhost/abs`,
-/// percent-decoded.
-pub fn resource_directory(uri: &str) -> Result<PathBuf, ResourceError> {
-    let rest = match uri.get(..5) {
-        Some(s) if s.eq_ignore_ascii_case("file:") => &uri[5..],
-        _ => return Err(ResourceError::NotFileUri { uri: uri.into() }),
-    };
-    let path = if let Some(after) = rest.strip_prefix("//") {
-        // Authority: empty or localhost.
-        let (host, path) = after.split_at(after.find('/').unwrap_or(after.len()));
-        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(ResourceError::ForeignHost {
-                uri: uri.into(),
-                host: host.into(),
-            });
-        }
-        path
-    } else {
-        rest
-    };
-    if !path.starts_with('/') {
-        return Err(ResourceError::RelativePath { uri: uri.into() });
-    }
-    let mut bytes = Vec::with_capacity(path.len());
-    let raw = path.as_bytes();
-    let mut i = 0;
-    while i < raw.len() {
-        // %XX is decoded; a '%' not followed by two hex digits is taken literally (masters
-        // that do not encode the path pass it so).
-        let hex = (raw[i] == b'%')
-            .then(|| raw.get(i + 1..i + 3))
-            .flatten()
-            .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
-            .and_then(|h| u8::from_str_radix(std::str::from_utf8(h).ok()?, 16).ok());
-        if let Some(byte) = hex {
-            bytes.push(byte);
-            i += 3;
-        } else {
-            bytes.push(raw[i]);
-            i += 1;
-        }
-    }
-    let text = String::from_utf8(bytes).map_err(|source| ResourceError::NotUtf8 {
-        uri: uri.into(),
-        source,
-    })?;
-    // file:///C:/dir on Windows.
-    #[cfg(windows)]
-    let text = match text.as_bytes() {
-        [b'/', d, b':', ..] if d.is_ascii_alphabetic() => text[1..].to_string(),
-        _ => text,
-    };
-    Ok(PathBuf::from(text))
+/// The model an FMU's resources configure.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Resources {
+    /// `gearbox.toml` and the identifier of `model_identifier.txt`, if there is one.
+    Gearbox {
+        text: String,
+        identifier: Option<String>,
+    },
+    /// `partner.toml`.
+    Partner(Kind),
 }
 
-/// Name of the gearbox parameter file inside `resources/`.
-pub const GEARBOX_FILE: &str = "gearbox.toml";
-
-/// Optional file inside `resources/` with the model identifier the FMU was packaged under when
-/// it is not the one its design name gives (`edgt package --model-identifier`).
-pub const IDENTIFIER_FILE: &str = "model_identifier.txt";
-
-/// Reads `resources/gearbox.toml` and renders the interface it implies.
-/// The model of an FMU's resources: a propulsion partner if they hold `partner.toml`, the
-/// gearbox of `gearbox.toml` otherwise.
-pub fn load_slave(resource_location: &str) -> Result<Box<dyn Model>, ResourceError> {
-    let dir = resource_directory(resource_location)?;
-    if dir.join(super::partner::PARTNER_FILE).exists() {
-        return Ok(Box::new(super::partner::load(&dir)?));
-    }
-    let (toml, desc) = load_model(resource_location)?;
-    Ok(Box::new(Slave::new(desc, toml)))
-}
-
-/// The gearbox parameter file of an FMU's resources and its rendered interface.
-pub fn load_model(resource_location: &str) -> Result<(String, Description), ResourceError> {
-    let dir = resource_directory(resource_location)?;
-    let path = dir.join(GEARBOX_FILE);
-    // A regular file only: a FIFO or a device of that name would block fmi2Instantiate.
+/// A regular file only: a FIFO or a device of that name would block fmi2Instantiate.
+fn read_file(what: &'static str, path: PathBuf) -> Result<String, ResourceError> {
     match std::fs::metadata(&path) {
-        Ok(m) if !m.is_file() => return Err(ResourceError::NotRegularFile { path }),
+        Ok(m) if !m.is_file() => return Err(ResourceError::NotRegularFile { what, path }),
         _ => {}
     }
-    let text = match std::fs::read_to_string(&path) {
-        Ok(text) => text,
-        Err(source) => return Err(ResourceError::Read { path, source }),
-    };
-    let gb = match Gearbox::from_toml_str(&text, &[]) {
-        Ok(gb) => gb,
-        Err(source) => return Err(ResourceError::InvalidGearbox { path, source }),
-    };
-    let identifier = match std::fs::read_to_string(dir.join(IDENTIFIER_FILE)) {
-        Ok(id) => {
-            let id = id.trim().to_string();
-            if !valid_identifier(&id) {
-                return Err(ResourceError::InvalidIdentifier { identifier: id });
-            }
-            id
+    std::fs::read_to_string(&path).map_err(|source| ResourceError::Read { what, path, source })
+}
+
+impl Resources {
+    /// The resources of a directory: a partner if it holds `partner.toml`, the gearbox of
+    /// `gearbox.toml` otherwise.
+    pub fn read(dir: &Path) -> Result<Resources, ResourceError> {
+        let partner_file = dir.join(PARTNER_FILE);
+        if partner_file.exists() {
+            let text = read_file("partner file", partner_file)?;
+            return Resources::from_file(PARTNER_FILE, &text);
         }
-        Err(_) => gb.model_identifier(),
+        let text = read_file("gearbox parameter file", dir.join(GEARBOX_FILE))?;
+        let identifier = match std::fs::read_to_string(dir.join(IDENTIFIER_FILE)) {
+            Ok(id) => Some(id.trim().to_string()),
+            Err(_) => None,
+        };
+        Ok(Resources::Gearbox { text, identifier })
+    }
+
+    /// The resources one file makes, by its name (`gearbox.toml` or `partner.toml`).
+    pub fn from_file(name: &str, text: &str) -> Result<Resources, ResourceError> {
+        match name {
+            GEARBOX_FILE => Ok(Resources::Gearbox {
+                text: text.to_string(),
+                identifier: None,
+            }),
+            PARTNER_FILE => Ok(Resources::Partner(partner::parse_kind(text)?)),
+            _ => Err(ResourceError::UnknownFile { name: name.into() }),
+        }
+    }
+
+    /// The model side of these resources (`path`: the gearbox file, for messages).
+    pub fn model(&self, path: &Path) -> Result<Box<dyn Model>, ResourceError> {
+        match self {
+            Resources::Partner(kind) => Ok(Box::new(PartnerSlave::new(*kind))),
+            Resources::Gearbox { text, identifier } => {
+                let desc = describe_gearbox(text, identifier.as_deref(), path)?;
+                Ok(Box::new(Slave::new(desc, text.clone())))
+            }
+        }
+    }
+
+    /// The GUID of the interface these resources give.
+    pub fn guid(&self) -> Result<String, ResourceError> {
+        match self {
+            Resources::Partner(kind) => Ok(partner::describe(*kind).1),
+            Resources::Gearbox { text, identifier } => {
+                describe_gearbox(text, identifier.as_deref(), Path::new(GEARBOX_FILE))
+                    .map(|d| d.guid)
+            }
+        }
+    }
+}
+
+/// The interface of a gearbox parameter file under its identifier (`path`: for messages).
+fn describe_gearbox(
+    text: &str,
+    identifier: Option<&str>,
+    path: &Path,
+) -> Result<Description, ResourceError> {
+    let gb = Gearbox::from_toml_str(text, &[]).map_err(|source| ResourceError::InvalidGearbox {
+        path: path.into(),
+        source,
+    })?;
+    let identifier = match identifier {
+        Some(id) if !valid_identifier(id) => {
+            return Err(ResourceError::InvalidIdentifier {
+                identifier: id.to_string(),
+            });
+        }
+        Some(id) => id.to_string(),
+        None => gb.model_identifier(),
     };
-    let desc = describe_as(&gb, &identifier)
-        .map_err(|source| ResourceError::Unmodellable { path, source })?;
-    Ok((text, desc))
+    describe_as(&gb, &identifier).map_err(|source| ResourceError::Unmodellable {
+        path: path.into(),
+        source,
+    })
+}
+
+/// The model of an FMU's resources (fmi2Instantiate's loader): the message says why not.
+pub fn load_model(resource_location: &str) -> Result<Box<dyn Model>, String> {
+    let load = || -> Result<Box<dyn Model>, ResourceError> {
+        let dir = resource_directory(resource_location)?;
+        Resources::read(&dir)?.model(&dir.join(GEARBOX_FILE))
+    };
+    load().map_err(|e| e.to_string())
 }

@@ -3,9 +3,11 @@
 //! descriptions, with the design's data at its rating for the gearbox.
 
 use crate::fmi2::MODEL_IDENTIFIER;
-use crate::fmi2::description::{Description, causality, escape, real, variability};
+use crate::fmi2::core::description::{causality, real, variability};
+use crate::fmi2::core::variable::{Causality, VarType};
+use crate::fmi2::core::xml::escape;
+use crate::fmi2::gearbox::description::Description;
 use crate::fmi2::partner::{Kind, variables};
-use crate::fmi2::variables::{Causality, VarType};
 use crate::model::Gearbox;
 use crate::model::kinematics::Ratios;
 use std::fmt::Write as _;
@@ -272,7 +274,7 @@ fn design_data_html(gb: &Gearbox) -> String {
         real(c.clearance_ratio),
         real(c.eccentricity)
     );
-    let op = crate::fmi2::variables::default_operating_point(gb);
+    let op = crate::fmi2::gearbox::variables::default_operating_point(gb);
     let Ok(sys) = assemble(gb, &ModelConfig::default(), &op) else {
         return h;
     };

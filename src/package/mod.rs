@@ -22,8 +22,9 @@ pub mod documentation;
 pub mod elf;
 pub mod smoke;
 
-use crate::fmi2::description::{Description, describe, describe_as, valid_identifier};
-use crate::fmi2::osp;
+use crate::fmi2::core::description::valid_identifier;
+use crate::fmi2::core::osp;
+use crate::fmi2::gearbox::description::{Description, describe, describe_as};
 use crate::fmi2::partner::{self, Kind, PARTNER_FILE};
 use crate::fmi2::resources::{GEARBOX_FILE, IDENTIFIER_FILE};
 use crate::model::Gearbox;
@@ -98,13 +99,18 @@ fn read_library(library: &Path) -> Result<Vec<u8>, PackageError> {
 
 /// The library must render the same interface: the GUID it computes for this resource text
 /// (a gearbox file or a partner file) equals ours.
-fn check_library_guid(library: &Path, text: &str, guid: &str) -> Result<(), PackageError> {
+fn check_library_guid(
+    library: &Path,
+    file_name: &str,
+    text: &str,
+    guid: &str,
+) -> Result<(), PackageError> {
     let err = |reason: String| PackageError::Library {
         path: library.display().to_string(),
         reason,
     };
     // PackageError::Library carries its reason as text.
-    let theirs = smoke::library_guid(library, text).map_err(|e| err(e.to_string()))?;
+    let theirs = smoke::library_guid(library, file_name, text).map_err(|e| err(e.to_string()))?;
     if theirs != guid {
         return Err(err(format!(
             "it computes the GUID {theirs} for this resource file, this packager {guid}: it was built from \
@@ -170,7 +176,7 @@ pub fn package(
     // The library renders the design's own identifier; an explicit one is recorded in the
     // resources, where the library reads it at fmi2Instantiate.
     let own = describe(&gb).map_err(|e| PackageError::Gearbox(e.to_string()))?;
-    check_library_guid(library, gearbox_toml, &own.guid)?;
+    check_library_guid(library, GEARBOX_FILE, gearbox_toml, &own.guid)?;
     let id = desc.model_identifier.clone();
     let doc = documentation::gearbox_html(&desc, &gb);
     let mut entries: Vec<(String, &[u8], u32)> = vec![
@@ -196,7 +202,12 @@ pub fn package(
             0o644,
         ));
     }
-    write_fmu(out_dir, &id, &entries, &osp::render(&osp::GEARBOX_PORTS))
+    write_fmu(
+        out_dir,
+        &id,
+        &entries,
+        &osp::render(&crate::fmi2::gearbox::PORTS),
+    )
 }
 
 /// Writes the propulsion partner `out_dir/<Engine|Propeller|Hull>.fmu` and its OSP-IS
@@ -209,7 +220,7 @@ pub fn package_partner(
     let so = read_library(library)?;
     let text = kind.resource_text();
     let (xml, guid) = partner::describe(kind);
-    check_library_guid(library, &text, &guid)?;
+    check_library_guid(library, PARTNER_FILE, &text, &guid)?;
     let id = kind.model_identifier();
     let doc = documentation::partner_html(kind, &guid);
     let entries: [(String, &[u8], u32); 5] = [
@@ -223,12 +234,7 @@ pub fn package_partner(
         ),
         (format!("resources/{PARTNER_FILE}"), text.as_bytes(), 0o644),
     ];
-    write_fmu(
-        out_dir,
-        id,
-        &entries,
-        &osp::render(osp::partner_ports(kind)),
-    )
+    write_fmu(out_dir, id, &entries, &osp::render(partner::ports(kind)))
 }
 
 #[cfg(test)]

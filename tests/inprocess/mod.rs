@@ -3,8 +3,8 @@
 //! the `log` crate, captured here).
 #![allow(dead_code)]
 
-use edgt::fmi2::description::describe;
 use edgt::fmi2::exports::*;
+use edgt::fmi2::gearbox::description::describe;
 use edgt::fmi2::types::*;
 use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;

@@ -1,6 +1,7 @@
 //! The 34 exported FMI 2.0 Co-Simulation functions. Each one turns its C arguments into checked
 //! Rust values (NULL pointers become an fmi2Error with a message) and makes one guarded call
-//! into `instance.rs`; `guard` does the call-sequence check, `catch_unwind` and the status.
+//! into `core::instance`; `component::guard` does the call-sequence check, `catch_unwind` and
+//! the status.
 //!
 //! # Safety
 //! Every function expects the arguments the FMI 2.0 standard defines: `c` NULL or a component
@@ -9,9 +10,12 @@
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::instance::{self, Done, FmiError, Instance, guard};
+use super::component::{self, guard};
 use super::types::*;
-use crate::fmi2::state_machine::Call;
+use crate::fmi2::core::instance::{Done, FmiError, Instance, Outcome};
+use crate::fmi2::core::state_machine::Call;
+use crate::fmi2::core::states::Handle;
+use crate::fmi2::resources::Resources;
 use std::ffi::CStr;
 use std::panic::catch_unwind;
 
@@ -56,6 +60,15 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, FmiError> {
     // SAFETY: per the contract.
     unsafe { p.as_mut() }.ok_or_else(|| FmiError::Rejected(format!("{what} is NULL")))
+}
+
+/// Runs `f` on the handle in `*slot` (an `fmi2FMUstate` is a handle to the instance) and writes
+/// the handle back.
+fn with_slot(slot: &mut fmi2FMUstate, f: impl FnOnce(&mut Handle) -> Outcome) -> Outcome {
+    let mut handle = *slot as Handle;
+    let outcome = f(&mut handle);
+    *slot = handle as fmi2FMUstate;
+    outcome
 }
 
 #[unsafe(no_mangle)]
@@ -104,7 +117,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     unsafe {
-        instance::instantiate_guarded(
+        component::instantiate_guarded(
             instanceName,
             fmuType,
             fmuGUID,
@@ -117,7 +130,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let _ = catch_unwind(|| unsafe { instance::free(c) });
+    let _ = catch_unwind(|| unsafe { component::free(c) });
 }
 
 #[unsafe(no_mangle)]
@@ -293,14 +306,18 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::GetFMUstate, |i| {
-            i.get_fmu_state(out(FMUstate, "FMUstate")?)
+            with_slot(out(FMUstate, "FMUstate")?, |h| i.get_fmu_state(h))
         })
     }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::SetFMUstate, |i| i.set_fmu_state(FMUstate)) }
+    unsafe {
+        guard(c, Call::SetFMUstate, |i| {
+            i.set_fmu_state(FMUstate as Handle)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -311,7 +328,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     unsafe {
         guard(c, Call::FreeFMUstate, |i| match FMUstate.as_mut() {
             None => Ok(Done::Ok),
-            Some(slot) => i.free_fmu_state(slot),
+            Some(slot) => with_slot(slot, |h| i.free_fmu_state(h)),
         })
     }
 }
@@ -324,7 +341,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::SerializedFMUstateSize, |i| {
-            i.serialized_size(FMUstate, out(size, "size")?)
+            i.serialized_size(FMUstate as Handle, out(size, "size")?)
         })
     }
 }
@@ -339,7 +356,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     unsafe {
         guard(c, Call::SerializeFMUstate, |i| {
             let buffer = slice_out(serializedState as *mut u8, size, "serializedState")?;
-            i.serialize(FMUstate, buffer)
+            i.serialize(FMUstate as Handle, buffer)
         })
     }
 }
@@ -354,7 +371,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     unsafe {
         guard(c, Call::DeSerializeFMUstate, |i| {
             let bytes = slice_in(serializedState as *const u8, size, "serializedState")?;
-            i.deserialize(bytes, out(FMUstate, "FMUstate")?)
+            with_slot(out(FMUstate, "FMUstate")?, |h| i.deserialize(bytes, h))
         })
     }
 }
@@ -444,7 +461,8 @@ pub unsafe extern "C" fn fmi2GetStatus(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::GetStatus, |i| {
-            i.get_status(s, out(value, "value")?)
+            out(value, "value")?;
+            i.get_status(s)
         })
     }
 }
@@ -484,7 +502,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::GetBooleanStatus, |i| {
-            i.get_boolean_status(s, out(value, "value")?)
+            let value = out(value, "value")?;
+            let mut terminated = false;
+            let outcome = i.get_boolean_status(s, &mut terminated);
+            if outcome == Ok(Done::Ok) {
+                *value = if terminated { FMI2_TRUE } else { FMI2_FALSE };
+            }
+            outcome
         })
     }
 }
@@ -543,36 +567,35 @@ pub const EXPORTED: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-/// Not an FMI function: the GUID this binary computes for a resource text (a gearbox parameter file or a partner file) (the
-/// packager calls it on the library it is about to ship, so that an FMU never pairs a
-/// description with a binary built from other sources). Writes the NUL-terminated GUID into
-/// `out` (`len` bytes) and returns its length, or −1 for a NULL argument, an invalid text or
-/// too small a buffer.
+/// Not an FMI function: the GUID this binary computes for a resource file (`gearbox.toml` or
+/// `partner.toml`, by name, as the FMU's resources choose their model). The packager calls it
+/// on the library it is about to ship, so that an FMU never pairs a description with a binary
+/// built from other sources. Writes the NUL-terminated GUID into `out` (`len` bytes) and
+/// returns its length, or −1 for a NULL argument, an invalid file or too small a buffer.
 ///
 /// # Safety
-/// `toml` must be a NUL-terminated string and `out` point to `len` writable bytes (or be NULL).
+/// `name` and `text` must be NUL-terminated strings and `out` point to `len` writable bytes
+/// (or be NULL).
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn edgt_guid(
-    toml: *const std::ffi::c_char,
+pub unsafe extern "C" fn edgt_resource_guid(
+    name: *const std::ffi::c_char,
+    text: *const std::ffi::c_char,
     out: *mut std::ffi::c_char,
     len: usize,
 ) -> i32 {
     catch_unwind(|| {
-        if toml.is_null() || out.is_null() {
+        if name.is_null() || text.is_null() || out.is_null() {
             return -1;
         }
         // SAFETY: per the contract.
-        let text = unsafe { std::ffi::CStr::from_ptr(toml) }.to_string_lossy();
-        let guid = if let Ok(kind) = crate::fmi2::partner::parse_kind(&text) {
-            crate::fmi2::partner::describe(kind).1
-        } else {
-            let Ok(gb) = crate::model::Gearbox::from_toml_str(&text, &[]) else {
-                return -1;
-            };
-            let Ok(desc) = crate::fmi2::description::describe(&gb) else {
-                return -1;
-            };
-            desc.guid
+        let (name, text) = unsafe {
+            (
+                std::ffi::CStr::from_ptr(name).to_string_lossy(),
+                std::ffi::CStr::from_ptr(text).to_string_lossy(),
+            )
+        };
+        let Ok(guid) = Resources::from_file(&name, &text).and_then(|r| r.guid()) else {
+            return -1;
         };
         let bytes = guid.as_bytes();
         if bytes.len() + 1 > len {

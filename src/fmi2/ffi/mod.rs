@@ -1,8 +1,10 @@
 //! The C shell of the FMU: everything that touches a C pointer or the C calling convention.
-//! The safe model side (`crate::fmi2::*`) never sees either.
+//! `types` (the standard's C types), `exports` (the 34 `extern "C"` functions, each a few lines
+//! into `component::guard`), `component` (the `fmi2Component` pointer, `catch_unwind`,
+//! fmi2Instantiate's strings), `logger` (the host's variadic logger as the instance's `Host`).
+//! The safe side (`core`, `gearbox`, `partner`) never sees a pointer.
 
+pub mod component;
 pub mod exports;
-pub mod instance;
 pub mod logger;
-pub mod registry;
 pub mod types;

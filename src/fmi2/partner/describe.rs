@@ -1,12 +1,12 @@
 //! modelDescription.xml and documentation/index.html of a partner.
 
 use super::Kind;
-use super::table::table;
-use crate::fmi2::description::{
-    escape, guid_of, log_categories, scalar_variable, unit_definitions, unknown,
+use super::table::{Variable, table};
+use crate::fmi2::core::description::{
+    default_experiment, guid_of, header, log_categories, model_variables, unit_definitions, unknown,
 };
-use crate::fmi2::variables::Causality;
-use std::fmt::Write as _;
+use crate::fmi2::core::variable::Causality;
+use crate::fmi2::core::xml::{Document, Tag};
 
 /// Outputs that follow an input at once (direct feedthrough at a communication point).
 fn feedthrough(kind: Kind, output: &str) -> &'static [&'static str] {
@@ -31,35 +31,12 @@ pub fn describe(kind: Kind) -> (String, String) {
 
 fn render(kind: Kind, guid: &str) -> String {
     let vars = table(kind);
-    let id = kind.model_identifier();
-    let mut x = String::new();
-    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        x,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\" description=\"{}\" \
-         version=\"{}\" license=\"{}\" generationTool=\"edgt {}\" variableNamingConvention=\"flat\">",
-        escape(kind.summary()),
-        env!("CARGO_PKG_VERSION"),
-        escape(env!("CARGO_PKG_LICENSE")),
-        env!("CARGO_PKG_VERSION"),
-    );
-    let _ = writeln!(
-        x,
-        "  <CoSimulation modelIdentifier=\"{id}\" needsExecutionTool=\"false\" \
-         canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" \
-         maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" \
-         canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" \
-         canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
-    );
-    unit_definitions(&mut x, |u| vars.iter().any(|v| v.unit == Some(u)));
+    let mut x = Document::new();
+    header(&mut x, kind.model_identifier(), guid, kind.summary(), false);
+    unit_definitions(&mut x, &vars);
     log_categories(&mut x);
-    x.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"10\" stepSize=\"0.001\"/>\n");
-    x.push_str("  <ModelVariables>\n");
-    for (i, v) in vars.iter().enumerate() {
-        let _ = writeln!(x, "    <!-- index {} -->", i + 1);
-        scalar_variable(&mut x, v);
-    }
-    x.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    default_experiment(&mut x, 10.0, 0.001);
+    model_variables(&mut x, &vars);
     let position = |name: &str| {
         vars.iter()
             .position(|v| v.name == name)
@@ -70,6 +47,8 @@ fn render(kind: Kind, guid: &str) -> String {
         .filter(|&i| matches!(vars[i].causality, Causality::Input | Causality::Parameter))
         .map(|i| i + 1)
         .collect();
+    x.open(Tag::new("ModelStructure"));
+    x.open(Tag::new("Outputs"));
     for (i, v) in vars.iter().enumerate().filter(|(_, v)| v.is_output()) {
         let deps: Vec<usize> = feedthrough(kind, &v.name)
             .iter()
@@ -77,12 +56,12 @@ fn render(kind: Kind, guid: &str) -> String {
             .collect();
         unknown(&mut x, i + 1, &deps);
     }
-    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    x.close();
+    x.open(Tag::new("InitialUnknowns"));
     for (i, _) in vars.iter().enumerate().filter(|(_, v)| v.is_output()) {
         unknown(&mut x, i + 1, &knowns);
     }
-    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
-    x
+    x.finish()
 }
 
 /// The variable names of a partner (for the OSP interface file and tests).
@@ -91,6 +70,6 @@ pub fn variable_names(kind: Kind) -> Vec<String> {
 }
 
 /// The variable table of a partner (value references are the positions).
-pub fn variables(kind: Kind) -> Vec<crate::fmi2::variables::Variable> {
+pub fn variables(kind: Kind) -> Vec<Variable> {
     table(kind)
 }

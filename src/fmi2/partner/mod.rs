@@ -11,14 +11,17 @@ mod table;
 
 pub use describe::{describe, variable_names, variables};
 pub use slave::PartnerSlave;
-pub use table::{DEFAULT_MAX_INTERNAL_STEPS, MAX_SHIP_SPEED, MAX_THRUST, engine_max_torque};
+pub use table::{
+    DEFAULT_MAX_INTERNAL_STEPS, MAX_SHIP_SPEED, MAX_THRUST, PartnerRole, Variable,
+    engine_max_torque,
+};
 
 use super::MODEL_IDENTIFIER;
+use super::core::osp::{Port, PortKind};
 use crate::propulsion::propeller::PropellerParams;
 use crate::propulsion::wageningen::BSeries;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
 
 /// The file in an FMU's resources that makes it a partner.
 pub const PARTNER_FILE: &str = "partner.toml";
@@ -113,14 +116,6 @@ pub enum PartnerLoadError {
         #[source]
         source: toml::de::Error,
     },
-    #[error("{path} is not a regular file")]
-    NotRegularFile { path: PathBuf },
-    #[error("cannot read {path}: {source}")]
-    Read {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
 }
 
 /// Parses `partner.toml` text.
@@ -128,19 +123,6 @@ pub fn parse_kind(text: &str) -> Result<Kind, PartnerLoadError> {
     toml::from_str::<PartnerFile>(text)
         .map(|f| f.kind)
         .map_err(|source| PartnerLoadError::Invalid { source })
-}
-
-/// The partner of an FMU's resources directory.
-pub fn load(dir: &Path) -> Result<PartnerSlave, PartnerLoadError> {
-    let path = dir.join(PARTNER_FILE);
-    if !std::fs::metadata(&path).is_ok_and(|m| m.is_file()) {
-        return Err(PartnerLoadError::NotRegularFile { path });
-    }
-    let text = match std::fs::read_to_string(&path) {
-        Ok(text) => text,
-        Err(source) => return Err(PartnerLoadError::Read { path, source }),
-    };
-    Ok(PartnerSlave::new(parse_kind(&text)?))
 }
 
 const RATED_POWER: f64 = 1.0e6;
@@ -198,4 +180,39 @@ pub fn design_point() -> (f64, f64) {
     }
     let v = 0.5 * (lo + hi);
     (v, p.forces(omega, v, 1.0).hull_thrust)
+}
+
+/// The ports of a propulsion partner.
+pub fn ports(kind: Kind) -> &'static [Port] {
+    const ENGINE: [Port; 1] = [Port {
+        kind: PortKind::Angular,
+        name: "shaft",
+        effort: "torque",
+        flow: "shaft_speed",
+    }];
+    const PROPELLER: [Port; 2] = [
+        Port {
+            kind: PortKind::Angular,
+            name: "shaft",
+            effort: "torque",
+            flow: "shaft_speed",
+        },
+        Port {
+            kind: PortKind::Linear,
+            name: "thrust",
+            effort: "hull_thrust",
+            flow: "ship_speed",
+        },
+    ];
+    const HULL: [Port; 1] = [Port {
+        kind: PortKind::Linear,
+        name: "propulsion",
+        effort: "thrust",
+        flow: "ship_speed",
+    }];
+    match kind {
+        Kind::Engine => &ENGINE,
+        Kind::Propeller => &PROPELLER,
+        Kind::Hull => &HULL,
+    }
 }

@@ -2,11 +2,11 @@
 
 use super::Kind;
 use super::describe::describe;
-use super::table::{MAX_SHIP_SPEED, table};
-use crate::fmi2::model::{
+use super::table::{MAX_SHIP_SPEED, Variable, table};
+use crate::fmi2::core::model::{
     Model, SlaveError, check_communication_point, check_experiment, check_settable, layout_of,
 };
-use crate::fmi2::variables::{Causality, VarType, Variable};
+use crate::fmi2::core::variable::{Causality, VarType};
 use crate::model::schema::number;
 use crate::propulsion::engine::{EngineParams, EngineState, Gear};
 use crate::propulsion::hull::HullParams;

@@ -6,9 +6,32 @@
 //! forces at an extreme operating point, the hull's speed under an extreme thrust).
 
 use super::{Kind, RATED_POWER, RATED_SPEED, design_point, propeller_defaults, reference_ratio};
-use crate::fmi2::variables::{
-    Bound, MAX_MEAN_SPEED, MAX_TORQUE, Role, Row, Rows, Variability, Variable,
-};
+use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_TORQUE};
+use crate::fmi2::core::variable::{self, Bound, Causality, Variability};
+
+/// What a partner variable is: the partners read and write their variables by name, so the
+/// role is the causality alone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PartnerRole {
+    Input,
+    Parameter,
+    Output,
+}
+
+impl variable::Role for PartnerRole {
+    fn causality(&self) -> (Causality, Variability) {
+        match self {
+            PartnerRole::Input => (Causality::Input, Variability::Continuous),
+            PartnerRole::Parameter => (Causality::Parameter, Variability::Fixed),
+            PartnerRole::Output => (Causality::Output, Variability::Continuous),
+        }
+    }
+}
+
+/// A variable of a partner's table.
+pub type Variable = variable::Variable<PartnerRole>;
+type Rows = variable::Rows<PartnerRole>;
+type Row = variable::Row<PartnerRole>;
 
 /// Largest |ship speed| [m/s] (about 190 kn): the hull's output and the propeller's input.
 pub const MAX_SHIP_SPEED: f64 = 100.0;
@@ -43,15 +66,13 @@ pub(super) fn table(kind: Kind) -> Vec<Variable> {
 
 fn build(kind: Kind) -> Vec<Variable> {
     use Bound::{Inclusive as In, Unbounded as Un};
-    let mut rows = Rows {
-        variables: Vec::new(),
-    };
+    let mut rows = Rows::default();
     let input =
-        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerInput, text.into());
+        |name: &str, unit, text: &str| Row::real(name, unit, PartnerRole::Input, text.into());
     let output =
-        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerOutput, text.into());
+        |name: &str, unit, text: &str| Row::real(name, unit, PartnerRole::Output, text.into());
     let parameter =
-        |name: &str, unit, text: &str| Row::real(name, unit, Role::PartnerParameter, text.into());
+        |name: &str, unit, text: &str| Row::real(name, unit, PartnerRole::Parameter, text.into());
     match kind {
         Kind::Engine => {
             let t_rated = RATED_POWER / RATED_SPEED;
@@ -80,7 +101,7 @@ fn build(kind: Kind) -> Vec<Variable> {
             rows.push(
                 Row::integer(
                     "run",
-                    Role::PartnerInput,
+                    PartnerRole::Input,
                     "1 = fuel on (the starter cranks below the firing speed), 0 = stopped.".into(),
                 )
                 .variability(Variability::Discrete)
@@ -121,7 +142,7 @@ fn build(kind: Kind) -> Vec<Variable> {
             rows.push(
                 Row::integer(
                     "gear",
-                    Role::PartnerOutput,
+                    PartnerRole::Output,
                     "Reversing gear: 1 ahead, 0 neutral (declutched), -1 astern.".into(),
                 )
                 .variability(Variability::Discrete)
@@ -330,7 +351,7 @@ fn build(kind: Kind) -> Vec<Variable> {
             rows.push(
                 Row::integer(
                     "blades",
-                    Role::PartnerParameter,
+                    PartnerRole::Parameter,
                     "Number of blades Z (2 to 7).".into(),
                 )
                 .range(In(2.0), In(7.0))
@@ -454,7 +475,7 @@ fn build(kind: Kind) -> Vec<Variable> {
 fn max_internal_steps() -> Row {
     Row::integer(
         "max_internal_steps",
-        Role::PartnerParameter,
+        PartnerRole::Parameter,
         format!(
             "Most internal steps (of at most 1 ms) one fmi2DoStep may take: a longer communication \
              step is refused with fmi2Error before it starts (the default allows {} s).",

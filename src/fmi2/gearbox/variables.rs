@@ -1,7 +1,8 @@
 //! The variable table: the single source of truth for value references, names, causality,
 //! variability, initial, type, unit, display unit, description, range, start value and what each
 //! variable reads or writes (`Role`). The model description (`description.rs`), the
-//! documentation page (`package.rs`) and fmi2Get*/fmi2Set* (`simulation.rs`) all read it.
+//! documentation page (`package::documentation`) and fmi2Get*/fmi2Set* (`simulation.rs`) all
+//! read it.
 //!
 //! The list depends on the gearbox file: one `mesh_force_*`, `dte_*` and `mesh_force_rms_*` per
 //! mesh and two bearing forces per planet, named after `System::meshes` and
@@ -11,6 +12,8 @@
 
 #![forbid(unsafe_code)]
 
+use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_SPEED, MAX_TORQUE};
+use crate::fmi2::core::variable::{self, Bound, Causality, Variability};
 use crate::model::assembly::AssemblyError;
 use crate::model::params::{
     CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR,
@@ -22,17 +25,13 @@ use crate::model::{
 };
 use crate::solve::metrics::{GROUPS, group_key};
 
-/// Largest input or load torque the FMU accepts [N·m] (ten times the largest marine engines).
-pub const MAX_TORQUE: f64 = 1e9;
+/// A variable of the gearbox's table.
+pub type Variable = variable::Variable<Role>;
+type Rows = variable::Rows<Role>;
+type Row = variable::Row<Role>;
+
 /// Largest attached shaft-line inertia [kg·m²].
 pub const MAX_ATTACHED_INERTIA: f64 = 1e7;
-/// Largest |initial_speed| and max_speed [rad/s] (about 95 000 r/min).
-pub const MAX_SPEED: f64 = 1e4;
-/// Declared range of the step-mean speeds, |input_speed_mean| and |output_speed_mean| [rad/s]:
-/// the rigid-body speed stays within MAX_SPEED (prescribed, or the overspeed limit of the free
-/// mode) and the elastic wind-up adds far less, so a step whose mean leaves it fails. The
-/// partners' shaft-speed inputs take this range.
-pub const MAX_MEAN_SPEED: f64 = 2.0 * MAX_SPEED;
 /// Default most internal steps per fmi2DoStep (about 2 µs each: a few seconds of computing).
 pub const DEFAULT_MAX_INTERNAL_STEPS: u64 = 200_000;
 /// The most a master may allow (`max_internal_steps`' maximum).
@@ -54,52 +53,6 @@ pub fn rated_input_speed(gb: &Gearbox) -> f64 {
 /// Rated input torque [N·m]: the rated power at the rated input speed.
 pub fn rated_input_torque(gb: &Gearbox) -> f64 {
     kinematics::input_torque(gb.rating().power, rated_input_speed(gb))
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    /// Fixed by the gearbox file; computed, not set.
-    CalculatedParameter,
-    Input,
-    Output,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Calculated,
-}
-
-/// One end of the allowed range: what the XML's `min`/`max` say (inclusive, as FMI 2.0 defines
-/// them) is exactly what `Variable::check` accepts.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Bound {
-    Unbounded,
-    Inclusive(f64),
-}
-
-impl Bound {
-    pub fn value(&self) -> Option<f64> {
-        match *self {
-            Bound::Unbounded => None,
-            Bound::Inclusive(v) => Some(v),
-        }
-    }
 }
 
 /// Inputs, in the order of `Role::Input`.
@@ -192,102 +145,16 @@ pub enum Role {
     /// A constant of the gearbox file and its value.
     Calculated(CalculatedId, f64),
     Output(OutputId),
-    /// A variable of a propulsion partner (`partner.rs`), by causality.
-    PartnerInput,
-    PartnerParameter,
-    PartnerOutput,
 }
 
-/// A value refused by [`Variable::check`]: not finite or outside the variable's range.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error(
-    "{name} = {}{} is outside the allowed range {range}; the value was not applied",
-    number(*.value),
-    unit_suffix(*.unit)
-)]
-pub struct RangeError {
-    /// The variable's name.
-    pub name: String,
-    pub value: f64,
-    /// The variable's unit, shown as " [unit]" after the value.
-    pub unit: Option<&'static str>,
-    /// The allowed range as [`Variable::range_text`] gives it ("0 <= value <= 1", ...).
-    pub range: String,
-}
-
-fn unit_suffix(unit: Option<&'static str>) -> String {
-    unit.map(|u| format!(" [{u}]")).unwrap_or_default()
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct Variable {
-    pub name: String,
-    pub value_reference: u32,
-    pub description: String,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// `None` for inputs (the schema forbids the attribute there).
-    pub initial: Option<Initial>,
-    pub var_type: VarType,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub min: Bound,
-    pub max: Bound,
-    /// Start value (inputs and parameters); Integer starts are whole numbers.
-    pub start: Option<f64>,
-    pub role: Role,
-    /// Whether the initial values of the outputs depend on this parameter (InitialUnknowns).
-    pub affects_initial_outputs: bool,
-}
-
-impl Variable {
-    /// "0 <= value <= 1", "value >= 0", "a finite value", …
-    pub fn range_text(&self) -> String {
-        let lo = match self.min {
-            Bound::Unbounded => None,
-            Bound::Inclusive(v) => Some(format!("{} <=", number(v))),
-        };
-        let hi = match self.max {
-            Bound::Unbounded => None,
-            Bound::Inclusive(v) => Some(format!("<= {}", number(v))),
-        };
-        let kind = match self.var_type {
-            VarType::Real => "a finite value",
-            VarType::Integer => "an integer",
-        };
-        match (lo, hi) {
-            (None, None) => kind.to_string(),
-            (Some(l), None) => format!("{l} value ({kind})"),
-            (None, Some(h)) => format!("value {h} ({kind})"),
-            (Some(l), Some(h)) => format!("{l} value {h}"),
+impl variable::Role for Role {
+    fn causality(&self) -> (Causality, Variability) {
+        match self {
+            Role::Input(_) => (Causality::Input, Variability::Continuous),
+            Role::Output(_) => (Causality::Output, Variability::Continuous),
+            Role::Calculated(..) => (Causality::CalculatedParameter, Variability::Fixed),
+            _ => (Causality::Parameter, Variability::Fixed),
         }
-    }
-
-    /// Checks a value against the type and range; the message names the variable and the
-    /// allowed range.
-    pub fn check(&self, value: f64) -> Result<(), RangeError> {
-        let inside_lo = match self.min {
-            Bound::Unbounded => true,
-            Bound::Inclusive(v) => value >= v,
-        };
-        let inside_hi = match self.max {
-            Bound::Unbounded => true,
-            Bound::Inclusive(v) => value <= v,
-        };
-        if value.is_finite() && inside_lo && inside_hi {
-            Ok(())
-        } else {
-            Err(RangeError {
-                name: self.name.clone(),
-                value,
-                unit: self.unit,
-                range: self.range_text(),
-            })
-        }
-    }
-
-    pub fn is_output(&self) -> bool {
-        self.causality == Causality::Output
     }
 }
 
@@ -330,119 +197,6 @@ impl Table {
     }
 }
 
-/// Builder that hands out value references in order.
-pub(crate) struct Rows {
-    pub(crate) variables: Vec<Variable>,
-}
-
-pub(crate) struct Row {
-    name: String,
-    description: String,
-    causality: Causality,
-    variability: Variability,
-    var_type: VarType,
-    unit: Option<&'static str>,
-    display_unit: Option<&'static str>,
-    min: Bound,
-    max: Bound,
-    start: Option<f64>,
-    role: Role,
-    affects_initial_outputs: bool,
-}
-
-impl Row {
-    pub(crate) fn real(
-        name: impl Into<String>,
-        unit: &'static str,
-        role: Role,
-        description: String,
-    ) -> Row {
-        let (causality, variability) = match role {
-            Role::Input(_) | Role::PartnerInput => (Causality::Input, Variability::Continuous),
-            Role::Output(_) | Role::PartnerOutput => (Causality::Output, Variability::Continuous),
-            Role::Calculated(..) => (Causality::CalculatedParameter, Variability::Fixed),
-            _ => (Causality::Parameter, Variability::Fixed),
-        };
-        Row {
-            name: name.into(),
-            description,
-            causality,
-            variability,
-            var_type: VarType::Real,
-            unit: Some(unit),
-            display_unit: None,
-            min: Bound::Unbounded,
-            max: Bound::Unbounded,
-            start: None,
-            role,
-            affects_initial_outputs: true,
-        }
-    }
-
-    pub(crate) fn integer(name: &str, role: Role, description: String) -> Row {
-        Row {
-            var_type: VarType::Integer,
-            unit: None,
-            ..Row::real(name, "1", role, description)
-        }
-    }
-
-    pub(crate) fn range(mut self, min: Bound, max: Bound) -> Row {
-        self.min = min;
-        self.max = max;
-        self
-    }
-
-    pub(crate) fn start(mut self, v: f64) -> Row {
-        self.start = Some(v);
-        self
-    }
-
-    pub(crate) fn rpm(mut self) -> Row {
-        self.display_unit = Some("rpm");
-        self
-    }
-
-    pub(crate) fn variability(mut self, v: Variability) -> Row {
-        self.variability = v;
-        self
-    }
-
-    /// Parameters that only steer the integration or the statistics: the initial outputs (the
-    /// static solution at t = 0) do not depend on them.
-    pub(crate) fn not_initial(mut self) -> Row {
-        self.affects_initial_outputs = false;
-        self
-    }
-}
-
-impl Rows {
-    pub(crate) fn push(&mut self, r: Row) {
-        let initial = match r.causality {
-            Causality::Input => None,
-            Causality::Parameter => Some(Initial::Exact),
-            Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
-        };
-        let value_reference = self.variables.len() as u32;
-        self.variables.push(Variable {
-            name: r.name,
-            value_reference,
-            description: r.description,
-            causality: r.causality,
-            variability: r.variability,
-            initial,
-            var_type: r.var_type,
-            unit: r.unit,
-            display_unit: r.display_unit,
-            min: r.min,
-            max: r.max,
-            start: r.start,
-            role: r.role,
-            affects_initial_outputs: r.affects_initial_outputs,
-        });
-    }
-}
-
 /// Assembled system at the default operating point: the source of mesh and bearing names.
 fn reference_system(gb: &Gearbox) -> Result<System, AssemblyError> {
     let op = default_operating_point(gb);
@@ -463,9 +217,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
     let op = default_operating_point(gb);
     let ratio = sys.ratios.overall;
     let (n, m) = (gb.differential.planets, gb.encased.planets);
-    let mut rows = Rows {
-        variables: Vec::new(),
-    };
+    let mut rows = Rows::default();
 
     // Inputs.
     rows.push(
@@ -1102,28 +854,6 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         bearings,
     })
 }
-
-/// A unit: name, base-unit exponents (kg, m, s, rad), display units (name, factor).
-pub type UnitDefinition = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
-
-/// Every unit the variables use.
-pub const UNITS: &[UnitDefinition] = &[
-    ("1", [0, 0, 0, 0], &[]),
-    ("m", [0, 1, 0, 0], &[]),
-    ("s", [0, 0, 1, 0], &[]),
-    ("rad", [0, 0, 0, 1], &[]),
-    ("rad/s", [0, 0, -1, 1], &[("rpm", 9.549296585513721)]),
-    ("N", [1, 1, -2, 0], &[]),
-    ("N.m", [1, 2, -2, 0], &[]),
-    ("N/m", [1, 0, -2, 0], &[]),
-    ("W", [1, 2, -3, 0], &[]),
-    ("Pa.s", [1, -1, -1, 0], &[]),
-    ("kg.m2", [1, 2, 0, 0], &[]),
-    ("kg", [1, 0, 0, 0], &[]),
-    ("m/s", [0, 1, -1, 0], &[]),
-    ("kg/m3", [1, -3, 0, 0], &[]),
-    ("N.m.s/rad", [1, 2, -1, -1], &[]),
-];
 
 #[cfg(test)]
 mod tests {

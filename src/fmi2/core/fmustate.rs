@@ -1,5 +1,5 @@
 //! FMU states: the object behind an `fmi2FMUstate` pointer and its serialized form (the
-//! pointers themselves are `ffi::registry`'s).
+//! handles handed to the master are `states`').
 
 #![forbid(unsafe_code)]
 //!

@@ -1,5 +1,5 @@
 //! The FMI 2.0 Co-Simulation state machine as data: the states, the calls, and for each call
-//! the mask of states it is allowed in (checked once, in `ffi::instance::guard`).
+//! the mask of states it is allowed in (checked once, in `Instance::begin`).
 
 #![forbid(unsafe_code)]
 

@@ -1,11 +1,11 @@
 //! What a model side gives the FMI layer. The instance (state machine, logging, FMU states)
 //! and the 34 C functions are shared; the model behind them is the gearbox
-//! (`simulation::Slave`) or one of the propulsion partners (`partner::PartnerSlave`), chosen by
-//! the parameter file in the FMU's resources. Nothing here knows C.
+//! (`gearbox::simulation::Slave`) or one of the propulsion partners (`partner::PartnerSlave`),
+//! chosen by `fmi2::resources`. Nothing here knows C.
 
 #![forbid(unsafe_code)]
 
-use super::variables::VarType;
+use super::variable::{Causality, VarType, Variability, Variable};
 
 /// Why a value or a step was refused.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,13 +166,12 @@ pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), SlaveError>
 /// Whether variable `v` (value reference `vr`) may be set now (FMI 2.0 §4.2.4): never an output
 /// or a calculated parameter; a fixed parameter only before fmi2ExitInitializationMode
 /// (`before_run`; `state` names the instance state for the message). The range is checked apart.
-pub fn check_settable(
-    v: &super::variables::Variable,
+pub fn check_settable<R>(
+    v: &Variable<R>,
     vr: u32,
     before_run: bool,
     state: &str,
 ) -> Result<(), SlaveError> {
-    use super::variables::{Causality, Variability};
     match v.causality {
         Causality::Output => Err(SlaveError::Rejected(format!(
             "{} (value reference {vr}) is an output and cannot be set",

@@ -1,15 +1,19 @@
 //! The FMU's model side: variable values, the `Simulator` it drives, the outputs computed from
 //! the integrator state, the running statistics and the snapshot behind FMU states. Nothing
-//! here knows the FMI state machine or C; `instance.rs` calls it after the call-sequence check.
+//! here knows the FMI state machine or C; `core::instance` calls it after the call-sequence
+//! check.
 
 #![forbid(unsafe_code)]
 
 use super::description::Description;
-pub use super::model::SlaveError;
-use super::model::{Model, check_communication_point, check_experiment, check_settable, layout_of};
 use super::variables::{
-    Control, InputId, OutputId, Role, VarType, Variable, rated_input_speed, rated_input_torque,
+    Control, InputId, OutputId, Role, Variable, rated_input_speed, rated_input_torque,
 };
+pub use crate::fmi2::core::model::SlaveError;
+use crate::fmi2::core::model::{
+    Model, check_communication_point, check_experiment, check_settable, layout_of,
+};
+use crate::fmi2::core::variable::{RangeError, VarType};
 use crate::model::kinematics;
 use crate::model::schema::number;
 use crate::model::{
@@ -799,7 +803,7 @@ impl Slave {
 
     /// The first output that is NaN, infinite or outside its declared range, if any (an
     /// output's range is what the FMU promises the variable it feeds).
-    fn output_outside_range(&self) -> Option<crate::fmi2::variables::RangeError> {
+    fn output_outside_range(&self) -> Option<RangeError> {
         self.slots
             .outputs
             .iter()

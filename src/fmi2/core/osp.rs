@@ -9,9 +9,7 @@
 
 #![forbid(unsafe_code)]
 
-use super::description::escape;
-use super::partner::Kind;
-use std::fmt::Write as _;
+use super::xml::{Document, Tag};
 
 pub const NAMESPACE: &str = "https://open-simulation-platform.com/OspModelDescription/1.0.1";
 
@@ -59,58 +57,6 @@ impl Port {
     }
 }
 
-/// The gearbox: torques in, step-mean speeds out (the connections the coupling section of the
-/// README recommends).
-pub const GEARBOX_PORTS: [Port; 2] = [
-    Port {
-        kind: PortKind::Angular,
-        name: "input_shaft",
-        effort: "input_torque",
-        flow: "input_speed_mean",
-    },
-    Port {
-        kind: PortKind::Angular,
-        name: "output_shaft",
-        effort: "load_torque",
-        flow: "output_speed_mean",
-    },
-];
-
-/// The ports of a propulsion partner.
-pub fn partner_ports(kind: Kind) -> &'static [Port] {
-    const ENGINE: [Port; 1] = [Port {
-        kind: PortKind::Angular,
-        name: "shaft",
-        effort: "torque",
-        flow: "shaft_speed",
-    }];
-    const PROPELLER: [Port; 2] = [
-        Port {
-            kind: PortKind::Angular,
-            name: "shaft",
-            effort: "torque",
-            flow: "shaft_speed",
-        },
-        Port {
-            kind: PortKind::Linear,
-            name: "thrust",
-            effort: "hull_thrust",
-            flow: "ship_speed",
-        },
-    ];
-    const HULL: [Port; 1] = [Port {
-        kind: PortKind::Linear,
-        name: "propulsion",
-        effort: "thrust",
-        flow: "ship_speed",
-    }];
-    match kind {
-        Kind::Engine => &ENGINE,
-        Kind::Propeller => &PROPELLER,
-        Kind::Hull => &HULL,
-    }
-}
-
 /// The file name OSP tools look for beside `<modelName>.fmu`.
 pub fn file_name(model_name: &str) -> String {
     format!("{model_name}_OspModelDescription.xml")
@@ -119,12 +65,13 @@ pub fn file_name(model_name: &str) -> String {
 /// The OspModelDescription text of a model with these ports. The schema orders the groups by
 /// type: linear ports before angular ones.
 pub fn render(ports: &[Port]) -> String {
-    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        x,
-        "<OspModelDescription xmlns=\"{NAMESPACE}\" version=\"1.0\">"
+    let mut x = Document::new();
+    x.open(
+        Tag::new("OspModelDescription")
+            .attr("xmlns", NAMESPACE)
+            .attr("version", "1.0"),
     );
-    x.push_str("  <VariableGroups>\n");
+    x.open(Tag::new("VariableGroups"));
     let mut ordered: Vec<&Port> = ports.iter().collect();
     ordered.sort_by_key(|p| p.kind == PortKind::Angular);
     for p in ordered {
@@ -133,22 +80,37 @@ pub fn render(ports: &[Port]) -> String {
             PortKind::Linear => "LinearMechanicalPort",
         };
         let (effort_name, flow_name) = p.group_names();
-        let _ = writeln!(x, "    <{element} name=\"{}\">", escape(p.name));
+        x.open(Tag::new(element).attr("name", p.name));
         for ((tag, _, unit), group, variable) in [
             (p.effort_group(), effort_name, p.effort),
             (p.flow_group(), flow_name, p.flow),
         ] {
-            let _ = writeln!(
-                x,
-                "      <{tag} name=\"{}\">\n        <Variable ref=\"{}\" unit=\"{unit}\"/>\n      </{tag}>",
-                escape(&group),
-                escape(variable)
+            x.open(Tag::new(tag).attr("name", &group));
+            x.empty(
+                Tag::new("Variable")
+                    .attr("ref", variable)
+                    .attr("unit", unit),
             );
+            x.close();
         }
-        let _ = writeln!(x, "    </{element}>");
+        x.close();
     }
-    x.push_str("  </VariableGroups>\n</OspModelDescription>\n");
-    x
+    x.finish()
+}
+
+/// Group names must be unique in a model's file (libcosim looks nested groups up by name).
+pub fn group_names_are_unique(ports: &[Port]) -> bool {
+    let mut names: Vec<String> = ports
+        .iter()
+        .flat_map(|p| {
+            let (a, b) = p.group_names();
+            [a, b, p.name.to_string()]
+        })
+        .collect();
+    let n = names.len();
+    names.sort();
+    names.dedup();
+    names.len() == n
 }
 
 #[cfg(test)]
@@ -156,22 +118,23 @@ mod tests {
     use super::*;
 
     #[test]
-    fn linear_ports_come_first_and_group_names_are_unique_per_model() {
-        let x = render(partner_ports(Kind::Propeller));
+    fn linear_ports_come_first() {
+        let ports = [
+            Port {
+                kind: PortKind::Angular,
+                name: "shaft",
+                effort: "torque",
+                flow: "shaft_speed",
+            },
+            Port {
+                kind: PortKind::Linear,
+                name: "thrust",
+                effort: "hull_thrust",
+                flow: "ship_speed",
+            },
+        ];
+        let x = render(&ports);
         assert!(x.find("LinearMechanicalPort").unwrap() < x.find("AngularMechanicalPort").unwrap());
-        let models = Kind::ALL.map(partner_ports);
-        for ports in models.iter().copied().chain([&GEARBOX_PORTS[..]]) {
-            let mut names: Vec<String> = ports
-                .iter()
-                .flat_map(|p| {
-                    let (a, b) = p.group_names();
-                    [a, b, p.name.to_string()]
-                })
-                .collect();
-            let n = names.len();
-            names.sort();
-            names.dedup();
-            assert_eq!(names.len(), n, "{names:?}");
-        }
+        assert!(group_names_are_unique(&ports));
     }
 }

@@ -1,8 +1,9 @@
-//! One FMU instance: the state machine as data, the single place where outcomes become
-//! `fmi2Status` (and where errors escalate), instantiation, FMU states.
+//! One FMU instance, without a pointer in sight: the state machine as data, the single place
+//! where outcomes become a `Status` (and where errors escalate), instantiation, FMU states. The
+//! C shell (`ffi/`) turns the master's pointers into these calls and the statuses back.
 //!
 //! Every call has a mask of the states it is allowed in (`Call::allowed`), checked once in
-//! `guard` before the call's body runs. An illegal call is logged with the call and the state and
+//! `begin` before the call's body runs. An illegal call is logged with the call and the state and
 //! answered with fmi2Error; the instance stays where it was, so whatever the standard allows next
 //! (e.g. fmi2Reset) still works. Refused values and unsupported functions do the same. Only a
 //! failure that leaves the model half-done moves the instance to `error`, and a panic to `fatal`.
@@ -10,19 +11,24 @@
 //! There is no global mutable state: everything lives in the `Instance` behind the
 //! `fmi2Component` pointer, so several instances can run in one process and on different threads.
 
-use super::logger::{self, CATEGORIES, Category, Switches};
-use super::registry::{Registry, RegistryError};
-use super::types::*;
-use crate::fmi2::fmustate::{FmuState, StateDecodeError};
-use crate::fmi2::model::{Model, SlaveError};
-use crate::fmi2::resources::load_slave;
-use crate::fmi2::state_machine::{Call, Mode};
-use crate::fmi2::variables::VarType;
-use std::ffi::{CStr, CString};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use super::fmustate::{FmuState, StateDecodeError};
+use super::logging::{CATEGORIES, Category, Host, Status, Switches};
+use super::model::{Model, SlaveError};
+use super::state_machine::{Call, Mode};
+use super::states::{Handle, Registry, RegistryError};
+use super::variable::VarType;
 
-/// Marks a live `Instance` (cleared on free), to catch some stale or foreign pointers.
-const INSTANCE_MAGIC: u64 = 0x4544_4754_494e_5354; // "EDGTINST"
+/// `fmi2Type` of a Co-Simulation instance (`fmi2CoSimulation`).
+pub const CO_SIMULATION: i32 = 1;
+
+/// `fmi2StatusKind`, as the master passes it (an integer: any value is answered, none trusted).
+pub mod status_kind {
+    pub const DO_STEP_STATUS: i32 = 0;
+    pub const PENDING_STATUS: i32 = 1;
+    pub const LAST_SUCCESSFUL_TIME: i32 = 2;
+    pub const TERMINATED: i32 = 3;
+}
+use status_kind::*;
 
 /// How a call ended, short of success.
 #[derive(Debug, Clone, PartialEq)]
@@ -78,13 +84,22 @@ pub enum Done {
 
 pub type Outcome = Result<Done, FmiError>;
 
+/// What fmi2Instantiate was given, as text (`None` for a NULL string).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Instantiation {
+    pub instance_name: Option<String>,
+    pub fmu_type: i32,
+    pub guid: Option<String>,
+    pub resource_location: Option<String>,
+    pub logging_on: bool,
+}
+
 pub struct Instance {
-    magic: u64,
-    name: CString,
-    callbacks: fmi2CallbackFunctions,
+    name: String,
+    host: Box<dyn Host>,
     log: Switches,
     mode: Mode,
-    slave: Box<dyn Model>,
+    model: Box<dyn Model>,
     /// The FMU states this instance handed out (freed with it).
     states: Registry,
 }
@@ -94,57 +109,127 @@ impl Instance {
         self.mode
     }
 
+    /// fmi2Instantiate: `None` (after telling the host why) unless everything fits. `load` makes
+    /// the model of the resource location (the FMU's one dispatch, `fmi2::resources`).
+    pub fn instantiate(
+        given: Instantiation,
+        host: Box<dyn Host>,
+        load: impl FnOnce(&str) -> Result<Box<dyn Model>, String>,
+    ) -> Option<Instance> {
+        let name = given.instance_name.clone().unwrap_or_default();
+        let refuse = |message: String| {
+            host.log(
+                &name,
+                Status::Error,
+                Category::Error,
+                &format!("fmi2Instantiate: {message}"),
+            );
+            None
+        };
+        if name.is_empty() {
+            return refuse(
+                "instanceName is NULL or empty (FMI 2.0 requires a non-empty name)".into(),
+            );
+        }
+        if given.fmu_type != CO_SIMULATION {
+            return refuse(format!(
+                "fmuType = {} is not supported: this FMU implements Co-Simulation only (fmi2CoSimulation = 1)",
+                given.fmu_type
+            ));
+        }
+        let Some(guid) = given.guid else {
+            return refuse("fmuGUID is NULL".into());
+        };
+        let Some(location) = given.resource_location else {
+            return refuse(
+                "fmuResourceLocation is NULL; the FMU reads its parameter file from its resources"
+                    .into(),
+            );
+        };
+        let model = match load(&location) {
+            Ok(m) => m,
+            Err(e) => return refuse(e),
+        };
+        if guid != model.guid() {
+            return refuse(format!(
+                "fmuGUID = {guid} does not match this binary and its resources (GUID {}): \
+                 the modelDescription.xml belongs to another build or parameter file",
+                model.guid()
+            ));
+        }
+        let instance = Instance {
+            name: name.clone(),
+            host,
+            log: Switches::initial(given.logging_on),
+            mode: Mode::Instantiated,
+            model,
+            states: Registry::default(),
+        };
+        instance.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));
+        Some(instance)
+    }
+
+    /// The start of every call: the call trace and the call-sequence check (an illegal call
+    /// changes nothing).
+    pub fn begin(&mut self, call: Call) -> Result<(), FmiError> {
+        let allowed = call.allowed().contains(self.mode);
+        // Calls with arguments worth reading trace themselves (once) when they run.
+        if !allowed || !call.traces_itself() {
+            self.trace(|| format!("{} (state {})", call.name(), self.mode.name()));
+        }
+        if allowed {
+            Ok(())
+        } else {
+            Err(FmiError::IllegalCall {
+                call,
+                mode: self.mode,
+            })
+        }
+    }
+
+    /// Tells the host about a failure outside any instance state (a panic in fmi2Instantiate).
+    pub fn report_to(host: &dyn Host, instance_name: &str, message: &str) {
+        host.log(instance_name, Status::Fatal, Category::Fatal, message);
+    }
+
     pub fn guid(&self) -> &str {
-        self.slave.guid()
+        self.model.guid()
     }
 
     /// Every non-OK status is reported (as the LogCategories descriptions say): a master sees
     /// why a call failed even with logging off; only the call traces follow fmi2SetDebugLogging.
-    fn log(&self, status: fmi2Status, category: Category, message: &str) {
+    fn log(&self, status: Status, category: Category, message: &str) {
         if category != Category::Calls || self.log.is_on(category) {
-            logger::send(&self.callbacks, &self.name, status, category, message);
+            self.host.log(&self.name, status, category, message);
         }
     }
 
     /// A logCalls line, built only when that category is on.
     pub fn trace(&self, text: impl FnOnce() -> String) {
         if self.log.is_on(Category::Calls) {
-            logger::send(
-                &self.callbacks,
-                &self.name,
-                fmi2Status::fmi2OK,
-                Category::Calls,
-                &text(),
-            );
+            self.host
+                .log(&self.name, Status::Ok, Category::Calls, &text());
         }
     }
 
     /// The one place where outcomes become statuses: logs through the host logger and moves
     /// the instance to stepFailed, error or fatal where the outcome demands it.
-    fn conclude(&mut self, call: Call, outcome: Outcome) -> fmi2Status {
+    pub fn conclude(&mut self, call: Call, outcome: Outcome) -> Status {
         let name = call.name();
         match outcome {
-            Ok(Done::Ok) => fmi2Status::fmi2OK,
+            Ok(Done::Ok) => Status::Ok,
             Ok(Done::Warning(m)) => {
-                self.log(
-                    fmi2Status::fmi2Warning,
-                    Category::Warning,
-                    &format!("{name}: {m}"),
-                );
-                fmi2Status::fmi2Warning
+                self.log(Status::Warning, Category::Warning, &format!("{name}: {m}"));
+                Status::Warning
             }
             Ok(Done::Unavailable(m)) => {
-                self.log(
-                    fmi2Status::fmi2Discard,
-                    Category::Discard,
-                    &format!("{name}: {m}"),
-                );
-                fmi2Status::fmi2Discard
+                self.log(Status::Discard, Category::Discard, &format!("{name}: {m}"));
+                Status::Discard
             }
             Err(e) => {
                 let (status, category, next, text) = match e {
                     FmiError::IllegalCall { call, mode } => (
-                        fmi2Status::fmi2Error,
+                        Status::Error,
                         Category::Error,
                         None,
                         format!(
@@ -154,16 +239,16 @@ impl Instance {
                             call.allowed().names()
                         ),
                     ),
-                    FmiError::Rejected(m) => (fmi2Status::fmi2Error, Category::Error, None, m),
-                    FmiError::Unsupported(m) => (fmi2Status::fmi2Error, Category::Error, None, m),
+                    FmiError::Rejected(m) => (Status::Error, Category::Error, None, m),
+                    FmiError::Unsupported(m) => (Status::Error, Category::Error, None, m),
                     FmiError::Discard(m) => (
-                        fmi2Status::fmi2Discard,
+                        Status::Discard,
                         Category::Discard,
                         Some(Mode::StepFailed),
                         m,
                     ),
                     FmiError::Failed(m) => (
-                        fmi2Status::fmi2Error,
+                        Status::Error,
                         Category::Error,
                         Some(Mode::Error),
                         format!(
@@ -171,7 +256,7 @@ impl Instance {
                         ),
                     ),
                     FmiError::Fatal(m) => (
-                        fmi2Status::fmi2Fatal,
+                        Status::Fatal,
                         Category::Fatal,
                         Some(Mode::Fatal),
                         format!("{m}; the instance is unusable (only fmi2FreeInstance)"),
@@ -218,7 +303,7 @@ impl Instance {
                 "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start}, stopTime={stop:?})"
             )
         });
-        self.slave.setup_experiment(start, stop)?;
+        self.model.setup_experiment(start, stop)?;
         Ok(Done::Ok)
     }
 
@@ -228,7 +313,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        self.slave.start()?;
+        self.model.start()?;
         self.mode = Mode::StepComplete;
         Ok(Done::Ok)
     }
@@ -239,7 +324,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Outcome {
-        self.slave.reset();
+        self.model.reset();
         self.mode = Mode::Instantiated;
         Ok(Done::Ok)
     }
@@ -249,13 +334,13 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        self.slave.get(vrs, out, VarType::Real)?;
+        self.model.get(vrs, out, VarType::Real)?;
         Ok(Done::Ok)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
         let mut tmp = vec![0.0; vrs.len()];
-        self.slave.get(vrs, &mut tmp, VarType::Integer)?;
+        self.model.get(vrs, &mut tmp, VarType::Integer)?;
         for (o, v) in out.iter_mut().zip(tmp) {
             *o = v as i32;
         }
@@ -265,7 +350,7 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         self.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
         let before = self.before_run();
-        self.slave
+        self.model
             .set(vrs, values, VarType::Real, before, self.mode.name())?;
         Ok(Done::Ok)
     }
@@ -274,7 +359,7 @@ impl Instance {
         self.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
         let before = self.before_run();
         let v: Vec<f64> = values.iter().map(|&x| f64::from(x)).collect();
-        self.slave
+        self.model
             .set(vrs, &v, VarType::Integer, before, self.mode.name())?;
         Ok(Done::Ok)
     }
@@ -283,7 +368,7 @@ impl Instance {
     pub fn no_variables_of(&self, type_name: &str, vrs: &[u32]) -> Outcome {
         match vrs.first() {
             None => Ok(Done::Ok),
-            Some(&vr) => Err(FmiError::Rejected(match self.slave.variable_name(vr) {
+            Some(&vr) => Err(FmiError::Rejected(match self.model.variable_name(vr) {
                 Some(name) => format!(
                     "{name} (value reference {vr}) is not a {type_name} variable (this model has no {type_name} variables)"
                 ),
@@ -303,7 +388,7 @@ impl Instance {
         self.trace(|| {
             format!("fmi2SetRealInputDerivatives(vr={vrs:?}, order={orders:?}, value={values:?})")
         });
-        self.slave.set_input_derivatives(vrs, orders, values)?;
+        self.model.set_input_derivatives(vrs, orders, values)?;
         Ok(Done::Ok)
     }
 
@@ -311,18 +396,18 @@ impl Instance {
         self.trace(|| {
             format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")
         });
-        match self.slave.do_step(t, h)? {
+        match self.model.do_step(t, h)? {
             None => Ok(Done::Ok),
             Some(w) => Ok(Done::Warning(w)),
         }
     }
 
-    pub fn get_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
+    pub fn get_fmu_state(&mut self, slot: &mut Handle) -> Outcome {
         let state = FmuState::new(
             self.guid(),
-            self.slave.layout(),
+            self.model.layout(),
             self.mode,
-            self.slave.snapshot(),
+            self.model.snapshot(),
         );
         self.states.store(slot, state)?;
         Ok(Done::Ok)
@@ -331,7 +416,7 @@ impl Instance {
     /// Restores a state and its mode (a rollback after fmi2Discard returns to stepComplete; a
     /// fresh instance continues a serialized run). A state taken before initialization cannot
     /// be set after it: that would leave the instance without a simulation.
-    pub fn set_fmu_state(&mut self, ptr: fmi2FMUstate) -> Outcome {
+    pub fn set_fmu_state(&mut self, ptr: Handle) -> Outcome {
         let state = self.states.borrow(ptr)?;
         let (mode, snapshot) = (state.mode, state.snapshot.clone());
         let before = |m: Mode| matches!(m, Mode::Instantiated | Mode::InitializationMode);
@@ -350,23 +435,23 @@ impl Instance {
                 self.mode.name()
             )));
         }
-        self.slave.restore(&snapshot)?;
+        self.model.restore(&snapshot)?;
         self.mode = mode;
         Ok(Done::Ok)
     }
 
-    pub fn free_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> Outcome {
+    pub fn free_fmu_state(&mut self, slot: &mut Handle) -> Outcome {
         self.states.free(slot)?;
         Ok(Done::Ok)
     }
 
-    pub fn serialized_size(&mut self, ptr: fmi2FMUstate, size: &mut usize) -> Outcome {
+    pub fn serialized_size(&mut self, ptr: Handle, size: &mut usize) -> Outcome {
         let state = self.states.borrow(ptr)?;
         *size = state.encode().len();
         Ok(Done::Ok)
     }
 
-    pub fn serialize(&mut self, ptr: fmi2FMUstate, buffer: &mut [u8]) -> Outcome {
+    pub fn serialize(&mut self, ptr: Handle, buffer: &mut [u8]) -> Outcome {
         let state = self.states.borrow(ptr)?;
         let bytes = state.encode();
         if buffer.len() < bytes.len() {
@@ -380,18 +465,18 @@ impl Instance {
         Ok(Done::Ok)
     }
 
-    pub fn deserialize(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> Outcome {
-        let state = FmuState::decode(bytes, self.guid(), self.slave.layout())?;
+    pub fn deserialize(&mut self, bytes: &[u8], slot: &mut Handle) -> Outcome {
+        let state = FmuState::decode(bytes, self.guid(), self.model.layout())?;
         // Its fit to this model (sizes, ranges, integrator state) is checked by fmi2SetFMUstate.
         // Deserialize always constructs a new state: the incoming *FMUstate may be uninitialised.
-        *slot = std::ptr::null_mut();
+        *slot = 0;
         self.states.store(slot, state)?;
         Ok(Done::Ok)
     }
 
-    pub fn get_status(&mut self, kind: fmi2StatusKind, _out: &mut fmi2Status) -> Outcome {
+    pub fn get_status(&mut self, kind: i32) -> Outcome {
         Ok(Done::Unavailable(match kind {
-            FMI2_DO_STEP_STATUS => {
+            DO_STEP_STATUS => {
                 "fmi2DoStepStatus is only defined after fmi2DoStep returned fmi2Pending, \
                                     and this FMU steps synchronously (it never returns fmi2Pending)"
                     .into()
@@ -402,10 +487,10 @@ impl Instance {
         }))
     }
 
-    pub fn get_real_status(&mut self, kind: fmi2StatusKind, out: &mut f64) -> Outcome {
+    pub fn get_real_status(&mut self, kind: i32, out: &mut f64) -> Outcome {
         match kind {
-            FMI2_LAST_SUCCESSFUL_TIME => {
-                *out = self.slave.last_successful_time();
+            LAST_SUCCESSFUL_TIME => {
+                *out = self.model.last_successful_time();
                 Ok(Done::Ok)
             }
             k => Ok(Done::Unavailable(format!(
@@ -414,21 +499,17 @@ impl Instance {
         }
     }
 
-    pub fn get_integer_status(&mut self, kind: fmi2StatusKind) -> Outcome {
+    pub fn get_integer_status(&mut self, kind: i32) -> Outcome {
         Ok(Done::Unavailable(format!(
             "status kind {kind} is not available through fmi2GetIntegerStatus (FMI 2.0 defines no integer status)"
         )))
     }
 
-    pub fn get_boolean_status(&mut self, kind: fmi2StatusKind, out: &mut fmi2Boolean) -> Outcome {
+    pub fn get_boolean_status(&mut self, kind: i32, out: &mut bool) -> Outcome {
         match kind {
-            FMI2_TERMINATED => {
+            TERMINATED => {
                 // After a divergence the response cannot be continued: the slave wants to stop.
-                *out = if matches!(self.mode, Mode::StepFailed | Mode::Terminated) {
-                    FMI2_TRUE
-                } else {
-                    FMI2_FALSE
-                };
+                *out = matches!(self.mode, Mode::StepFailed | Mode::Terminated);
                 Ok(Done::Ok)
             }
             k => Ok(Done::Unavailable(format!(
@@ -437,9 +518,9 @@ impl Instance {
         }
     }
 
-    pub fn get_string_status(&mut self, kind: fmi2StatusKind) -> Outcome {
+    pub fn get_string_status(&mut self, kind: i32) -> Outcome {
         Ok(Done::Unavailable(match kind {
-            FMI2_PENDING_STATUS => {
+            PENDING_STATUS => {
                 "fmi2PendingStatus is only defined while a step is pending, and this FMU \
                                     steps synchronously (it never returns fmi2Pending)"
                     .into()
@@ -453,221 +534,5 @@ impl Instance {
             "{} is not supported by this FMU ({why})",
             call.name()
         )))
-    }
-}
-
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        format!("internal error (panic): {s}")
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        format!("internal error (panic): {s}")
-    } else {
-        "internal error (panic)".into()
-    }
-}
-
-/// Runs one call on an instance: pointer check, call-sequence check, the body, and the
-/// conclusion, all behind `catch_unwind` (a panic becomes fmi2Fatal and is logged; it never
-/// unwinds into the master).
-///
-/// # Safety
-/// `c` must be NULL or a pointer returned by `instantiate` that has not been freed.
-#[doc(hidden)] // public for the in-process tests; the exports are its callers
-pub unsafe fn guard(
-    c: fmi2Component,
-    call: Call,
-    body: impl FnOnce(&mut Instance) -> Outcome,
-) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Status::fmi2Error;
-    }
-    let ptr = c as *mut Instance;
-    // SAFETY: per the contract above `ptr` points to a live Instance; the marker catches some
-    // stale pointers (without a valid instance there is no logger to report to).
-    if unsafe { (*ptr).magic } != INSTANCE_MAGIC {
-        return fmi2Status::fmi2Error;
-    }
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: as above; the master calls one instance from one thread at a time.
-        let inst = unsafe { &mut *ptr };
-        let allowed = call.allowed().contains(inst.mode);
-        // Calls with arguments worth reading trace themselves (once) when they run.
-        if !allowed || !call.traces_itself() {
-            inst.trace(|| format!("{} (state {})", call.name(), inst.mode.name()));
-        }
-        if !allowed {
-            return Err(FmiError::IllegalCall {
-                call,
-                mode: inst.mode,
-            });
-        }
-        body(inst)
-    }));
-    let outcome = match result {
-        Ok(o) => o,
-        Err(payload) => Err(FmiError::Fatal(panic_text(payload.as_ref()))),
-    };
-    catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: as above; the body's borrow has ended.
-        let inst = unsafe { &mut *ptr };
-        inst.conclude(call, outcome)
-    }))
-    .unwrap_or(fmi2Status::fmi2Fatal)
-}
-
-/// fmi2FreeInstance.
-///
-/// # Safety
-/// As `guard`.
-pub unsafe fn free(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let ptr = c as *mut Instance;
-    // SAFETY: as `guard`; ownership returns to Rust exactly once (the marker is cleared).
-    unsafe {
-        if (*ptr).magic != INSTANCE_MAGIC {
-            return;
-        }
-        (*ptr).magic = 0;
-        drop(Box::from_raw(ptr));
-    }
-}
-
-/// The text of a C string argument, `None` for NULL.
-///
-/// # Safety
-/// `p` is NULL or points to a NUL-terminated string (what FMI 2.0 asks of the master).
-unsafe fn c_text(p: fmi2String) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: per this function's contract.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
-}
-
-/// fmi2Instantiate: NULL (after logging why) unless everything fits.
-///
-/// # Safety
-/// The pointers must be NULL or valid as the FMI 2.0 standard defines them.
-pub unsafe fn instantiate(
-    instance_name: fmi2String,
-    fmu_type: fmi2Type,
-    fmu_guid: fmi2String,
-    resource_location: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    logging_on: bool,
-) -> Option<Box<Instance>> {
-    if functions.is_null() {
-        return None;
-    }
-    // SAFETY: checked non-NULL; the struct is copied, the master may free its own.
-    let callbacks = unsafe { *functions };
-    callbacks.logger?;
-    // SAFETY (this and the next c_text calls): the master's strings are NULL or NUL-terminated,
-    // which this function's contract passes on.
-    let name_text = unsafe { c_text(instance_name) };
-    let name = CString::new(name_text.clone().unwrap_or_default()).unwrap_or_default();
-    let refuse = |message: String| {
-        logger::send(
-            &callbacks,
-            &name,
-            fmi2Status::fmi2Error,
-            Category::Error,
-            &format!("fmi2Instantiate: {message}"),
-        );
-        None
-    };
-    if name_text.as_deref().is_none_or(str::is_empty) {
-        return refuse("instanceName is NULL or empty (FMI 2.0 requires a non-empty name)".into());
-    }
-    if fmu_type != FMI2_CO_SIMULATION {
-        return refuse(format!(
-            "fmuType = {fmu_type} is not supported: this FMU implements Co-Simulation only (fmi2CoSimulation = 1)"
-        ));
-    }
-    let Some(guid) = (unsafe { c_text(fmu_guid) }) else {
-        return refuse("fmuGUID is NULL".into());
-    };
-    let Some(location) = (unsafe { c_text(resource_location) }) else {
-        return refuse("fmuResourceLocation is NULL; the FMU needs resources/gearbox.toml".into());
-    };
-    let slave = match load_slave(&location) {
-        Ok(x) => x,
-        Err(e) => return refuse(e.to_string()),
-    };
-    if guid != slave.guid() {
-        return refuse(format!(
-            "fmuGUID = {guid} does not match this binary and its resources (GUID {}): \
-             the modelDescription.xml belongs to another build or parameter file",
-            slave.guid()
-        ));
-    }
-    let inst = Box::new(Instance {
-        magic: INSTANCE_MAGIC,
-        name,
-        callbacks,
-        log: Switches::initial(logging_on),
-        mode: Mode::Instantiated,
-        slave,
-        states: Registry::default(),
-    });
-    inst.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));
-    Some(inst)
-}
-
-/// Runs fmi2Instantiate behind `catch_unwind`.
-///
-/// # Safety
-/// As `instantiate`.
-pub unsafe fn instantiate_guarded(
-    instance_name: fmi2String,
-    fmu_type: fmi2Type,
-    fmu_guid: fmi2String,
-    resource_location: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    logging_on: bool,
-) -> fmi2Component {
-    let outcome = catch_unwind(|| {
-        // SAFETY: forwarded contract.
-        unsafe {
-            instantiate(
-                instance_name,
-                fmu_type,
-                fmu_guid,
-                resource_location,
-                functions,
-                logging_on,
-            )
-        }
-    });
-    match outcome {
-        Ok(instance) => instance
-            .map(|b| Box::into_raw(b) as fmi2Component)
-            .unwrap_or(std::ptr::null_mut()),
-        Err(panic) => {
-            // SAFETY: as in `instantiate`: NULL checked, the struct is copied.
-            if let Some(callbacks) = unsafe { functions.as_ref() }.copied() {
-                let name =
-                    // SAFETY: as above.
-                    CString::new(unsafe { c_text(instance_name) }.unwrap_or_default())
-                        .unwrap_or_default();
-                let text = format!(
-                    "fmi2Instantiate: internal error ({}); no instance was created",
-                    panic_text(&*panic)
-                );
-                let _ = catch_unwind(|| {
-                    logger::send(
-                        &callbacks,
-                        &name,
-                        fmi2Status::fmi2Fatal,
-                        Category::Fatal,
-                        &text,
-                    )
-                });
-            }
-            std::ptr::null_mut()
-        }
     }
 }
