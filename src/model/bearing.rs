@@ -6,7 +6,7 @@
 //! load-normalised form a_ij, b_ij of §7.2 are those of `petrobras/ross`,
 //! `ross/fluid_flow/fluid_flow_coefficients.py` (`calculate_short_stiffness_matrix`,
 //! `calculate_short_damping_matrix`); they reproduce the short-bearing Example 5.5.1 of Friswell
-//! et al., *Dynamics of Rotating Machines* (CUP 2010) (see `tests/literature_bearing.rs`). This
+//! et al., *Dynamics of Rotating Machines* (CUP 2010) (see `tests/model/literature_bearing.rs`). This
 //! module evaluates the load-independent form K*_ij = f·a_ij, D*_ij = f·b_ij of §7.3, which stays
 //! regular as ε → 0.
 //!

@@ -331,7 +331,7 @@ impl Statistic {
     }
 }
 
-/// Time-integration settings (`solver = "time"`), the recipe of tests/solver_crosscheck.rs.
+/// Time-integration settings (`solver = "time"`), the recipe of tests/model/solver_crosscheck.rs.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TimeSettings {

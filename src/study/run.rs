@@ -363,7 +363,7 @@ fn solve_inner(
     Ok((stats, stresses))
 }
 
-/// Settled, Hann-windowed time integration (the recipe of tests/solver_crosscheck.rs).
+/// Settled, Hann-windowed time integration (the recipe of tests/model/solver_crosscheck.rs).
 fn time_integrated(
     study: &Study,
     gb: &Gearbox,

@@ -47,7 +47,7 @@ pub enum MeshModel {
     /// time-invariant between re-assemblies and is advanced exactly (matrix exponential) in
     /// steps of at most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate
     /// --mesh-model averaged`, the FMU's `mesh_model = 1`). Shaft speeds and mean mesh forces agree with
-    /// `Resolved` in the drivetrain scenarios of tests/averaged.rs, the output torque in a
+    /// `Resolved` in the drivetrain scenarios of tests/model/averaged.rs, the output torque in a
     /// torque step too (0.035 %), but not yet in a run-up (0.25 %) or through a reversal (1.5 %
     /// of the peak); the statistics of the mesh dynamics are not part of the run (the CLI and
     /// the FMU take them from the harmonic balance, `solve::envelope`).

@@ -1,6 +1,6 @@
 //! The command-line contract of the model-core commands (`bearing`, `static`, `modes`, `matrices`).
 
-mod common;
+use crate::common;
 
 use common::edgt;
 use serde_json::Value;

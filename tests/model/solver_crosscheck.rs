@@ -3,7 +3,7 @@
 //! does not hide — within 2 %), journal and spring planet bearings, 500 / 3000 / 6000 r/min.
 //! The two solvers share only the assembled matrices.
 
-mod common;
+use crate::common;
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport, assemble, modes};
 use edgt::solve::harmonic::{self, HarmonicOrders};
@@ -102,7 +102,7 @@ fn spring_6000() {
 }
 
 /// The deliberately unstable set (ε = 0.01, ψ = 5 ‰ at 6000 r/min) is unstable for the averaged
-/// system that guards the steady state; the time integrator diverges on it (tests/integrator.rs).
+/// system that guards the steady state; the time integrator diverges on it (tests/model/integrator.rs).
 #[test]
 fn unstable_set_is_flagged_before_harmonic_balance() {
     let gb = common::gearbox_with(&common::UNSTABLE_OVERRIDES);

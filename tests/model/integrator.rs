@@ -1,7 +1,7 @@
 //! Time integrator: closed-form checks on one- and two-DOF systems (`mod literature`), and the
 //! behaviour of the gearbox simulator (`mod gearbox`).
 
-mod common;
+use crate::common;
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport};
 use edgt::solve::galpha::{GeneralizedAlpha, LinearModel, MeshTerm};

@@ -4,8 +4,6 @@
 //! rigid-body torque and energy balance, Rayleigh's monotonicity) and, in `mod regression`,
 //! against the values of the previous version for constant torques.
 
-mod common;
-
 use edgt::model::dofs::THETA;
 use edgt::model::{
     CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System, assemble,
@@ -471,7 +469,7 @@ mod regression {
 
     #[test]
     fn constant_torque_results_are_unchanged() {
-        let cases: [(f64, [[f64; 2]; 3]); 3] = include!("data/prescribed_regression.in");
+        let cases: [(f64, [[f64; 2]; 3]); 3] = include!("../data/prescribed_regression.in");
         let gb = reference();
         for (rpm, expected) in cases {
             let op = rated(&gb, rpm);

@@ -7,7 +7,7 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
-mod common;
+use crate::common;
 use common::rel;
 
 use edgt::model::assembly::{MeshKind, StageId};

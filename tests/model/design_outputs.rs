@@ -1,7 +1,7 @@
 //! Design outputs of `edgt static`: the planet bearings' oil-film operating data at the film
 //! that carries the static load, and their warnings. Expected values: the closed forms of the
 //! short-bearing film (theory manual §7.7; the closed forms themselves are checked against a
-//! quadrature of Ocvirk's field and Petroff's law in tests/literature_bearing.rs).
+//! quadrature of Ocvirk's field and Petroff's law in tests/model/literature_bearing.rs).
 
 use serde_json::Value;
 use std::process::Command;

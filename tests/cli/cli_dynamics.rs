@@ -1,6 +1,6 @@
 //! Command-line contract of `simulate` and `steady`.
 
-mod common;
+use crate::common;
 
 use common::edgt;
 use serde_json::Value;

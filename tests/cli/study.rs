@@ -6,7 +6,7 @@
     reason = "the library's rich, cold-path study errors"
 )]
 
-mod common;
+use crate::common;
 
 use common::edgt;
 use edgt::study::{self, PointStatus, Study, csv};
@@ -415,7 +415,7 @@ fn shipped_studies_are_the_papers_figures() {
 }
 
 /// `solver = "time"` (settled, Hann-windowed time integration) against the steady state at one
-/// operating point: the same contract as tests/solver_crosscheck.rs (dynamic RMS within 2 %).
+/// operating point: the same contract as tests/model/solver_crosscheck.rs (dynamic RMS within 2 %).
 #[test]
 fn time_integration_solver_agrees_with_the_steady_state() {
     let base = format!(
