@@ -11,6 +11,9 @@
 //! round a last bit differently). A deliberate change of behaviour regenerates the file:
 //! `EDGT_GOLDEN_WRITE=1 cargo test --release --test golden`, and the commit says why.
 
+#[path = "common/capture.rs"]
+mod capture;
+mod common;
 mod importer;
 
 use edgt::fmi2::partner::Kind;

@@ -1,4 +1,4 @@
-/* The whole FMI 2.0 Co-Simulation life cycle with FMU states, for valgrind (tests/valgrind.rs):
+/* The whole FMI 2.0 Co-Simulation life cycle with FMU states, for valgrind (tests/fmu/valgrind.rs):
  * dlopen the FMU's shared library, instantiate, set parameters and inputs, initialise, step,
  * get/serialize/deserialize/set/free FMU states (two are left for fmi2FreeInstance to free),
  * an illegal call and a refused value, terminate, reset, step again, free.

@@ -19,9 +19,8 @@ use std::sync::OnceLock;
 
 pub const ID: &str = "EncasedDifferentialGearbox";
 
-#[path = "../common/capture.rs"]
-mod capture;
-pub use capture::messages;
+use crate::capture;
+pub use crate::capture::messages;
 
 /// Installs the log capture (the importer's logger forwards to `log`).
 pub fn init_log() {
@@ -35,9 +34,7 @@ pub fn last_message(name: &str) -> String {
 // ---------------------------------------------------------------------------------------------
 // Packaging and import.
 
-#[path = "../common/mod.rs"]
-mod common;
-pub use common::library;
+pub use crate::common::library;
 
 /// Packages `toml` into CARGO_TARGET_TMPDIR/fmu_importer/<tag>/.
 pub fn package(tag: &str, toml: &str) -> PathBuf {
@@ -48,7 +45,7 @@ pub fn package(tag: &str, toml: &str) -> PathBuf {
 }
 
 /// The propulsion partner `kind`, packaged once per test binary into
-/// CARGO_TARGET_TMPDIR/fmu_tests/partners-<binary>/ (test binaries run in parallel).
+/// CARGO_TARGET_TMPDIR/fmu_tests/partners-<binary>/.
 pub fn partner_fmu(kind: edgt::fmi2::partner::Kind) -> &'static Path {
     use edgt::fmi2::partner::Kind;
     static P: [OnceLock<PathBuf>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];

@@ -11,9 +11,8 @@ use edgt::model::params::REFERENCE_TOML;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
-#[path = "../common/capture.rs"]
-mod capture;
-pub use capture::messages;
+use crate::capture;
+pub use crate::capture::messages;
 
 pub fn callbacks() -> fmi2CallbackFunctions {
     capture::install();

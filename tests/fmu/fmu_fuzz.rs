@@ -5,9 +5,9 @@
 //! The oracle after every call: no fmi2Fatal (a panic) and no fmi2Pending; no call slower than a
 //! watchdog bound; a refused set changes no value; whenever the outputs can be read, every one is
 //! finite. The suite runs a fixed seed set; `EDGT_FUZZ_SEEDS=N EDGT_FUZZ_CALLS=M cargo test
-//! --release --test fmu_fuzz` runs longer (seeds 1..=N, M calls each).
+//! --release --test fmu fmu_fuzz::` runs longer (seeds 1..=N, M calls each).
 
-mod inprocess;
+use crate::inprocess;
 
 use edgt::fmi2::core::variable::VarType;
 use edgt::fmi2::exports::*;
@@ -427,7 +427,7 @@ fn fuzz(seed: u64, calls: usize) -> usize {
         f.check_outputs_finite(&format!("call {k} ({what})"));
     }
     // fmi2FreeInstance frees the states the instance still owns (checked by valgrind in
-    // tests/valgrind.rs); the Component's Drop calls it.
+    // tests/fmu/valgrind.rs); the Component's Drop calls it.
     steps
 }
 

@@ -4,7 +4,7 @@
 //! variables that exist with the unit they carry, and pair an input with an output in every
 //! port.
 
-mod importer;
+use crate::importer;
 
 use edgt::fmi2::core::osp::{self, Port};
 use edgt::fmi2::gearbox::PORTS as GEARBOX_PORTS;

@@ -4,7 +4,7 @@
 //! report 0 errors and 0 bytes definitely lost. Needs a C compiler and valgrind (build/system-deps
 //! installs valgrind); without them the test says so and skips.
 
-mod importer;
+use crate::importer;
 
 use std::path::PathBuf;
 use std::process::Command;

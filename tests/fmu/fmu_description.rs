@@ -5,7 +5,7 @@
 //!
 //! The XSD check itself runs in tests/python/test_fmu.py (fmpy validate, fmutool -check, xmllint).
 
-mod common;
+use crate::common;
 use common::library;
 
 use edgt::fmi2::core::description::guid_of;

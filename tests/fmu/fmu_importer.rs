@@ -1,7 +1,7 @@
 //! The packaged FMU through an FMI 2.0 importer (`tests/importer`: the `fmi` crate): the state
 //! machine, values, FMU states, threads, and its outputs against the library's own simulator.
 
-mod importer;
+use crate::importer;
 
 use importer::*;
 

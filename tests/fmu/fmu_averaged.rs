@@ -2,7 +2,7 @@
 //! through the `fmi` importer: the same operating point, the envelopes and RMS values with the
 //! steady state's mesh dynamics added, and a warning where there is no steady state.
 
-mod importer;
+use crate::importer;
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;

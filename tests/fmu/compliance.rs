@@ -9,7 +9,7 @@
 //! one the environment variable FMUCHECK names. build/test builds it and exports FMUCHECK, so
 //! there a missing checker fails the run; a bare `cargo test` without a build says SKIPPED.
 
-mod importer;
+use crate::importer;
 
 use edgt::fmi2::partner::Kind;
 use edgt::model::params::REFERENCE_TOML;

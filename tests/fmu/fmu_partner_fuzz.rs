@@ -12,7 +12,7 @@
 //! declared range. `EDGT_FUZZ_SEEDS=N EDGT_FUZZ_CALLS=M cargo test --release --test
 //! fmu_partner_fuzz` runs longer (seeds 1..=N per partner, M calls each).
 
-mod inprocess;
+use crate::inprocess;
 
 use edgt::fmi2::core::variable::{Bound, Causality, VarType};
 use edgt::fmi2::exports::*;

@@ -3,7 +3,7 @@
 //! free speed, a communication step that needs too many internal steps, a subnormal initial
 //! speed.
 
-mod importer;
+use crate::importer;
 
 use edgt::model::Gearbox;
 use edgt::model::params::REFERENCE_TOML;

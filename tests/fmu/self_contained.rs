@@ -3,7 +3,7 @@
 //! or a document that is not in it. The theory manual is docs/model.md, shipped in every FMU as
 //! documentation/model.md. No exception: the FMI Compliance Checker is built from third_party/.
 
-mod importer;
+use crate::importer;
 
 use edgt::fmi2::partner::Kind;
 use edgt::model::params::REFERENCE_TOML;
@@ -73,7 +73,7 @@ fn no_file_of_the_repository_cites_a_path_outside_it() {
         files.iter().any(|f| f == Path::new("docs/model.md")),
         "the theory manual is in the tree"
     );
-    let this = Path::new("tests/self_contained.rs");
+    let this = Path::new("tests/fmu/self_contained.rs");
     let mut found = Vec::new();
     for f in files {
         let Ok(bytes) = std::fs::read(root().join(&f)) else {

@@ -1,7 +1,7 @@
 //! `edgt package`: the command-line contract (paths, JSON, the default library next to the
 //! executable, clear errors).
 
-mod common;
+use crate::common;
 use common::library;
 
 use edgt::fmi2::gearbox::description::describe;

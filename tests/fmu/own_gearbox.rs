@@ -3,7 +3,7 @@
 //! validation a newcomer meets. Regression and behaviour checks: the expected values are the
 //! design's own rating (P/ω, the train's ratio), not literature values.
 
-mod importer;
+use crate::importer;
 
 use edgt::model::Gearbox;
 use edgt::model::kinematics::Ratios;
@@ -14,7 +14,7 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const DESIGN: &str = include_str!("../gearboxes/marine2mw.toml");
+const DESIGN: &str = include_str!("../../gearboxes/marine2mw.toml");
 
 fn design_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("gearboxes/marine2mw.toml")

@@ -2,7 +2,7 @@
 //! a stop, astern; step-mean speeds; per-step mesh extremes; static forces; the calculated
 //! ratio and train inertias.
 
-mod importer;
+use crate::importer;
 
 use edgt::model::{Gearbox, ModelConfig, assemble};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

@@ -3,9 +3,9 @@
 //! C) — plus the state-machine table, resource-location forms and the serialized-state checks.
 //!
 //! The host logger is `fmi-sys`'s C shim (it formats the variadic call with vsnprintf and
-//! forwards to the `log` crate), the same one tests/fmu_importer.rs uses.
+//! forwards to the `log` crate), the same one tests/fmu/fmu_importer.rs uses.
 
-mod inprocess;
+use crate::inprocess;
 
 use edgt::fmi2::core::fmustate::FmuState;
 use edgt::fmi2::core::instance::Done;
