@@ -503,14 +503,13 @@ fn add_bodies(bld: &mut Builder, gb: &Gearbox, layout: &Layout) {
 fn add_central_supports(bld: &mut Builder, gb: &Gearbox, layout: &Layout) {
     let (d, e) = (&gb.differential, &gb.encased);
     let zs = gb.model.support_damping_ratio;
-    for (start, body) in [
-        (layout.sun1, d.sun),
-        (layout.ring1, d.ring),
-        (layout.sun2, e.sun),
-        (layout.ring2, e.ring),
+    for (start, k, mass) in [
+        (layout.sun1, d.sun.support_stiffness, d.sun.mass),
+        (layout.ring1, d.ring.support_stiffness, d.ring.mass),
+        (layout.sun2, e.sun.support_stiffness, e.sun.mass),
+        (layout.ring2, e.ring.support_stiffness, e.ring.mass),
     ] {
-        let k = body.support_stiffness;
-        let cd = damping_coefficient(zs, k, body.mass);
+        let cd = damping_coefficient(zs, k, mass);
         let b = bld.translation_b(start);
         bld.support(&b, &(Matrix2::identity() * k), &(Matrix2::identity() * cd));
     }

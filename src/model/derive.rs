@@ -9,9 +9,12 @@
 //! c_γα from the single stiffness c′ = 14 N/(mm·µm) (its value for solid steel gears of the
 //! standard basic rack), over the two helices' face width: the rule of the reference's k0.
 
-use super::params::STEEL_DENSITY;
+use super::params::{Derived, StageParams};
 use super::schema::{Locator, Problem};
 use std::f64::consts::PI;
+
+/// Density of gear steel [kg/m³], of the derived masses and the plausibility checks' bodies.
+pub const STEEL_DENSITY: f64 = 7850.0;
 
 /// Gap between the two helices of a herringbone member when the file gives none [m] (the
 /// reference gearbox's 30 mm).
@@ -32,17 +35,6 @@ pub const SINGLE_STIFFNESS: f64 = 14.0;
 pub fn mesh_stiffness(contact_ratio: f64, face_width_per_helix: f64) -> f64 {
     // N/(mm·µm) × mm = N/µm = 1e6 N/m; the width in mm is 1e3 × metres.
     SINGLE_STIFFNESS * (0.75 * contact_ratio + 0.25) * (2.0 * face_width_per_helix * 1e3) * 1e6
-}
-
-/// A value the model computed instead of reading it from the file.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Derived {
-    /// Dotted path of the field, e.g. "differential.planet.mass".
-    pub path: String,
-    pub value: f64,
-    pub unit: &'static str,
-    /// How it was obtained, in words with the numbers used.
-    pub source: String,
 }
 
 /// Mass and polar inertia of a steel ring (a disk for `inner` = 0) [kg], [kg·m²]:
@@ -120,7 +112,7 @@ pub fn members(
 }
 
 /// The members of a parsed stage as steel bodies (for the plausibility checks).
-pub fn stage_members(p: &super::params::StageParams) -> [MemberShape; 3] {
+pub fn stage_members(p: &StageParams) -> [MemberShape; 3] {
     members(
         [p.sun_teeth, p.planet_teeth, p.ring_teeth].map(f64::from),
         p.normal_module / p.helix_angle_deg.to_radians().cos(),

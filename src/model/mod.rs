@@ -5,10 +5,13 @@
 
 pub mod assembly;
 pub mod bearing;
+pub mod checks;
+pub mod declare;
 pub mod derive;
 pub mod dofs;
 pub mod film;
 pub mod kinematics;
+pub mod load;
 pub mod mesh_stiffness;
 pub mod modes;
 pub mod params;

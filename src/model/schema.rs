@@ -1,13 +1,20 @@
-//! The parameter file's schema: every field with its type in words, its unit and its allowed
-//! range. The parsed TOML is checked against it before it is read into `Gearbox`, so that a file
-//! with several problems gets all of them at once, in file order, each with its line, the field,
-//! the value and what is allowed (and, for a misspelt key, the nearest valid name).
+//! The schema engine of the parameter files: fields with their type in words, their unit and
+//! their allowed range (`Field`, `Kind`), and the check of a parsed TOML tree against them, so
+//! that a file with several problems gets all of them at once, in file order, each with its
+//! line, the field, the value and what is allowed (and, for a misspelt key, the nearest valid
+//! name). The gearbox file's fields are declared with their structs (`model::params`, through
+//! `model::declare`); the study and pair files list theirs next to their readers.
 
-use super::params::{
-    CLEARANCE_RATIO, ECCENTRICITY, INERTIA, JOURNAL_SPEED, LENGTH, MASS, MAX_DAMPING_RATIO,
-    MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR, MODULE, Range, STIFFNESS, TORSIONAL_STIFFNESS, VISCOSITY,
-};
 use std::collections::{HashMap, HashSet};
+
+/// A physically meaningful range (inclusive) and its unit: far beyond any marine gearbox, but
+/// finite, so that no product or ratio of parameters overflows or underflows in the assembly.
+#[derive(Debug, Clone, Copy)]
+pub struct Range {
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
+}
 
 /// One problem of a parameter file.
 #[derive(Debug, Clone, PartialEq)]
@@ -147,343 +154,11 @@ pub(crate) const fn closed(r: Range, words: &'static str, example: &'static str)
     }
 }
 
-const DAMPING_RATIO: Kind = Kind::Number {
-    lo: Bound::Inclusive(0.0),
-    hi: Bound::Inclusive(MAX_DAMPING_RATIO),
-    unit: "",
-    words: "a damping ratio (a fraction of critical damping)",
-    example: "0.07",
-};
-const BODY_MASS: Kind = closed(MASS, "a mass in kilograms", "20.6");
-const BODY_INERTIA: Kind = closed(INERTIA, "a polar moment of inertia in kg·m²", "0.0615");
-const SPRING: Kind = closed(STIFFNESS, "a stiffness in N/m", "1.0e8");
-const TEETH: Kind = Kind::Whole {
-    min: 8,
-    max: 1000,
-    words: "a whole number of teeth",
-    example: "35",
-};
-
 /// Longest design name: with the 27-character prefix of the FMU's model identifier, at most the
 /// 64 characters `edgt package --model-identifier` accepts.
 pub const MAX_NAME_LEN: usize = 37;
 /// Longest free text (a title).
 pub const MAX_TEXT_LEN: usize = 200;
-
-const JOURNAL: &[Field] = &[
-    req(
-        "diameter",
-        closed(LENGTH, "a journal diameter in metres", "0.080"),
-    ),
-    req(
-        "width",
-        closed(LENGTH, "a bearing width in metres", "0.060"),
-    ),
-    req(
-        "viscosity",
-        closed(VISCOSITY, "a dynamic viscosity in Pa·s", "0.04"),
-    ),
-    req(
-        "clearance_ratio",
-        closed(
-            CLEARANCE_RATIO,
-            "a radial clearance over the journal radius, as a fraction",
-            "0.001",
-        ),
-    ),
-    req(
-        "eccentricity",
-        closed(ECCENTRICITY, "an eccentricity ratio", "0.37"),
-    ),
-    req("mode", Kind::Choice(&["paper", "self-consistent"])),
-];
-
-/// Pin-position errors of the planets [m], one per planet.
-const PIN_ERRORS: Kind = Kind::Numbers {
-    max: MAX_PIN_ERROR,
-    unit: "m",
-    words: "a list of pin-position errors in metres, one per planet",
-    example: "[20e-6, 0.0, 0.0]",
-};
-
-/// A normal profile-shift coefficient (a fraction of the normal module).
-const PROFILE_SHIFT: Kind = Kind::Number {
-    lo: Bound::Inclusive(-1.0),
-    hi: Bound::Inclusive(1.5),
-    unit: "",
-    words: "a profile-shift coefficient (a fraction of the normal module)",
-    example: "0.0",
-};
-
-/// A diameter of a body's geometry, used for the derived masses only [m].
-const DIAMETER: Kind = Kind::Number {
-    lo: Bound::Inclusive(0.0),
-    hi: Bound::Inclusive(10.0),
-    unit: "m",
-    words: "a diameter in metres",
-    example: "0.09",
-};
-
-// Masses and inertias of suns, planets and rings may be left out: they are then derived from
-// the geometry (crate::model::derive).
-const SUN: &[Field] = &[
-    opt("mass", BODY_MASS),
-    opt("inertia", BODY_INERTIA),
-    req("support_stiffness", SPRING),
-    opt("bore", DIAMETER),
-];
-
-const RING: &[Field] = &[
-    opt("mass", BODY_MASS),
-    opt("inertia", BODY_INERTIA),
-    req("support_stiffness", SPRING),
-    opt("outer_diameter", DIAMETER),
-];
-
-const BODY: &[Field] = &[
-    opt("mass", BODY_MASS),
-    opt("inertia", BODY_INERTIA),
-    opt("bore", DIAMETER),
-];
-
-const STAGE: &[Field] = &[
-    req("sun_teeth", TEETH),
-    req("planet_teeth", TEETH),
-    req("ring_teeth", TEETH),
-    req(
-        "planets",
-        Kind::Whole {
-            min: 1,
-            max: 12,
-            words: "a whole number of planets",
-            example: "3",
-        },
-    ),
-    req(
-        "normal_module",
-        closed(MODULE, "a normal module in metres", "0.004"),
-    ),
-    req(
-        "normal_pressure_angle_deg",
-        Kind::Number {
-            lo: Bound::Exclusive(5.0),
-            hi: Bound::Exclusive(45.0),
-            unit: "deg",
-            words: "an angle in degrees",
-            example: "20.0",
-        },
-    ),
-    req(
-        "helix_angle_deg",
-        Kind::Number {
-            lo: Bound::Inclusive(0.0),
-            hi: Bound::Exclusive(45.0),
-            unit: "deg",
-            words: "an angle in degrees",
-            example: "25.0",
-        },
-    ),
-    req(
-        "face_width_per_helix",
-        closed(LENGTH, "the face width of one helix in metres", "0.055"),
-    ),
-    opt("pin_tangential_errors", PIN_ERRORS),
-    opt("pin_radial_errors", PIN_ERRORS),
-    opt("sun_profile_shift", PROFILE_SHIFT),
-    opt("planet_profile_shift", PROFILE_SHIFT),
-    opt("ring_profile_shift", PROFILE_SHIFT),
-    opt(
-        "helix_gap",
-        Kind::Number {
-            lo: Bound::Inclusive(0.0),
-            hi: Bound::Inclusive(1.0),
-            unit: "m",
-            words: "the gap between the two helices in metres",
-            example: "0.030",
-        },
-    ),
-    req(
-        "apex_stagger",
-        Kind::Number {
-            lo: Bound::Inclusive(0.0),
-            hi: Bound::Exclusive(1.0),
-            unit: "base pitches",
-            words: "a fraction of a base pitch",
-            example: "0.0",
-        },
-    ),
-    // Left out: derived from the geometry (ISO 6336-1's c_gamma, crate::model::derive).
-    opt(
-        "sun_planet_stiffness",
-        closed(STIFFNESS, "a mean mesh stiffness in N/m", "2.06e9"),
-    ),
-    opt(
-        "ring_planet_stiffness",
-        closed(STIFFNESS, "a mean mesh stiffness in N/m", "2.25e9"),
-    ),
-    req(
-        "error_amplitude",
-        Kind::Number {
-            lo: Bound::Inclusive(0.0),
-            hi: Bound::Inclusive(MAX_ERROR_AMPLITUDE),
-            unit: "m",
-            words: "a transmission-error amplitude in metres",
-            example: "1.0e-6",
-        },
-    ),
-    req(
-        "error_phase_deg",
-        Kind::Number {
-            lo: Bound::Open,
-            hi: Bound::Open,
-            unit: "deg",
-            words: "an angle in degrees",
-            example: "0.0",
-        },
-    ),
-    req("sun", Kind::Table(SUN)),
-    req("planet", Kind::Table(BODY)),
-    req("ring", Kind::Table(RING)),
-    req("planet_bearing", Kind::Table(JOURNAL)),
-];
-
-const TOOTH_COUPLING: &[Field] = &[
-    req(
-        "tangential_stiffness",
-        closed(STIFFNESS, "a tangential contact stiffness in N/m", "2.0e9"),
-    ),
-    req(
-        "radius",
-        closed(LENGTH, "a pitch radius in metres", "0.235"),
-    ),
-];
-
-const MODEL: &[Field] = &[
-    req("mesh_damping_ratio", DAMPING_RATIO),
-    req("support_damping_ratio", DAMPING_RATIO),
-    req(
-        "stiffness_harmonics",
-        Kind::Whole {
-            min: 1,
-            max: 50,
-            words: "a whole number of harmonics",
-            example: "5",
-        },
-    ),
-    req("planet_spring_stiffness", SPRING),
-    req("carrier_spring_stiffness", SPRING),
-    req("gyroscopic", Kind::Flag),
-    req(
-        "min_journal_speed",
-        closed(JOURNAL_SPEED, "a journal speed in rad/s", "5.0"),
-    ),
-    req(
-        "max_eccentricity",
-        Kind::Number {
-            lo: Bound::Exclusive(0.0),
-            hi: Bound::Exclusive(1.0),
-            unit: "",
-            words: "an eccentricity ratio",
-            example: "0.995",
-        },
-    ),
-    opt("planet_support", Kind::Choice(&["journal", "spring"])),
-];
-
-const CARRIER: &[Field] = &[
-    req("mass", closed(MASS, "a mass in kilograms", "80.0")),
-    req(
-        "inertia",
-        closed(INERTIA, "a polar moment of inertia in kg·m²", "2.0"),
-    ),
-    req("bearing", Kind::Table(JOURNAL)),
-];
-
-const MEMBER_INERTIA: Kind = closed(INERTIA, "a polar moment of inertia in kg·m²", "0.8");
-const SHAFT: Kind = closed(
-    TORSIONAL_STIFFNESS,
-    "a torsional stiffness in N·m/rad",
-    "3.0e6",
-);
-
-const COUPLINGS: &[Field] = &[
-    req("g1_inertia", MEMBER_INERTIA),
-    req("f1_inertia", MEMBER_INERTIA),
-    req("g2_inertia", MEMBER_INERTIA),
-    req("f2_inertia", MEMBER_INERTIA),
-    req("f1_s2_shaft_stiffness", SHAFT),
-    req("f2_h_shaft_stiffness", SHAFT),
-    req("r1_g1", Kind::Table(TOOTH_COUPLING)),
-    req("g1_f1", Kind::Table(TOOTH_COUPLING)),
-    req("r2_g2", Kind::Table(TOOTH_COUPLING)),
-    req("g2_f2", Kind::Table(TOOTH_COUPLING)),
-];
-
-/// Largest rated power [W] and input speed [r/min] of a `[rating]` section.
-pub const MAX_RATED_POWER: f64 = 1e9;
-/// (three times it, the FMU's `max_speed` start, stays within its 1e4 rad/s bound).
-pub const MAX_RATED_SPEED_RPM: f64 = 30_000.0;
-
-const RATING: &[Field] = &[
-    opt(
-        "power",
-        Kind::Number {
-            lo: Bound::Exclusive(0.0),
-            hi: Bound::Inclusive(MAX_RATED_POWER),
-            unit: "W",
-            words: "a power in watts",
-            example: "1.0e6",
-        },
-    ),
-    opt(
-        "input_speed_rpm",
-        Kind::Number {
-            lo: Bound::Exclusive(0.0),
-            hi: Bound::Inclusive(MAX_RATED_SPEED_RPM),
-            unit: "r/min",
-            words: "an input speed in revolutions per minute",
-            example: "3000.0",
-        },
-    ),
-];
-
-/// Largest allowable stress number of a `[material]` section [Pa].
-pub const MAX_STRESS_LIMIT: f64 = 1e10;
-
-const MATERIAL: &[Field] = &[
-    opt(
-        "contact_stress_limit",
-        Kind::Number {
-            lo: Bound::Exclusive(0.0),
-            hi: Bound::Inclusive(MAX_STRESS_LIMIT),
-            unit: "Pa",
-            words: "an allowable contact stress number sigma_Hlim in pascals",
-            example: "1.5e9",
-        },
-    ),
-    opt(
-        "bending_stress_limit",
-        Kind::Number {
-            lo: Bound::Exclusive(0.0),
-            hi: Bound::Inclusive(MAX_STRESS_LIMIT),
-            unit: "Pa",
-            words: "a nominal bending stress number sigma_Flim in pascals",
-            example: "5.0e8",
-        },
-    ),
-];
-
-/// The whole file.
-pub(crate) const GEARBOX: &[Field] = &[
-    opt("name", Kind::Name),
-    opt("rating", Kind::Table(RATING)),
-    opt("material", Kind::Table(MATERIAL)),
-    req("model", Kind::Table(MODEL)),
-    req("differential", Kind::Table(STAGE)),
-    req("encased", Kind::Table(STAGE)),
-    req("carrier", Kind::Table(CARRIER)),
-    req("couplings", Kind::Table(COUPLINGS)),
-];
 
 /// Where each dotted path of a file is (its key's line), and which paths an override set.
 #[derive(Debug, Default)]
@@ -610,6 +285,17 @@ fn within(v: f64, lo: Bound, hi: Bound) -> bool {
     v.is_finite() && above && below
 }
 
+/// A table's fields in the order they are checked, listed and suggested: its own values first,
+/// then its nested tables, each in declared order (a declared struct may interleave them: its
+/// field order is its serialized form, which the FMU's GUID hashes).
+fn in_order(fields: &[Field]) -> impl Iterator<Item = &Field> {
+    let nested = |f: &&Field| matches!(f.kind, Kind::Table(_));
+    fields
+        .iter()
+        .filter(move |f| !nested(f))
+        .chain(fields.iter().filter(nested))
+}
+
 /// Every problem of the fields of `tree` against `fields` (types, ranges, missing and unknown
 /// keys), in schema order; the caller sorts them into file order.
 pub(crate) fn check(
@@ -629,7 +315,7 @@ pub(crate) fn check(
     for key in table.keys() {
         if !fields.iter().any(|f| f.key == key) {
             let path = join(prefix, key);
-            let names: Vec<&str> = fields.iter().map(|f| f.key).collect();
+            let names: Vec<&str> = in_order(fields).map(|f| f.key).collect();
             let message = match nearest(key, &names) {
                 Some(best) => format!("unknown field {path}: did you mean {}?", join(prefix, best)),
                 None => format!(
@@ -645,7 +331,7 @@ pub(crate) fn check(
             out.push(at.problem(&path, message));
         }
     }
-    for field in fields {
+    for field in in_order(fields) {
         let path = join(prefix, field.key);
         match table.get(field.key) {
             None if field.required => out.push(at.problem(
@@ -661,7 +347,8 @@ pub(crate) fn check(
     }
 }
 
-fn check_value(
+/// The problems of one value of `field` at `path` (its type and range).
+pub(crate) fn check_value(
     value: &toml::Value,
     field: &Field,
     path: &str,
@@ -908,10 +595,10 @@ fn nearest<'a>(key: &str, names: &[&'a str]) -> Option<&'a str> {
         .map(|(_, n)| n)
 }
 
-/// The known field paths of the file (tables excluded), for `--set` suggestions.
-pub fn field_paths() -> Vec<String> {
+/// The known field paths of a file with `fields` (tables excluded), for `--set` suggestions.
+pub(crate) fn field_paths(fields: &[Field]) -> Vec<String> {
     fn walk(fields: &[Field], prefix: &str, out: &mut Vec<String>) {
-        for f in fields {
+        for f in in_order(fields) {
             let path = join(prefix, f.key);
             match &f.kind {
                 Kind::Table(inner) => walk(inner, &path, out),
@@ -920,13 +607,26 @@ pub fn field_paths() -> Vec<String> {
         }
     }
     let mut out = vec![];
-    walk(GEARBOX, "", &mut out);
+    walk(fields, "", &mut out);
     out
 }
 
 /// The known path nearest to a misspelt one.
-pub fn nearest_path(path: &str) -> Option<String> {
-    let paths = field_paths();
+pub(crate) fn nearest_path(fields: &[Field], path: &str) -> Option<String> {
+    let paths = field_paths(fields);
     let names: Vec<&str> = paths.iter().map(String::as_str).collect();
     nearest(path, &names).map(str::to_string)
+}
+
+/// The field at `keys` from the top level of a file with `fields`.
+pub(crate) fn field_at<'a>(fields: &'a [Field], keys: &[&str]) -> Option<&'a Field> {
+    let (last, tables) = keys.split_last()?;
+    let mut fields = fields;
+    for key in tables {
+        match fields.iter().find(|f| f.key == *key).map(|f| &f.kind) {
+            Some(Kind::Table(inner)) => fields = inner,
+            _ => return None,
+        }
+    }
+    fields.iter().find(|f| f.key == *last)
 }

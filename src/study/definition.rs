@@ -11,7 +11,8 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
-use crate::model::params::{Gearbox, ParamError, Rating, apply_override};
+use crate::model::load::apply_override;
+use crate::model::params::{Gearbox, ParamError, Rating};
 use crate::model::{MeshKind, PlanetSupport};
 use crate::solve::harmonic::{HarmonicOrders, MAX_ORDER};
 use crate::solve::metrics::Deviation;

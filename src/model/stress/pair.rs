@@ -195,7 +195,7 @@ const DIAMETER: Kind = number_field(
 );
 const STRESS: Kind = number_field(
     Bound::Exclusive(0.0),
-    Bound::Inclusive(schema::MAX_STRESS_LIMIT),
+    Bound::Inclusive(crate::model::params::MAX_STRESS_LIMIT),
     "Pa",
     "a stress number in pascals",
     "1.5e9",
