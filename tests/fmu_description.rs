@@ -264,10 +264,18 @@ fn model_description_follows_the_fmi_rules() {
         let v = d.table.by_name(name).unwrap_or_else(|| panic!("{name}"));
         assert_eq!(v.causality, Causality::Parameter);
     }
-    assert!(matches!(
+    let eccentricity = edgt::model::Gearbox::PATHS
+        .differential
+        .planet_bearing
+        .eccentricity;
+    assert_eq!(
         d.table.by_name("differential_eccentricity").unwrap().role,
-        Role::GearboxField("differential.planet_bearing.eccentricity")
-    ));
+        Role::GearboxField(eccentricity)
+    );
+    assert_eq!(
+        eccentricity.dotted(),
+        "differential.planet_bearing.eccentricity"
+    );
 }
 
 #[test]

@@ -10,6 +10,7 @@ use super::model::{Model, check_communication_point, check_experiment, check_set
 use super::variables::{
     Control, InputId, OutputId, Role, VarType, Variable, rated_input_speed, rated_input_torque,
 };
+use crate::model::declare::{FieldPath, FieldValue};
 use crate::model::kinematics;
 use crate::model::schema::number;
 use crate::model::{
@@ -199,9 +200,9 @@ struct Slots {
     max_speed: usize,
     max_internal_steps: usize,
     outputs: Vec<(usize, OutputId)>,
-    gearbox_fields: Vec<(usize, &'static str)>,
+    gearbox_fields: Vec<(usize, FieldPath)>,
     /// List fields written element by element: (slot, path, index).
-    gearbox_list_items: Vec<(usize, &'static str, usize)>,
+    gearbox_list_items: Vec<(usize, FieldPath, usize)>,
 }
 
 /// What an FMU state holds of the model side.
@@ -239,16 +240,6 @@ pub struct Slave {
     last_successful_time: f64,
     /// Input derivatives set by fmi2SetRealInputDerivatives for the next step (cleared by it).
     input_rates: [f64; 2],
-}
-
-/// A float as override text that TOML reads back as the same float (never as an integer).
-fn override_text(v: f64) -> String {
-    let s = format!("{v}");
-    if s.contains(['.', 'e', 'E']) || !v.is_finite() {
-        s
-    } else {
-        format!("{s}.0")
-    }
 }
 
 impl Slave {
@@ -483,14 +474,14 @@ impl Slave {
 
     /// Gearbox, configuration and integrator settings from the current parameter values.
     fn configure(&self, values: &[f64]) -> Result<(Gearbox, ModelConfig, Settings), SlaveError> {
-        let mut overrides: Vec<String> = self
+        let mut assignments: Vec<(FieldPath, FieldValue)> = self
             .slots
             .gearbox_fields
             .iter()
-            .map(|(i, path)| format!("{path}={}", override_text(values[*i])))
+            .map(|&(i, path)| (path, FieldValue::Real(values[i])))
             .collect();
         // Each list whole, its elements in index order.
-        let mut lists: Vec<(&str, Vec<(usize, f64)>)> = Vec::new();
+        let mut lists: Vec<(FieldPath, Vec<(usize, f64)>)> = Vec::new();
         for &(i, path, k) in &self.slots.gearbox_list_items {
             match lists.iter_mut().find(|(p, _)| *p == path) {
                 Some((_, items)) => items.push((k, values[i])),
@@ -499,12 +490,14 @@ impl Slave {
         }
         for (path, mut items) in lists {
             items.sort_by_key(|(k, _)| *k);
-            let list: Vec<String> = items.iter().map(|(_, v)| override_text(*v)).collect();
-            overrides.push(format!("{path}=[{}]", list.join(", ")));
+            let list = items.iter().map(|(_, v)| *v).collect();
+            assignments.push((path, FieldValue::Reals(list)));
         }
-        let gearbox = Gearbox::from_toml_str(&self.gearbox_toml, &overrides).map_err(|e| {
-            SlaveError::Rejected(format!("the parameters do not give a valid gearbox: {e}"))
-        })?;
+        let gearbox = Gearbox::from_toml_str(&self.gearbox_toml, &[])
+            .and_then(|mut gearbox| gearbox.set_fields(&assignments).map(|()| gearbox))
+            .map_err(|e| {
+                SlaveError::Rejected(format!("the parameters do not give a valid gearbox: {e}"))
+            })?;
         let config = ModelConfig {
             planet_support: if values[self.slots.planet_bearing_model] == 0.0 {
                 PlanetSupport::Journal
@@ -1145,19 +1138,5 @@ impl Model for Slave {
 
     fn layout(&self) -> u64 {
         layout_of::<Snapshot>()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::override_text;
-
-    #[test]
-    fn override_values_read_back_as_the_same_float() {
-        for v in [0.37, 6.0e6, 1e-6, 2.0, 0.001, 1.0 / 3.0, 123456789.0] {
-            let text = override_text(v);
-            assert!(text.contains(['.', 'e']), "{text}");
-            assert_eq!(text.parse::<f64>().unwrap().to_bits(), v.to_bits());
-        }
     }
 }

@@ -12,6 +12,7 @@
 #![forbid(unsafe_code)]
 
 use crate::model::assembly::AssemblyError;
+use crate::model::declare::FieldPath;
 use crate::model::params::{
     CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR,
     PlanetSupport, STIFFNESS, VISCOSITY,
@@ -183,11 +184,11 @@ pub enum OutputId {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Role {
     Input(InputId),
-    /// A field of the gearbox file, applied with `params::apply_override` on this path.
-    GearboxField(&'static str),
+    /// A field of the gearbox file, set with `Gearbox::set_fields` on this path.
+    GearboxField(FieldPath),
     /// Element `index` of a list field of the gearbox file (one value per planet); the FMU
     /// writes the whole list.
-    GearboxListItem(&'static str, usize),
+    GearboxListItem(FieldPath, usize),
     Control(Control),
     /// A constant of the gearbox file and its value.
     Calculated(CalculatedId, f64),
@@ -513,9 +514,18 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             PlanetSupport::Spring => 1.0,
         }),
     );
-    for (stage, p) in [
-        ("differential", &gb.differential.planet_bearing),
-        ("encased", &gb.encased.planet_bearing),
+    let paths = &Gearbox::PATHS;
+    for (stage, p, path) in [
+        (
+            "differential",
+            &gb.differential.planet_bearing,
+            &paths.differential.planet_bearing,
+        ),
+        (
+            "encased",
+            &gb.encased.planet_bearing,
+            &paths.encased.planet_bearing,
+        ),
     ] {
         let mode_note = match p.mode {
             crate::model::params::BearingMode::Paper => "",
@@ -527,10 +537,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             Row::real(
                 format!("{stage}_eccentricity"),
                 "1",
-                Role::GearboxField(match stage {
-                    "differential" => "differential.planet_bearing.eccentricity",
-                    _ => "encased.planet_bearing.eccentricity",
-                }),
+                Role::GearboxField(path.eccentricity),
                 format!(
                     "Eccentricity ratio epsilon of the {stage}-stage planet journal bearings, 0 < epsilon < 1 \
                      (gearbox file: {stage}.planet_bearing.eccentricity).{mode_note}"
@@ -543,10 +550,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             Row::real(
                 format!("{stage}_clearance_ratio"),
                 "1",
-                Role::GearboxField(match stage {
-                    "differential" => "differential.planet_bearing.clearance_ratio",
-                    _ => "encased.planet_bearing.clearance_ratio",
-                }),
+                Role::GearboxField(path.clearance_ratio),
                 format!(
                     "Clearance-to-radius ratio psi = c/R of the {stage}-stage planet journal bearings, a \
                      fraction (0.001 = 1 per mille)."
@@ -559,10 +563,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
             Row::real(
                 format!("{stage}_viscosity"),
                 "Pa.s",
-                Role::GearboxField(match stage {
-                    "differential" => "differential.planet_bearing.viscosity",
-                    _ => "encased.planet_bearing.viscosity",
-                }),
+                Role::GearboxField(path.viscosity),
                 format!(
                     "Dynamic viscosity mu of the oil in the {stage}-stage planet journal bearings."
                 ),
@@ -575,7 +576,7 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         Row::real(
             "planet_spring_stiffness",
             "N/m",
-            Role::GearboxField("model.planet_spring_stiffness"),
+            Role::GearboxField(paths.model.planet_spring_stiffness),
             "Isotropic planet support stiffness of the comparison model (planet_bearing_model = 1).".into(),
         )
         .range(In(STIFFNESS.min), In(STIFFNESS.max))
@@ -585,21 +586,21 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         Row::real(
             "mesh_damping_ratio",
             "1",
-            Role::GearboxField("model.mesh_damping_ratio"),
+            Role::GearboxField(paths.model.mesh_damping_ratio),
             "Damping ratio zeta of every gear mesh, c = 2*zeta*sqrt(k0*m_a*m_b/(m_a+m_b)).".into(),
         )
         .range(In(0.0), In(MAX_DAMPING_RATIO))
         .start(gb.model.mesh_damping_ratio),
     );
-    for (stage, s) in [("differential", &gb.differential), ("encased", &gb.encased)] {
+    for (stage, s, path) in [
+        ("differential", &gb.differential, &paths.differential),
+        ("encased", &gb.encased, &paths.encased),
+    ] {
         rows.push(
             Row::real(
                 format!("{stage}_error_amplitude"),
                 "m",
-                Role::GearboxField(match stage {
-                    "differential" => "differential.error_amplitude",
-                    _ => "encased.error_amplitude",
-                }),
+                Role::GearboxField(path.error_amplitude),
                 format!(
                     "Transmission-error amplitude E of every {stage}-stage mesh, e = E*cos(beta_b)*sin(mesh angle + phi0)."
                 ),
@@ -1050,31 +1051,14 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
     }
     // Planet pin-position errors, one parameter per planet and direction: added with the
     // load-sharing factor, last for the same reason.
-    for (stage, s, planets) in [
-        ("differential", &gb.differential, n),
-        ("encased", &gb.encased, m),
+    for (stage, s, planets, stage_paths) in [
+        ("differential", &gb.differential, n, &paths.differential),
+        ("encased", &gb.encased, m, &paths.encased),
     ] {
         for (direction, path) in [
-            (
-                "tangential",
-                [
-                    "differential.pin_tangential_errors",
-                    "encased.pin_tangential_errors",
-                ],
-            ),
-            (
-                "radial",
-                [
-                    "differential.pin_radial_errors",
-                    "encased.pin_radial_errors",
-                ],
-            ),
+            ("tangential", stage_paths.pin_tangential_errors),
+            ("radial", stage_paths.pin_radial_errors),
         ] {
-            let path = if stage == "differential" {
-                path[0]
-            } else {
-                path[1]
-            };
             for i in 0..planets as usize {
                 let (radial, tangential) = s.pin_error(i);
                 rows.push(
