@@ -190,7 +190,9 @@ impl Gearbox {
 
     /// Sets fields of a read gearbox by their typed paths (the FMU's parameters): each value is
     /// checked as an override of its field would be (type and range, the same messages), then
-    /// the conditions between fields. On a problem the gearbox is left as it was.
+    /// the conditions between fields. On a problem the gearbox is left as it was. Values the
+    /// load derived from the geometry (`derived`) stay as they were: a change of the geometry
+    /// itself belongs in an override of the file (`from_toml_str`), which derives them anew.
     pub fn set_fields(&mut self, values: &[(FieldPath, FieldValue)]) -> Result<(), ParamError> {
         let mut at = Locator::default();
         let mut problems = vec![];
