@@ -3,7 +3,7 @@
 //! bound), reported as problems of the file, and the plausibility notes: values the model can
 //! run with but a designer most likely did not mean (docs/model.md §11.4 states the limits).
 
-use super::params::{BearingMode, Gearbox, MAX_RATED_TORQUE, StageParams};
+use super::params::{BearingMode, Gearbox, MAX_RATED_TORQUE, StageParams, StagePaths};
 use super::schema::{Locator, Problem, number};
 use super::{derive, kinematics};
 
@@ -38,10 +38,11 @@ impl Gearbox {
     /// Conditions between fields, every field being in range: carrier bearing mode, then per
     /// stage the coaxial, assembly and neighbour conditions and the tooth geometry.
     pub(crate) fn conditions(&self, at: &Locator) -> Vec<Problem> {
+        let paths = &Gearbox::PATHS;
         let mut out = vec![];
         if self.carrier.bearing.mode != BearingMode::Paper {
             out.push(at.problem(
-                "carrier.bearing.mode",
+                &paths.carrier.bearing.mode.dotted(),
                 "carrier.bearing.mode = \"self-consistent\" is outside the allowed range: \"paper\" only \
                  (no static load sets the carrier bearing's eccentricity, so it must be given)"
                     .to_string(),
@@ -53,7 +54,7 @@ impl Gearbox {
         let load_torque = kinematics::Ratios::new(self).overall * rating.power / omega;
         if load_torque > MAX_RATED_TORQUE {
             out.push(at.problem(
-                "rating.power",
+                &paths.rating.power.dotted(),
                 format!(
                     "rating.power = {} W is outside the allowed range: at {} r/min it gives an output torque \
                      of {:.3e} N·m, above {MAX_RATED_TORQUE:e} N·m",
@@ -63,8 +64,10 @@ impl Gearbox {
                 ),
             ));
         }
-        self.differential.conditions("differential", at, &mut out);
-        self.encased.conditions("encased", at, &mut out);
+        self.differential
+            .conditions("differential", &paths.differential, at, &mut out);
+        self.encased
+            .conditions("encased", &paths.encased, at, &mut out);
         out
     }
 }
@@ -145,19 +148,18 @@ impl StageParams {
     }
 
     /// The conditions between the fields of a stage whose fields are each in range.
-    fn conditions(&self, stage: &str, at: &Locator, out: &mut Vec<Problem>) {
-        let f = |name: &str| format!("{stage}.{name}");
+    fn conditions(&self, stage: &str, paths: &StagePaths, at: &Locator, out: &mut Vec<Problem>) {
         let [x_s, x_p, x_r] = self.profile_shifts();
         let coaxial = self.sun_teeth + 2 * self.planet_teeth;
         let shifted = [x_s, x_p, x_r] != [0.0; 3];
         if !shifted && self.ring_teeth != coaxial {
             out.push(at.problem(
-                &f("ring_teeth"),
+                &paths.ring_teeth.dotted(),
                 format!(
                     "{} = {} is outside the allowed range: sun_teeth + 2 × planet_teeth = {coaxial} \
                      (coaxial sun and ring with standard, unshifted teeth; profile-shifted gears \
                      give sun_profile_shift, planet_profile_shift, ring_profile_shift)",
-                    f("ring_teeth"),
+                    paths.ring_teeth,
                     self.ring_teeth
                 ),
             ));
@@ -182,11 +184,11 @@ impl StageParams {
                     .to_string()
             };
             out.push(at.problem(
-                &f("ring_profile_shift"),
+                &paths.ring_profile_shift.dotted(),
                 format!(
                     "{} = {x_r}{given} is outside the allowed range: the sun–planet and ring–planet working \
                      centre distances must agree (coaxial condition), here {:.4} mm and {:.4} mm; {remedy}",
-                    f("ring_profile_shift"),
+                    paths.ring_profile_shift,
                     a_sp * 1e3,
                     a_rp * 1e3
                 ),
@@ -200,7 +202,7 @@ impl StageParams {
             && clearance < 0.0
         {
             out.push(at.problem(
-                &f("planet_profile_shift"),
+                &paths.planet_profile_shift.dotted(),
                 format!(
                     "{stage}: the profile shifts make a tip reach {:.3} mm into the opposite root \
                      (tips are not shortened): reduce the shifts",
@@ -209,17 +211,17 @@ impl StageParams {
             ));
         }
         for (key, list) in [
-            ("pin_tangential_errors", &self.pin_tangential_errors),
-            ("pin_radial_errors", &self.pin_radial_errors),
+            (paths.pin_tangential_errors, &self.pin_tangential_errors),
+            (paths.pin_radial_errors, &self.pin_radial_errors),
         ] {
             if let Some(v) = list
                 && v.len() != self.planets as usize
             {
                 out.push(at.problem(
-                    &f(key),
+                    &key.dotted(),
                     format!(
                         "{} has {} values: give one per planet ({})",
-                        f(key),
+                        key,
                         v.len(),
                         self.planets
                     ),
@@ -229,11 +231,11 @@ impl StageParams {
         let sum = self.sun_teeth + self.ring_teeth;
         if !sum.is_multiple_of(self.planets) {
             out.push(at.problem(
-                &f("planets"),
+                &paths.planets.dotted(),
                 format!(
                     "{} = {} is outside the allowed range: a divisor of sun_teeth + ring_teeth = {sum} \
                      (assembly condition: equally spaced planets need (Zs + Zr)/N whole)",
-                    f("planets"),
+                    paths.planets,
                     self.planets
                 ),
             ));
@@ -250,11 +252,11 @@ impl StageParams {
             let chord = 2.0 * centre * (std::f64::consts::PI / f64::from(self.planets)).sin();
             if tip >= chord {
                 out.push(at.problem(
-                    &f("planets"),
+                    &paths.planets.dotted(),
                     format!(
                         "{} = {} is outside the allowed range: neighbouring planets overlap \
                          (planet tip diameter {:.1} mm >= centre spacing {:.1} mm)",
-                        f("planets"),
+                        paths.planets,
                         self.planets,
                         tip * 1e3,
                         chord * 1e3
@@ -266,11 +268,11 @@ impl StageParams {
             - 2.0 * self.normal_module * (1.25 - x_p);
         if self.planet_bearing.diameter >= d_root {
             out.push(at.problem(
-                &f("planet_bearing.diameter"),
+                &paths.planet_bearing.diameter.dotted(),
                 format!(
                     "{} = {} m is outside the allowed range: below the planet's root diameter {:.1} mm \
                      (the bearing must fit inside the planet)",
-                    f("planet_bearing.diameter"),
+                    paths.planet_bearing.diameter,
                     number(self.planet_bearing.diameter),
                     d_root * 1e3
                 ),
@@ -280,7 +282,7 @@ impl StageParams {
             && let Err(e) = kinematics::StageGeometry::new(self)
         {
             out.push(at.problem(
-                &f("sun_teeth"),
+                &paths.sun_teeth.dotted(),
                 format!("{stage}: the teeth cannot be cut as given: {e}"),
             ));
         }
