@@ -67,8 +67,6 @@ pub enum BearingMode {
     SelfConsistent,
 }
 
-not_set_by_value!(BearingMode, PlanetSupport);
-
 /// Planet support of both stages.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -79,6 +77,11 @@ pub enum PlanetSupport {
     /// Isotropic springs (`model.planet_spring_stiffness`, the paper's comparison model).
     Spring,
 }
+
+// Choices: read from the file's text, not set by a number (`Gearbox::set`).
+not_set_by_value!(BearingMode, PlanetSupport);
+
+// The ranges of the fields (the FMU's parameters take the same).
 
 pub const MASS: Range = Range {
     min: 1e-3,
