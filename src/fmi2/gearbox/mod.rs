@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod description;
+mod rows;
 pub mod simulation;
 pub mod variables;
 
