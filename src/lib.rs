@@ -19,6 +19,9 @@
     clippy::result_large_err,
     reason = "rich, cold-path error types that name every problem"
 )]
+// `unsafe` is allowed in two modules only: the FMU's C shell (fmi2::ffi) and the packager's
+// dlopen check (package::smoke); each allows it where it is declared.
+#![deny(unsafe_code)]
 
 #[cfg(feature = "tools")]
 pub mod cli;
@@ -29,6 +32,10 @@ pub mod model;
 pub mod package;
 pub mod propulsion;
 #[cfg(feature = "python")]
+#[allow(
+    unsafe_code,
+    reason = "pyo3's #[pyfunction] and #[pymodule] expand to unsafe glue; python.rs writes none"
+)]
 mod python;
 pub mod solve;
 #[cfg(feature = "tools")]

@@ -14,6 +14,7 @@
 
 pub mod chain;
 pub mod core;
+#[allow(unsafe_code, reason = "the C boundary of the FMU")]
 pub mod ffi;
 pub mod gearbox;
 pub mod partner;

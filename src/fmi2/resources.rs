@@ -94,9 +94,16 @@ impl Resources {
             return Resources::from_file(PARTNER_FILE, &text);
         }
         let text = read_file("gearbox parameter file", dir.join(GEARBOX_FILE))?;
-        let identifier = match std::fs::read_to_string(dir.join(IDENTIFIER_FILE)) {
-            Ok(id) => Some(id.trim().to_string()),
-            Err(_) => None,
+        // Optional; when present it is read like the others (a FIFO of that name is refused).
+        let identifier_file = dir.join(IDENTIFIER_FILE);
+        let identifier = if identifier_file.exists() {
+            Some(
+                read_file("model identifier file", identifier_file)?
+                    .trim()
+                    .to_string(),
+            )
+        } else {
+            None
         };
         Ok(Resources::Gearbox { text, identifier })
     }

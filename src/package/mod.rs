@@ -20,6 +20,7 @@
 
 pub mod documentation;
 pub mod elf;
+#[allow(unsafe_code, reason = "dlopen of the library the packager ships")]
 pub mod smoke;
 
 use crate::fmi2::core::description::valid_identifier;

@@ -5,11 +5,21 @@
 //! at the same time in the same binary, gives an instance the same name.
 #![allow(dead_code)]
 
-use std::sync::{Mutex, Once};
+use std::collections::HashMap;
+use std::sync::{Mutex, MutexGuard, Once};
 use std::thread::ThreadId;
 
+/// Messages by (test thread, instance name).
+type Messages = HashMap<(ThreadId, String), Vec<String>>;
+
+static LOG: Mutex<Option<Messages>> = Mutex::new(None);
+
+/// The messages (a test that panicked while it held them does not make them unusable).
+fn captured() -> MutexGuard<'static, Option<Messages>> {
+    LOG.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 struct Capture;
-static LOG: Mutex<Vec<(ThreadId, String, String)>> = Mutex::new(Vec::new());
 static CAPTURE: Capture = Capture;
 
 impl log::Log for Capture {
@@ -19,11 +29,11 @@ impl log::Log for Capture {
     fn log(&self, r: &log::Record) {
         // The shim logs from its module `logger`; other crates' records are not the FMU's.
         if r.module_path() == Some("logger") {
-            LOG.lock().unwrap().push((
-                std::thread::current().id(),
-                r.target().to_string(),
-                r.args().to_string(),
-            ));
+            captured()
+                .get_or_insert_with(HashMap::new)
+                .entry((std::thread::current().id(), r.target().to_string()))
+                .or_default()
+                .push(r.args().to_string());
         }
     }
     fn flush(&self) {}
@@ -40,11 +50,9 @@ pub fn install() {
 
 /// Messages logged so far, on this thread, by the instance called `name`.
 pub fn messages(name: &str) -> Vec<String> {
-    let me = std::thread::current().id();
-    LOG.lock()
-        .unwrap()
-        .iter()
-        .filter(|(thread, t, _)| *thread == me && t == name)
-        .map(|(_, _, m)| m.clone())
-        .collect()
+    let key = (std::thread::current().id(), name.to_string());
+    captured()
+        .as_ref()
+        .and_then(|m| m.get(&key).cloned())
+        .unwrap_or_default()
 }

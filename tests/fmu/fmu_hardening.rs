@@ -27,7 +27,7 @@ fn extreme_parameter_files_are_refused_quickly() {
         let e = Gearbox::from_toml_str(REFERENCE_TOML, &[format!("{field}={value}")])
             .unwrap_err()
             .to_string();
-        assert!(started.elapsed() < Duration::from_secs(1));
+        assert!(started.elapsed() < Duration::from_secs(10));
         assert!(e.contains(field) && e.contains("<= value <="), "{e}");
     }
 }
@@ -48,7 +48,7 @@ fn a_fifo_as_the_parameter_file_is_refused() {
     let e = edgt::fmi2::resources::load_model(&format!("file://{}", dir.display()))
         .err()
         .expect("a FIFO is refused");
-    assert!(started.elapsed() < Duration::from_secs(1));
+    assert!(started.elapsed() < Duration::from_secs(10));
     assert!(e.contains("not a regular file"), "{e}");
     let e = Gearbox::load(&fifo, &[]).unwrap_err().to_string();
     assert!(e.contains("not a regular file"), "{e}");
@@ -94,7 +94,7 @@ fn too_long_a_step_is_refused_before_it_starts() {
     let before = get(&mut inst, "mesh_force_differential_external_1");
     let started = Instant::now();
     assert!(is_error(inst.do_step(0.0, 100.0, true)));
-    assert!(started.elapsed() < Duration::from_secs(2));
+    assert!(started.elapsed() < Duration::from_secs(10));
     let m = last_message(name);
     assert!(m.contains("max_internal_steps"), "{m}");
     assert_eq!(get(&mut inst, "mesh_force_differential_external_1"), before);

@@ -36,7 +36,7 @@ pub fn last_message(name: &str) -> String {
 
 pub use crate::common::library;
 
-/// Packages `toml` into CARGO_TARGET_TMPDIR/fmu_importer/<tag>/.
+/// Packages `toml` into CARGO_TARGET_TMPDIR/fmu_tests/<tag>/.
 pub fn package(tag: &str, toml: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join("fmu_tests")

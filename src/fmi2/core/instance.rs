@@ -468,7 +468,7 @@ impl Instance {
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut Handle) -> Outcome {
         let state = FmuState::decode(bytes, self.guid(), self.model.layout())?;
         // Its fit to this model (sizes, ranges, integrator state) is checked by fmi2SetFMUstate.
-        // Deserialize always constructs a new state: the incoming *FMUstate may be uninitialised.
+        // Deserialize always makes a new state (the master's *FMUstate may be uninitialised).
         *slot = 0;
         self.states.store(slot, state)?;
         Ok(Done::Ok)

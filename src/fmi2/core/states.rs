@@ -1,10 +1,15 @@
-//! The FMU states one instance handed out. A state is handed to the master as an opaque handle:
-//! the address of its own allocation, which the registry owns. The registry never reads memory
-//! through a handle — it looks the handle up among the states it holds — so a freed, foreign or
-//! made-up pointer is recognised without being dereferenced, and nothing here needs `unsafe`.
+//! The FMU states one instance handed out. A state reaches the master as an opaque handle, a
+//! number drawn once per process and never again: the registry looks it up among the states it
+//! holds and never reads memory through it, so a freed, foreign (another instance's) or made-up
+//! pointer is refused, even when a new state has since been made, and nothing here needs
+//! `unsafe`.
 
 use super::fmustate::FmuState;
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The next handle, for every instance of the process (a handle names one state only).
+static NEXT_HANDLE: AtomicUsize = AtomicUsize::new(1);
 
 /// An `fmi2FMUstate` as a number; 0 is NULL.
 pub type Handle = usize;
@@ -32,8 +37,7 @@ pub enum RegistryError {
 /// fmi2FreeInstance frees everything the instance allocated).
 #[derive(Debug, Default)]
 pub struct Registry {
-    /// Boxed, so that a state's address — its handle — stays put while the map grows.
-    live: HashMap<Handle, Box<FmuState>>,
+    live: HashMap<Handle, FmuState>,
 }
 
 impl Registry {
@@ -44,7 +48,6 @@ impl Registry {
         }
         self.live
             .get(&handle)
-            .map(|b| &**b)
             .ok_or(RegistryError::NotLive { address: handle })
     }
 
@@ -52,15 +55,14 @@ impl Registry {
     /// names is overwritten (FMI 2.0: "*FMUstate points to a previously returned FMUstate").
     pub fn store(&mut self, slot: &mut Handle, state: FmuState) -> Result<(), RegistryError> {
         if *slot == 0 {
-            let boxed = Box::new(state);
-            let handle = &*boxed as *const FmuState as Handle;
-            self.live.insert(handle, boxed);
+            let handle = NEXT_HANDLE.fetch_add(1, Ordering::Relaxed);
+            self.live.insert(handle, state);
             *slot = handle;
             return Ok(());
         }
         match self.live.get_mut(slot) {
             Some(existing) => {
-                **existing = state;
+                *existing = state;
                 Ok(())
             }
             None => Err(RegistryError::SlotNotLive { address: *slot }),
@@ -78,13 +80,40 @@ impl Registry {
         *slot = 0;
         Ok(())
     }
+}
 
-    /// Number of live states.
-    pub fn len(&self) -> usize {
-        self.live.len()
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::core::state_machine::Mode;
+
+    fn state() -> FmuState {
+        FmuState::new("{guid}", 1, Mode::StepComplete, vec![1, 2, 3])
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.live.is_empty()
+    /// A freed handle stays refused after new states are made, and one instance does not
+    /// accept another's.
+    #[test]
+    fn handles_are_never_reused() {
+        let (mut a, mut b) = (Registry::default(), Registry::default());
+        let mut first = 0;
+        a.store(&mut first, state()).unwrap();
+        let freed = first;
+        a.free(&mut first).unwrap();
+        assert_eq!(first, 0);
+        let mut second = 0;
+        a.store(&mut second, state()).unwrap();
+        assert_ne!(second, freed);
+        assert_eq!(
+            a.borrow(freed).unwrap_err(),
+            RegistryError::NotLive { address: freed }
+        );
+        let mut theirs = 0;
+        b.store(&mut theirs, state()).unwrap();
+        assert!(a.borrow(theirs).is_err());
+        assert_eq!(a.borrow(0).unwrap_err(), RegistryError::Null);
+        let mut stale = freed;
+        assert!(a.free(&mut stale).is_err());
+        assert!(a.store(&mut stale, state()).is_err());
     }
 }

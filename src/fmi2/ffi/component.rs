@@ -1,21 +1,32 @@
-//! The `fmi2Component` pointer: a boxed `Instance` with a marker. Everything that turns the
-//! master's pointer back into the instance — and every panic into fmi2Fatal — is here; what the
-//! instance does is safe code in `core::instance`.
+//! The `fmi2Component` pointer: a boxed `Instance`. Everything that turns the master's pointer
+//! back into the instance — and every panic into fmi2Fatal — is here; what the instance does is
+//! safe code in `core::instance`. The live components of the process are kept by address, so a
+//! freed, foreign or made-up pointer is refused before it is dereferenced.
 
 use super::logger::MasterLogger;
 use super::types::*;
 use crate::fmi2::core::instance::{FmiError, Instance, Instantiation, Outcome};
 use crate::fmi2::core::state_machine::Call;
+use std::collections::HashSet;
 use std::ffi::CStr;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-
-/// Marks a live component (cleared on free), to catch some stale or foreign pointers.
-const COMPONENT_MAGIC: u64 = 0x4544_4754_494e_5354; // "EDGTINST"
+use std::sync::{Mutex, MutexGuard};
 
 /// What an `fmi2Component` points to.
 struct Component {
-    magic: u64,
     instance: Instance,
+}
+
+/// The addresses of the components this library handed out and has not freed.
+static LIVE: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
+
+/// The live set (a panic elsewhere while it was held does not make it unusable).
+fn live() -> MutexGuard<'static, Option<HashSet<usize>>> {
+    LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn is_live(c: fmi2Component) -> bool {
+    live().as_ref().is_some_and(|s| s.contains(&(c as usize)))
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
@@ -40,17 +51,15 @@ pub unsafe fn guard(
     call: Call,
     body: impl FnOnce(&mut Instance) -> Outcome,
 ) -> fmi2Status {
-    if c.is_null() {
+    // A pointer that is not a live component is refused unread (without a valid instance
+    // there is no logger to report to).
+    if c.is_null() || !is_live(c) {
         return fmi2Status::fmi2Error;
     }
     let ptr = c as *mut Component;
-    // SAFETY: per the contract above `ptr` points to a live Component; the marker catches some
-    // stale pointers (without a valid instance there is no logger to report to).
-    if unsafe { (*ptr).magic } != COMPONENT_MAGIC {
-        return fmi2Status::fmi2Error;
-    }
     let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: as above; the master calls one instance from one thread at a time.
+        // SAFETY: `ptr` is a live component (checked above, and only `free` ends one); the
+        // master calls one instance from one thread at a time.
         let inst = unsafe { &mut (*ptr).instance };
         inst.begin(call)?;
         body(inst)
@@ -67,22 +76,25 @@ pub unsafe fn guard(
     .unwrap_or(fmi2Status::fmi2Fatal)
 }
 
-/// fmi2FreeInstance.
+/// fmi2FreeInstance: a pointer that is not a live component is ignored.
 ///
 /// # Safety
 /// As `guard`.
 pub unsafe fn free(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let ptr = c as *mut Component;
-    // SAFETY: as `guard`; ownership returns to Rust exactly once (the marker is cleared).
-    unsafe {
-        if (*ptr).magic != COMPONENT_MAGIC {
-            return;
+    let was_live = {
+        let mut live = live();
+        let removed = live.as_mut().is_some_and(|s| s.remove(&(c as usize)));
+        // The set's memory goes with the last instance: nothing of it is left when the master
+        // unloads the library.
+        if live.as_ref().is_some_and(HashSet::is_empty) {
+            *live = None;
         }
-        (*ptr).magic = 0;
-        drop(Box::from_raw(ptr));
+        removed
+    };
+    if was_live {
+        // SAFETY: it was live, so it came from `Box::into_raw` in `instantiate_guarded`; it is
+        // no longer registered, so ownership returns to Rust exactly once.
+        drop(unsafe { Box::from_raw(c as *mut Component) });
     }
 }
 
@@ -139,10 +151,11 @@ pub unsafe fn instantiate_guarded(
         )
     }));
     match outcome {
-        Ok(Some(instance)) => Box::into_raw(Box::new(Component {
-            magic: COMPONENT_MAGIC,
-            instance,
-        })) as fmi2Component,
+        Ok(Some(instance)) => {
+            let c = Box::into_raw(Box::new(Component { instance })) as fmi2Component;
+            live().get_or_insert_with(HashSet::new).insert(c as usize);
+            c
+        }
         Ok(None) => std::ptr::null_mut(),
         Err(panic) => {
             let text = format!(

@@ -19,11 +19,23 @@ use crate::fmi2::resources::Resources;
 use std::ffi::CStr;
 use std::panic::catch_unwind;
 
+/// An array length no slice can have (more than `isize::MAX` bytes) is refused.
+fn check_length<T>(n: usize, what: &str) -> Result<(), FmiError> {
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        Err(FmiError::Rejected(format!(
+            "{what} has {n} elements, more than any array can hold"
+        )))
+    } else {
+        Ok(())
+    }
+}
+
 /// `n` values from the master; NULL is only allowed with n = 0.
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` readable values.
 unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], FmiError> {
+    check_length::<T>(n, what)?;
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
@@ -41,6 +53,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
 /// # Safety
 /// A non-NULL `p` must point to `n` writable values.
 unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], FmiError> {
+    check_length::<T>(n, what)?;
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -371,7 +384,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     unsafe {
         guard(c, Call::DeSerializeFMUstate, |i| {
             let bytes = slice_in(serializedState as *const u8, size, "serializedState")?;
-            with_slot(out(FMUstate, "FMUstate")?, |h| i.deserialize(bytes, h))
+            // *FMUstate may be uninitialised here: it is written, never read.
+            let slot = out(FMUstate, "FMUstate")?;
+            let mut handle = 0;
+            let outcome = i.deserialize(bytes, &mut handle);
+            if handle != 0 {
+                *slot = handle as fmi2FMUstate;
+            }
+            outcome
         })
     }
 }

@@ -47,6 +47,16 @@ pub const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
 pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
+// The safe instance reads these integers with its own names; they are the same numbers.
+const _: () = {
+    use crate::fmi2::core::instance::{CO_SIMULATION, status_kind};
+    assert!(FMI2_CO_SIMULATION == CO_SIMULATION);
+    assert!(FMI2_DO_STEP_STATUS == status_kind::DO_STEP_STATUS);
+    assert!(FMI2_PENDING_STATUS == status_kind::PENDING_STATUS);
+    assert!(FMI2_LAST_SUCCESSFUL_TIME == status_kind::LAST_SUCCESSFUL_TIME);
+    assert!(FMI2_TERMINATED == status_kind::TERMINATED);
+};
+
 /// `fmi2CallbackLogger`: C-variadic. Calling a variadic function pointer is stable Rust; the
 /// FMU always calls it with the format `"%s"` and one string argument.
 pub type fmi2CallbackLogger = Option<

@@ -900,3 +900,41 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         bearings: sys.planet_bearings.iter().map(|b| b.output_key()).collect(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every template word is filled in, for both shipped designs, and the rows of every block
+    /// appear in the table, in order.
+    #[test]
+    fn every_template_is_filled() {
+        for text in [
+            crate::model::params::REFERENCE_TOML,
+            include_str!("../../../gearboxes/marine2mw.toml"),
+        ] {
+            let gb = Gearbox::from_toml_str(text, &[]).unwrap();
+            let t = table(&gb).unwrap();
+            for v in &t.variables {
+                assert!(
+                    !v.name.contains(['{', '}']) && !v.description.contains(['{', '}']),
+                    "{}: {}",
+                    v.name,
+                    v.description
+                );
+            }
+            let planets = gb.differential.planets + gb.encased.planets;
+            assert!(
+                t.by_name(&format!("pin_radial_error_encased_{}", gb.encased.planets))
+                    .is_some()
+            );
+            assert_eq!(
+                t.variables
+                    .iter()
+                    .filter(|v| v.name.starts_with("pin_"))
+                    .count(),
+                2 * planets as usize
+            );
+        }
+    }
+}
