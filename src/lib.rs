@@ -21,6 +21,8 @@
 )]
 
 #[cfg(feature = "tools")]
+pub mod app;
+#[cfg(feature = "tools")]
 pub mod cli;
 pub mod fmi2;
 pub mod linalg;

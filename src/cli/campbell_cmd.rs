@@ -98,7 +98,7 @@ pub fn campbell(a: &CampbellArgs) -> Result<Output, Failure> {
         ..ModelConfig::default()
     };
     let mut c = diagram(&gb, &config, &speeds, power, a.orders)?;
-    if let Some(note) = super::commands::default_rating_note(&gb, a.power.is_none()) {
+    if let Some(note) = crate::app::default_rating_note(&gb, a.power.is_none()) {
         c.notes.insert(0, note);
     }
     if let Some(dir) = &a.out {

@@ -7,13 +7,11 @@
 
 mod campbell_cmd;
 mod commands;
-mod dynamics;
+mod dynamics_cmd;
 pub mod options;
 mod output;
 mod package_cmd;
 mod rate_cmd;
-mod simulate;
-mod steady;
 mod study_cmd;
 
 pub use output::{Failure, Output};
@@ -87,8 +85,8 @@ where
         Command::Static(args) => commands::statics(args),
         Command::Modes(args) => commands::modes(args),
         Command::Matrices(args) => commands::matrices(args),
-        Command::Steady(args) => steady::steady(args),
-        Command::Simulate(args) => simulate::simulate(args),
+        Command::Steady(args) => dynamics_cmd::steady(args),
+        Command::Simulate(args) => dynamics_cmd::simulate(args),
         Command::Package(args) => package_cmd::package(args),
         Command::Study(args) => study_cmd::study(args),
         Command::Campbell(args) => campbell_cmd::campbell(args),

@@ -252,9 +252,6 @@ pub struct SimulateArgs {
     /// Write the time histories (header row, SI units) to this CSV file
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// The --csv rows as little-endian f64 after the CSV header line (for the Python package)
-    #[arg(long, value_name = "FILE", hide = true, conflicts_with = "csv")]
-    pub history_raw: Option<PathBuf>,
     /// Interval between CSV rows [s] (default: every integrator step)
     #[arg(long, value_name = "S")]
     pub csv_interval: Option<f64>,

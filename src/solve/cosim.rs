@@ -150,6 +150,20 @@ impl Stepper {
         envelopes: Option<&[MeshEnvelope]>,
         mut observe: impl FnMut(&StepView),
     ) -> Result<(), SimError> {
+        self.step_while(h, envelopes, |view| {
+            observe(view);
+            true
+        })
+    }
+
+    /// Like [`Stepper::step`], `observe` deciding after every internal step whether to go on
+    /// (false: the step ends there with [`SimError::Interrupted`]).
+    pub fn step_while(
+        &mut self,
+        h: f64,
+        envelopes: Option<&[MeshEnvelope]>,
+        mut observe: impl FnMut(&StepView) -> bool,
+    ) -> Result<(), SimError> {
         let Stepper {
             sim,
             last_good,
@@ -166,8 +180,8 @@ impl Stepper {
         record.force_max.resize(meshes, f64::NEG_INFINITY);
         record.force_min.resize(meshes, f64::INFINITY);
         record.contact_loss = false;
-        let result = sim.advance(h, |view| {
-            observe(view);
+        let result = sim.advance_while(h, |view| {
+            let go_on = observe(view);
             let flank = loaded_flank(view.input_torque);
             for (j, &f) in view.mesh_forces.iter().enumerate() {
                 // The averaged model's mean force plus the steady state's excursions.
@@ -177,6 +191,7 @@ impl Stepper {
                 record.contact_loss |= hi * flank < 0.0 || lo * flank < 0.0;
             }
             last_good.take(view);
+            go_on
         });
         let (end_time, end_angles, end_forces) = match result {
             Ok(()) => (sim.time(), sim.shaft_angles(), sim.mesh_forces()),

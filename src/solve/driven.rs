@@ -30,6 +30,21 @@ pub fn run(
     window: HannWindow,
     mut on_step: impl FnMut(&StepView),
 ) -> Result<Measured, SimError> {
+    run_while(stepper, drive, t_end, window, |v| {
+        on_step(v);
+        true
+    })
+}
+
+/// Like [`run`], `on_step` deciding after every internal step whether to go on (false: the run
+/// stops there with [`SimError::Interrupted`]).
+pub fn run_while(
+    stepper: &mut Stepper,
+    drive: &Drive,
+    t_end: f64,
+    window: HannWindow,
+    mut on_step: impl FnMut(&StepView) -> bool,
+) -> Result<Measured, SimError> {
     let sim = stepper.sim();
     let mut acc = Accumulator::new(sim.system());
     let mut contact_loss = false;
@@ -45,7 +60,7 @@ pub fn run(
         stepper
             .sim_mut()
             .set_torque_ramps(td, tl + drive.propeller_torque(omega_out), rd, rl)?;
-        stepper.step(end - t, None, |v| {
+        stepper.step_while(end - t, None, |v| {
             if let Some(w) = window.weight(v.time) {
                 acc.add_at(v.mesh_forces, w, v.input_torque);
             }
@@ -53,7 +68,7 @@ pub fn run(
                 .system
                 .shaft_speeds(v.carrier_speed, v.velocity.as_slice())[0];
             speed_range = [speed_range[0].min(w), speed_range[1].max(w)];
-            on_step(v);
+            on_step(v)
         })?;
         contact_loss |= stepper.record.contact_loss;
         if end >= t_end {

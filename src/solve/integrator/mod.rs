@@ -159,6 +159,10 @@ pub enum SimError {
         number(*limit)
     )]
     Overspeed { time: f64, speed: f64, limit: f64 },
+    /// The observer of [`Simulator::advance_while`] stopped the run after the step ending at
+    /// `time`.
+    #[error("the run was interrupted at t = {} s", number(*time))]
+    Interrupted { time: f64 },
     /// A setting outside its range; `range` follows "the allowed range" (e.g. "0 < value < 1").
     #[error("{name} = {} is outside the allowed range {range}", number(*value))]
     OutOfRange {
@@ -222,6 +226,7 @@ impl SimError {
             SimError::Diverged { .. }
             | SimError::StepLimit { .. }
             | SimError::Overspeed { .. }
+            | SimError::Interrupted { .. }
             | SimError::Assembly(_)
             | SimError::Statics(_)
             | SimError::Modal(_) => false,
@@ -806,6 +811,20 @@ impl Simulator {
         duration: f64,
         mut observe: impl FnMut(&StepView),
     ) -> Result<(), SimError> {
+        self.advance_while(duration, |view| {
+            observe(view);
+            true
+        })
+    }
+
+    /// Like [`Simulator::advance`], `observe` deciding after every step whether to go on: when
+    /// it returns false the run stops there with [`SimError::Interrupted`] (the state is that
+    /// of the completed step).
+    pub fn advance_while(
+        &mut self,
+        duration: f64,
+        mut observe: impl FnMut(&StepView) -> bool,
+    ) -> Result<(), SimError> {
         if !(duration.is_finite() && duration > 0.0) {
             return Err(SimError::NotAllowed {
                 name: "step duration",
@@ -838,7 +857,7 @@ impl Simulator {
             };
             self.step_to(t, h)?;
             taken += 1;
-            observe(&StepView {
+            let go_on = observe(&StepView {
                 time: t,
                 system: &self.sys,
                 mesh_forces: self.core.mesh_forces(),
@@ -854,6 +873,9 @@ impl Simulator {
             });
             if k == steps {
                 return Ok(());
+            }
+            if !go_on {
+                return Err(SimError::Interrupted { time: t });
             }
             reassembled = false;
             if (self.settings.speed_mode == SpeedMode::Free || self.ramping())

@@ -1,34 +1,40 @@
 //! `steady`: periodic steady state by harmonic balance.
 
-use crate::cli::Failure;
-use crate::cli::commands::{operating_json, prepare};
-use crate::cli::dynamics::{
-    contact_loss, deviation, deviation_json, meshes_json, stability, summary_text,
-};
-use crate::cli::options::SteadyArgs;
-use crate::cli::output::Output;
+use super::dynamics::{contact_loss, deviation_json, meshes_json, stability, summary_text};
+use super::{Design, Failure, ModelOptions, Prepared, Report, operating_json, prepare};
 use crate::solve::harmonic::{self, HarmonicOrders};
+use crate::solve::metrics::Deviation;
 use serde_json::json;
 use std::fmt::Write as _;
 
-fn parse_orders(text: &str) -> Result<HarmonicOrders, Failure> {
-    let bad = || Failure {
-        message: format!("--harmonics '{text}' is not of the form P,Q with integers P, Q >= 1"),
-        status: 1,
-    };
-    let (p, q) = text.split_once(',').ok_or_else(bad)?;
-    let p: usize = p.trim().parse().map_err(|_| bad())?;
-    let q: usize = q.trim().parse().map_err(|_| bad())?;
-    if p == 0 || q == 0 {
-        return Err(bad());
-    }
-    Ok(HarmonicOrders { p, q })
+/// `edgt steady`: the periodic steady state of a design by harmonic balance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyRequest {
+    pub design: Design,
+    pub model: ModelOptions,
+    /// Retained response orders (P, Q) of the two mesh frequencies, each at least 1.
+    pub harmonics: (i64, i64),
+    pub deviation: Deviation,
 }
 
-pub fn steady(a: &SteadyArgs) -> Result<Output, Failure> {
-    let orders = parse_orders(&a.harmonics)?;
-    let def = deviation(a.deviation);
-    let p = prepare(&a.model)?;
+/// The orders (P, Q), each at least 1.
+pub fn harmonic_orders((p, q): (i64, i64)) -> Result<HarmonicOrders, Failure> {
+    let valid = |n: i64| usize::try_from(n).ok().filter(|&n| n >= 1);
+    match (valid(p), valid(q)) {
+        (Some(p), Some(q)) => Ok(HarmonicOrders { p, q }),
+        _ => Err(Failure {
+            message: format!(
+                "--harmonics '{p},{q}' is not of the form P,Q with integers P, Q >= 1"
+            ),
+            status: 1,
+        }),
+    }
+}
+
+pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
+    let orders = harmonic_orders(a.harmonics)?;
+    let def = a.deviation;
+    let p = prepare(&a.design, &a.model)?;
     let sys = &p.system;
     let an = stability(sys)?;
     let mut notes = sys.notes.clone();
@@ -40,7 +46,7 @@ pub fn steady(a: &SteadyArgs) -> Result<Output, Failure> {
             an.max_relative_growth
         );
         notes.push(msg.clone());
-        return Ok(Output {
+        return Ok(Report {
             text: format!("{msg}\n"),
             json: json!({
                 "stable": false, "meshes": null, "dynamic_deviation": null, "contact_loss": null,
@@ -159,7 +165,7 @@ pub fn steady(a: &SteadyArgs) -> Result<Output, Failure> {
         seconds * 1e3
     )
     .unwrap();
-    Ok(Output {
+    Ok(Report {
         text,
         json: json!({
             "stable": true,
@@ -241,7 +247,7 @@ fn stress_text(meshes: &serde_json::Value) -> String {
 fn with_stresses(
     mut meshes: serde_json::Value,
     stats: &[crate::solve::metrics::MeshStats],
-    p: &crate::cli::commands::Prepared,
+    p: &Prepared,
 ) -> serde_json::Value {
     use crate::model::stress::{Member, contact_stress, root_stress};
     use crate::model::{MeshKind, StageId};

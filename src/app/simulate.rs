@@ -1,13 +1,10 @@
 //! `simulate`: time integration from the static state, at a held speed or driven by torques
 //! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
 
-use crate::cli::Failure;
-use crate::cli::commands::{operating_json, prepare_at};
-use crate::cli::dynamics::{
-    contact_loss_note, deviation, deviation_json, meshes_json, stability, summary_text,
+use super::dynamics::{contact_loss_note, deviation_json, meshes_json, stability, summary_text};
+use super::{
+    Design, Failure, INTERRUPTED, ModelOptions, Progress, Report, operating_json, prepare_at,
 };
-use crate::cli::options::{MeshModelArg, SimulateArgs, SpeedModeArg};
-use crate::cli::output::Output;
 use crate::model::System;
 use crate::model::assembly::loaded_flank;
 use crate::model::dofs::THETA;
@@ -16,23 +13,106 @@ use crate::solve::cosim::Stepper;
 use crate::solve::drive::{Drive, Schedule};
 use crate::solve::driven::{self, Measured};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, StepView};
-use crate::solve::metrics::HannWindow;
+use crate::solve::metrics::{Deviation, HannWindow};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::io::Write as _;
+use std::path::PathBuf;
 
 fn fail(message: String) -> Failure {
     Failure { message, status: 1 }
 }
 
-struct CsvWriter {
-    out: std::io::BufWriter<std::fs::File>,
+/// `edgt simulate`: a time integration of a design from its static state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulateRequest {
+    pub design: Design,
+    /// The start's operating point and the model options (any finite speed: 0 from rest,
+    /// negative astern).
+    pub model: ModelOptions,
+    /// Simulated time [s]: the run covers [0, duration].
+    pub duration: f64,
+    /// Start of the summary window [s]; default: ten decay times of the slowest mode, at most
+    /// half the duration.
+    pub settle: Option<f64>,
+    pub steps_per_period: usize,
+    pub rho_inf: f64,
+    pub speed_mode: SpeedMode,
+    pub mesh_model: MeshModel,
+    pub deviation: Deviation,
+    /// Where the time histories go.
+    pub history: HistoryTarget,
+    /// Interval between history rows [s]; default: every integrator step.
+    pub history_interval: Option<f64>,
+    /// Constant torques [N·m] (default: the power at the speed, balanced load).
+    pub input_torque: Option<f64>,
+    pub load_torque: Option<f64>,
+    /// A torque schedule: CSV of time, input and load torque.
+    pub schedule: Option<PathBuf>,
+    /// Propeller law K of Q = K·ω|ω| on the output [N·m·s²/rad²].
+    pub propeller: f64,
+    pub control_interval: f64,
+    /// Free speed mode: the runaway limit [r/min]; default three times the rated input speed.
+    pub max_speed_rpm: Option<f64>,
+}
+
+impl SimulateRequest {
+    /// A run of `duration` seconds with the command line's defaults.
+    pub fn new(design: Design, duration: f64) -> SimulateRequest {
+        SimulateRequest {
+            design,
+            model: ModelOptions::default(),
+            duration,
+            settle: None,
+            steps_per_period: 16,
+            rho_inf: 0.9,
+            speed_mode: SpeedMode::Prescribed,
+            mesh_model: MeshModel::Resolved,
+            deviation: Deviation::Rms,
+            history: HistoryTarget::None,
+            history_interval: None,
+            input_torque: None,
+            load_torque: None,
+            schedule: None,
+            propeller: 0.0,
+            control_interval: 1e-4,
+            max_speed_rpm: None,
+        }
+    }
+}
+
+/// Where a simulation's time histories go.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HistoryTarget {
+    None,
+    /// A CSV file (header row, SI units), written while the run goes.
+    Csv(PathBuf),
+    /// Kept in memory and returned as the report's [`History`].
+    Columns,
+}
+
+/// Time histories: one column of samples per output, SI units (`time` [s], speeds [rad/s],
+/// torques [N·m], mesh forces [N], transmission errors [m], bearing forces [N]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct History {
+    pub names: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+/// Where the rows of the history go.
+enum Rows {
+    Csv {
+        out: std::io::BufWriter<std::fs::File>,
+        row: String,
+    },
+    Columns(Vec<Vec<f64>>),
+}
+
+struct HistoryWriter {
+    rows: Rows,
     interval: Option<f64>,
     next: f64,
-    /// Rows as little-endian f64 after the header line (`--history-raw`), else CSV text.
-    binary: bool,
     values: Vec<f64>,
-    row: String,
 }
 
 fn csv_header(sys: &System) -> String {
@@ -51,7 +131,7 @@ fn csv_header(sys: &System) -> String {
     h
 }
 
-impl CsvWriter {
+impl HistoryWriter {
     fn row(&mut self, v: &StepView) -> std::io::Result<()> {
         if !self.interval.is_none_or(|_| v.time + 1e-12 >= self.next) {
             return Ok(());
@@ -77,27 +157,31 @@ impl CsvWriter {
             x.extend([f.x, f.y]);
         }
         x.extend([v.input_torque, v.load_torque, sys.output_torque(q, rate)]);
-        if self.binary {
-            for value in x.iter() {
-                self.out.write_all(&value.to_le_bytes())?;
+        match &mut self.rows {
+            Rows::Columns(columns) => {
+                columns.resize_with(x.len(), Vec::new);
+                for (column, &value) in columns.iter_mut().zip(x.iter()) {
+                    column.push(value);
+                }
+                Ok(())
             }
-            return Ok(());
-        }
-        let r = &mut self.row;
-        r.clear();
-        for (k, value) in x.iter().enumerate() {
-            if k > 0 {
-                r.push(',');
+            Rows::Csv { out, row } => {
+                row.clear();
+                for (k, value) in x.iter().enumerate() {
+                    if k > 0 {
+                        row.push(',');
+                    }
+                    write!(row, "{value:.9e}").unwrap();
+                }
+                writeln!(out, "{row}")
             }
-            write!(r, "{value:.9e}").unwrap();
         }
-        writeln!(self.out, "{}", self.row)
     }
 }
 
 /// What drives the run: the schedule, or constant torques (input: --input-torque or --power at
 /// --speed; load: --load-torque, or balanced, i × input, without a propeller law and 0 with one).
-fn drive(a: &SimulateArgs, power_torque: Option<f64>, ratio: f64) -> Result<Drive, Failure> {
+fn drive(a: &SimulateRequest, power_torque: Option<f64>, ratio: f64) -> Result<Drive, Failure> {
     let schedule = a.schedule.as_deref().map(Schedule::load).transpose()?;
     if !(a.propeller.is_finite() && a.propeller >= 0.0) {
         return Err(fail(format!(
@@ -147,7 +231,12 @@ fn drive(a: &SimulateArgs, power_torque: Option<f64>, ratio: f64) -> Result<Driv
     })
 }
 
-pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
+/// Runs the simulation; `progress`, if given, hears the fraction of the simulated time done and
+/// may stop the run.
+pub fn simulate(
+    a: &SimulateRequest,
+    progress: Option<Progress<'_>>,
+) -> Result<(Report, Option<History>), Failure> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
         return Err(fail(format!(
             "--duration = {} is outside the allowed range: finite and > 0",
@@ -155,7 +244,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         )));
     }
     // Gearbox, ratio and options first (an assembly at zero torque), then the start torques.
-    let p0 = prepare_at(&a.model, Some((0.0, 0.0)))?;
+    let p0 = prepare_at(&a.design, &a.model, Some((0.0, 0.0)))?;
     let ratio = p0.system.ratios.overall;
     let input_speed = kinematics::rpm_to_rad_s(p0.speed_rpm);
     let power_torque = (input_speed != 0.0)
@@ -164,12 +253,13 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     let drive = drive(a, power_torque, ratio)?;
     let ([td0, tl0], _) = drive.base(0.0);
     let p = prepare_at(
+        &a.design,
         &a.model,
         Some((td0, tl0 + drive.propeller_torque(input_speed / ratio))),
     )?;
-    let def = deviation(a.deviation);
-    let free = a.speed_mode == SpeedModeArg::Free;
-    if let Some(v) = a.max_speed
+    let def = a.deviation;
+    let free = a.speed_mode == SpeedMode::Free;
+    if let Some(v) = a.max_speed_rpm
         && !(v.is_finite() && v > 0.0 && free)
     {
         if !free {
@@ -188,15 +278,8 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     let settings = Settings {
         steps_per_period: a.steps_per_period,
         rho_inf: a.rho_inf,
-        speed_mode: if free {
-            SpeedMode::Free
-        } else {
-            SpeedMode::Prescribed
-        },
-        mesh_model: match a.mesh_model {
-            MeshModelArg::Resolved => MeshModel::Resolved,
-            MeshModelArg::Averaged => MeshModel::Averaged,
-        },
+        speed_mode: a.speed_mode,
+        mesh_model: a.mesh_model,
         ..Settings::default()
     };
     let mut notes = p.system.notes.clone();
@@ -229,7 +312,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     };
     if free {
         let limit = a
-            .max_speed
+            .max_speed_rpm
             .unwrap_or(3.0 * p.gearbox.rating().input_speed_rpm);
         let start = p.operating_point.input_speed.abs() * 30.0 / std::f64::consts::PI;
         if start > limit {
@@ -242,28 +325,26 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     }
     let sim = Simulator::new(&p.gearbox, &p.config, settings, &p.operating_point)?;
     let sys = sim.system().clone();
-    let target = match (&a.csv, &a.history_raw) {
-        (Some(path), _) => Some((path, false)),
-        (None, Some(path)) => Some((path, true)),
-        (None, None) => None,
-    };
-    let mut csv = match target {
-        Some((path, binary)) => {
+    let mut history = match &a.history {
+        HistoryTarget::None => None,
+        HistoryTarget::Csv(path) => {
             let file = std::fs::File::create(path)
                 .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
             let mut out = std::io::BufWriter::new(file);
             writeln!(out, "{}", csv_header(&sys)).map_err(|e| e.to_string())?;
-            Some(CsvWriter {
+            Some(Rows::Csv {
                 out,
-                interval: a.csv_interval,
-                next: 0.0,
-                binary,
-                values: Vec::new(),
                 row: String::new(),
             })
         }
-        None => None,
-    };
+        HistoryTarget::Columns => Some(Rows::Columns(Vec::new())),
+    }
+    .map(|rows| HistoryWriter {
+        rows,
+        interval: a.history_interval,
+        next: 0.0,
+        values: Vec::new(),
+    });
     let window = HannWindow {
         start: settle,
         length: a.duration - settle,
@@ -272,21 +353,47 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     let (steps, h) = sim.step_plan(a.duration);
     let start = std::time::Instant::now();
     let mut stepper = Stepper::new(sim);
-    let result = driven::run(&mut stepper, &drive, a.duration, window, |v| {
-        if let Some(c) = csv.as_mut()
+    let mut progress = progress.map(|report| Reporter::new(report, a.duration));
+    let result = driven::run_while(&mut stepper, &drive, a.duration, window, |v| {
+        if let Some(c) = history.as_mut()
             && let Err(e) = c.row(v)
         {
             io_error.get_or_insert(e.to_string());
         }
+        progress.as_mut().is_none_or(|p| p.step(v.time))
     });
     let sim = stepper.into_simulator();
     let seconds = start.elapsed().as_secs_f64();
-    if let Some(c) = csv.as_mut() {
-        c.out.flush().map_err(|e| e.to_string())?;
+    if let Some(HistoryWriter {
+        rows: Rows::Csv { out, .. },
+        ..
+    }) = history.as_mut()
+    {
+        out.flush().map_err(|e| e.to_string())?;
     }
     if let Some(e) = io_error {
         return Err(e.into());
     }
+    if let Err(SimError::Interrupted { time }) = result {
+        return Err(Failure {
+            message: format!("the simulation was interrupted at t = {time:.6} s"),
+            status: INTERRUPTED,
+        });
+    }
+    if let Some(p) = progress.as_mut() {
+        p.finish();
+    }
+    let history = history.and_then(|h| match h.rows {
+        Rows::Columns(columns) => Some(History {
+            names: csv_header(&sys).split(',').map(str::to_string).collect(),
+            columns: if columns.is_empty() {
+                vec![Vec::new(); csv_header(&sys).split(',').count()]
+            } else {
+                columns
+            },
+        }),
+        Rows::Csv { .. } => None,
+    });
     if let Err(SimError::Diverged { time }) = result {
         let msg = if free {
             format!(
@@ -297,12 +404,15 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
             format!("the response diverged at t = {time:.6} s: unstable operating point")
         };
         notes.push(msg.clone());
-        return Ok(Output {
-            text: format!("{msg}\n"),
-            json: json!({"error": msg, "diverged_at": time, "stable": false, "notes": notes}),
-            notes,
-            status: 3,
-        });
+        return Ok((
+            Report {
+                text: format!("{msg}\n"),
+                json: json!({"error": msg, "diverged_at": time, "stable": false, "notes": notes}),
+                notes,
+                status: 3,
+            },
+            None,
+        ));
     }
     let Measured {
         mut stats,
@@ -312,7 +422,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
     // A free-speed runaway is no result: refuse it as the FMU's max_speed does.
     if free {
-        let max_speed_rpm = a.max_speed;
+        let max_speed_rpm = a.max_speed_rpm;
         let limit = max_speed_rpm.unwrap_or(3.0 * p.gearbox.rating().input_speed_rpm);
         let reached = rpm(speed_range[0]).abs().max(rpm(speed_range[1]).abs());
         if reached > limit {
@@ -321,14 +431,17 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
                  runaway of the free-speed train (the input and load torques do not balance)"
             );
             notes.push(msg.clone());
-            return Ok(Output {
-                text: format!("{msg}\n"),
-                json: json!({"error": msg, "stable": false, "max_speed_rpm": limit,
-                             "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
-                             "notes": notes}),
-                notes,
-                status: 3,
-            });
+            return Ok((
+                Report {
+                    text: format!("{msg}\n"),
+                    json: json!({"error": msg, "stable": false, "max_speed_rpm": limit,
+                                 "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
+                                 "notes": notes}),
+                    notes,
+                    status: 3,
+                },
+                None,
+            ));
         }
     }
     if settings.mesh_model == MeshModel::Averaged {
@@ -367,7 +480,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         a.duration / seconds
     )
     .unwrap();
-    Ok(Output {
+    let report = Report {
         text,
         json: json!({
             "stable": true,
@@ -400,7 +513,41 @@ pub fn simulate(a: &SimulateArgs) -> Result<Output, Failure> {
         }),
         notes,
         status: 0,
-    })
+    };
+    Ok((report, history))
+}
+
+/// Reports the fraction of the simulated time done, every hundredth of the duration.
+struct Reporter<'a> {
+    report: Progress<'a>,
+    duration: f64,
+    next: f64,
+}
+
+impl<'a> Reporter<'a> {
+    const STEP: f64 = 0.01;
+
+    fn new(report: Progress<'a>, duration: f64) -> Self {
+        Reporter {
+            report,
+            duration,
+            next: Self::STEP,
+        }
+    }
+
+    /// After the step that reached `time`: whether to go on.
+    fn step(&mut self, time: f64) -> bool {
+        let done = time / self.duration;
+        if done < self.next || done >= 1.0 {
+            return true;
+        }
+        self.next = (done / Self::STEP).floor() * Self::STEP + Self::STEP;
+        (self.report)(done)
+    }
+
+    fn finish(&mut self) {
+        (self.report)(1.0);
+    }
 }
 
 /// Harmonic-balance mesh statistics at the simulator's final speed and torques (stable points

@@ -3,20 +3,11 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
-use crate::cli::Failure;
-use crate::cli::options::DeviationArg;
+use super::Failure;
 use crate::model::{System, modes};
 use crate::solve::metrics::{self, Deviation, GROUPS, MeshStats};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
-
-pub fn deviation(d: DeviationArg) -> Deviation {
-    match d {
-        DeviationArg::Rms => Deviation::Rms,
-        DeviationArg::MeanAbs => Deviation::MeanAbs,
-        DeviationArg::Absolute => Deviation::Absolute,
-    }
-}
 
 pub fn meshes_json(stats: &[MeshStats]) -> Value {
     Value::Array(

@@ -1,0 +1,220 @@
+//! `modes` and `matrices`: natural frequencies, damped roots and mode classes; the assembled
+//! system.
+
+use super::{Design, Failure, ModelOptions, Report, fixed, operating_json, prepare};
+use crate::model::{StageId, System, modes};
+use nalgebra::{DMatrix, DVector};
+use serde_json::{Value, json};
+use std::fmt::Write;
+
+/// `edgt modes`: the modal analysis of a design at an operating point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModesRequest {
+    pub design: Design,
+    pub model: ModelOptions,
+}
+
+/// `edgt matrices`: the assembled system of a design at an operating point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatricesRequest {
+    pub design: Design,
+    pub model: ModelOptions,
+}
+
+fn mat(m: &DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|i| json!((0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<f64>>()))
+            .collect(),
+    )
+}
+
+fn vec(v: &DVector<f64>) -> Value {
+    json!(v.iter().copied().collect::<Vec<f64>>())
+}
+
+/// A class's dominant members as `[{member, share}]`.
+fn dominant_json(c: &modes::ModeClass) -> Vec<Value> {
+    c.dominant
+        .iter()
+        .map(|(n, share)| json!({"member": n, "share": share}))
+        .collect()
+}
+
+pub fn modes(a: &ModesRequest) -> Result<Report, Failure> {
+    let p = prepare(&a.design, &a.model)?;
+    let s = &p.system;
+    let an = modes::analyse(s)?;
+    let freqs: Vec<f64> = an.undamped.iter().map(|m| m.frequency_hz).collect();
+    let damped: Vec<Value> = an
+        .damped
+        .iter()
+        .map(|r| {
+            json!({
+                "frequency_hz": r.frequency_hz, "natural_frequency_hz": r.natural_frequency_hz,
+                "damping_ratio": r.damping_ratio, "real": r.eigenvalue.re, "imag": r.eigenvalue.im,
+            })
+        })
+        .collect();
+    let classes: Vec<modes::ModeClass> = an
+        .undamped
+        .iter()
+        .map(|m| modes::classify(s, &m.shape, m.frequency_hz))
+        .collect();
+    // Damped roots apart by kind, each list sorted by the value it prints; the oscillatory ones
+    // with their shapes' classes.
+    let oscillatory = modes::damped_modes(s, &an)?;
+    let rigid_root = |r: &modes::DampedRoot| r.natural_frequency_hz <= modes::RIGID_ROOT_HZ;
+    let mut overdamped: Vec<&modes::DampedRoot> = an
+        .damped
+        .iter()
+        .filter(|r| !modes::is_oscillatory(r) && !rigid_root(r))
+        .collect();
+    overdamped.sort_by(|a, b| a.natural_frequency_hz.total_cmp(&b.natural_frequency_hz));
+    let rigid = an.damped.iter().filter(|r| rigid_root(r)).count();
+    let mut text = String::new();
+    writeln!(
+        text,
+        "{} DOF; undamped natural frequencies [Hz] (M, mean K), sorted; class from the kinetic energy \
+         (rotational / translational: central members; planet: only planets move):",
+        s.dof()
+    )
+    .unwrap();
+    for (k, (m, c)) in an.undamped.iter().zip(&classes).enumerate() {
+        let dominant: Vec<String> = c
+            .dominant
+            .iter()
+            .map(|(name, share)| format!("{name} {:.0} %", 100.0 * share))
+            .collect();
+        writeln!(
+            text,
+            "  {:>3} {:>12}  arg(w^2) {:>8} deg  {:<13} {}",
+            k + 1,
+            fixed(m.frequency_hz, 3),
+            fixed(m.arg_omega2_deg, 3),
+            c.class,
+            dominant.join(", ")
+        )
+        .unwrap();
+    }
+    writeln!(
+        text,
+        "damped oscillatory roots (C, G, cross-coupled bearings), sorted by damped frequency; class \
+         from the kinetic energy of the damped shape:\n  \
+         damped [Hz]  natural [Hz]  damping ratio  class"
+    )
+    .unwrap();
+    for m in &oscillatory {
+        let r = &m.root;
+        writeln!(
+            text,
+            "  {:>11} {:>13} {:>14}  {}",
+            fixed(r.frequency_hz, 3),
+            fixed(r.natural_frequency_hz, 3),
+            fixed(r.damping_ratio, 5),
+            m.class.class
+        )
+        .unwrap();
+    }
+    writeln!(
+        text,
+        "overdamped (real) roots: {}; |lambda|/2pi [Hz]: {}",
+        overdamped.len(),
+        overdamped
+            .iter()
+            .map(|r| fixed(r.natural_frequency_hz, 3))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+    .unwrap();
+    if rigid > 0 {
+        writeln!(text, "rigid-body roots (lambda = 0): {rigid}").unwrap();
+    }
+    writeln!(text, "unstable: {}", an.unstable).unwrap();
+    let mut notes = s.notes.clone();
+    if an.unstable {
+        notes.push(format!(
+            "unstable: an eigenvalue has Re(lambda) = {:.3e} |lambda| > {:.0e} |lambda|",
+            an.max_relative_growth,
+            modes::INSTABILITY_THRESHOLD
+        ));
+    }
+    Ok(Report {
+        text,
+        json: json!({
+            "dof": s.dof(),
+            "dof_names": s.layout.names,
+            "frequencies_hz": freqs,
+            "arg_omega2_deg": an.undamped.iter().map(|m| m.arg_omega2_deg).collect::<Vec<f64>>(),
+            "mode_shapes": an.undamped.iter().map(|m| vec(&m.shape)).collect::<Vec<Value>>(),
+            "mode_classes": classes.iter().map(|c| json!({
+                "class": c.class, "dominant": dominant_json(c),
+            })).collect::<Vec<Value>>(),
+            "damped": damped,
+            "damped_oscillatory": oscillatory.iter().map(|m| json!({
+                "frequency_hz": m.root.frequency_hz, "natural_frequency_hz": m.root.natural_frequency_hz,
+                "damping_ratio": m.root.damping_ratio, "class": m.class.class,
+                "dominant": dominant_json(&m.class),
+            })).collect::<Vec<Value>>(),
+            "damped_overdamped": overdamped.iter().map(|r| json!({
+                "natural_frequency_hz": r.natural_frequency_hz, "real": r.eigenvalue.re,
+            })).collect::<Vec<Value>>(),
+            "rigid_body_roots": rigid,
+            "unstable": an.unstable,
+            "max_relative_growth": an.max_relative_growth,
+            "gyroscopic": s.config.gyroscopic,
+            "operating_point": operating_json(&p),
+            "notes": s.notes,
+        }),
+        notes,
+        status: 0,
+    })
+}
+
+pub fn matrices(a: &MatricesRequest) -> Result<Report, Failure> {
+    let p = prepare(&a.design, &a.model)?;
+    let s = &p.system;
+    let meshes: Vec<Value> = s
+        .meshes
+        .iter()
+        .map(|m| {
+            json!({
+                "name": m.name, "stage": m.stage.as_str(), "kind": m.kind.as_str(), "planet": m.planet,
+                "w": vec(&m.w), "k0": m.k0, "fourier_a": m.series.a, "fourier_b": m.series.b,
+                "phase": m.phase, "frequency_hz": m.frequency_hz, "error_amplitude": m.error_amplitude,
+                "error_phase": m.error_phase, "damping": m.damping, "cos_base_helix": m.cos_base_helix, "flank": m.flank,
+                "static_force": m.static_force,
+            })
+        })
+        .collect();
+    let text = format!(
+        "{} DOF, {} meshes; use --json for the matrices\n{}\n",
+        s.dof(),
+        s.meshes.len(),
+        System::conventions()
+    );
+    let stages = StageId::ALL;
+    Ok(Report {
+        text,
+        json: json!({
+            "dof": s.dof(),
+            "dof_names": s.layout.names,
+            "dof_units": s.layout.units,
+            "M": mat(&s.mass),
+            "C": mat(&s.damping),
+            "G": mat(&s.gyroscopic),
+            "K": mat(&s.stiffness),
+            "F": vec(&s.force),
+            "rigid_body": vec(&s.rigid_body),
+            "meshes": meshes,
+            "static_mesh_force": {
+                stages[0].as_str(): s.static_mesh_force[0], stages[1].as_str(): s.static_mesh_force[1]
+            },
+            "operating_point": operating_json(&p),
+            "conventions": System::conventions(),
+            "notes": s.notes,
+        }),
+        notes: s.notes.clone(),
+        status: 0,
+    })
+}
