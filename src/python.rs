@@ -1,13 +1,21 @@
 //! The Python extension module `edgt._native` (feature `python`, built by maturin from
-//! pyproject.toml): the command line's entry point and the chunked study runs. The `edgt` Python
-//! package (python/edgt) builds the user-facing API on these, so its results are the CLI's.
+//! pyproject.toml): the application's requests (`crate::app`) built from keyword arguments,
+//! the command line's entry point and the chunked study runs. The `edgt` Python package
+//! (python/edgt) builds the user-facing API on these; its results are the reports the command
+//! line renders.
 //!
 //! Every function releases the GIL while it computes and turns a panic into a Python
-//! `RuntimeError` instead of aborting the interpreter.
+//! `RuntimeError` instead of aborting the interpreter. A long run re-acquires the GIL briefly
+//! every hundredth of its way to call the progress callback and to let Ctrl-C interrupt it.
 
+use crate::app::{self, Design, HistoryTarget, ModelOptions, Report};
+use crate::model::{CarrierSupport, PlanetSupport};
+use crate::solve::integrator::{MeshModel, SpeedMode};
+use crate::solve::metrics::Deviation;
 use crate::study::{self, Study};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
 use std::path::Path;
 
 /// Runs `f` without the GIL; a panic becomes a RuntimeError.
@@ -167,11 +175,380 @@ fn study_header() -> String {
     study::csv::COLUMNS.join(",")
 }
 
+/// The keyword arguments of a request, read by their Python names; a value of the wrong type
+/// is refused by name.
+struct Arguments<'a, 'py> {
+    dict: &'a Bound<'py, PyDict>,
+}
+
+impl<'py> Arguments<'_, 'py> {
+    fn get(&self, name: &str) -> Result<Option<Bound<'py, PyAny>>, String> {
+        let value = self.dict.get_item(name).map_err(|e| e.to_string())?;
+        Ok(value.filter(|v| !v.is_none()))
+    }
+
+    fn refuse(name: &str, value: &Bound<'py, PyAny>, wanted: &str) -> String {
+        let shown = value
+            .repr()
+            .map(|r| r.to_string())
+            .unwrap_or_else(|_| "?".into());
+        format!("{name} = {shown} is outside the allowed range: {wanted}")
+    }
+
+    fn number(&self, name: &str) -> Result<Option<f64>, String> {
+        self.get(name)?
+            .map(|v| {
+                if v.is_instance_of::<pyo3::types::PyBool>() {
+                    return Err(Self::refuse(name, &v, "a number"));
+                }
+                v.extract::<f64>()
+                    .map_err(|_| Self::refuse(name, &v, "a number"))
+            })
+            .transpose()
+    }
+
+    fn integer(&self, name: &str) -> Result<Option<i64>, String> {
+        self.get(name)?
+            .map(|v| {
+                if v.is_instance_of::<pyo3::types::PyBool>() {
+                    return Err(Self::refuse(name, &v, "an integer"));
+                }
+                v.extract::<i64>()
+                    .map_err(|_| Self::refuse(name, &v, "an integer"))
+            })
+            .transpose()
+    }
+
+    fn flag(&self, name: &str) -> Result<Option<bool>, String> {
+        self.get(name)?
+            .map(|v| {
+                v.extract::<bool>()
+                    .map_err(|_| Self::refuse(name, &v, "True or False (a bool, not a string)"))
+            })
+            .transpose()
+    }
+
+    fn text(&self, name: &str) -> Result<Option<String>, String> {
+        self.get(name)?
+            .map(|v| {
+                v.extract::<String>()
+                    .map_err(|_| Self::refuse(name, &v, "a string"))
+            })
+            .transpose()
+    }
+
+    /// One of `choices` (by its name), if given.
+    fn choice<T: Copy>(&self, name: &str, choices: &[(&str, T)]) -> Result<Option<T>, String> {
+        let Some(word) = self.text(name)? else {
+            return Ok(None);
+        };
+        choices
+            .iter()
+            .find(|(n, _)| *n == word)
+            .map(|&(_, v)| Some(v))
+            .ok_or_else(|| {
+                let names: Vec<&str> = choices.iter().map(|(n, _)| *n).collect();
+                format!(
+                    "{name} = '{word}' is not one of the allowed values: {}",
+                    names.join(", ")
+                )
+            })
+    }
+
+    fn model(&self) -> Result<ModelOptions, String> {
+        let supports = [
+            ("journal", PlanetSupport::Journal),
+            ("spring", PlanetSupport::Spring),
+        ];
+        let carriers = [
+            ("journal", CarrierSupport::Journal),
+            ("spring", CarrierSupport::Spring),
+        ];
+        let defaults = ModelOptions::default();
+        Ok(ModelOptions {
+            speed_rpm: self.number("speed_rpm")?,
+            power_kw: self.number("power_kw")?,
+            planet_support: self.choice("bearing", &supports)?,
+            carrier_support: self
+                .choice("carrier_bearing", &carriers)?
+                .unwrap_or(defaults.carrier_support),
+            gyroscopic: self.flag("gyroscopic")?.unwrap_or(defaults.gyroscopic),
+            input_inertia: self
+                .number("input_inertia")?
+                .unwrap_or(defaults.input_inertia),
+            output_inertia: self
+                .number("output_inertia")?
+                .unwrap_or(defaults.output_inertia),
+        })
+    }
+
+    fn deviation(&self) -> Result<Option<Deviation>, String> {
+        self.choice(
+            "deviation",
+            &[
+                ("rms", Deviation::Rms),
+                ("mean-abs", Deviation::MeanAbs),
+                ("absolute", Deviation::Absolute),
+            ],
+        )
+    }
+}
+
+/// What a request gives Python: (status, JSON text, text, notes, error, history), the history
+/// as (column names, the columns' samples as little-endian f64, column after column).
+type Answer = (
+    u8,
+    Option<String>,
+    String,
+    Vec<String>,
+    Option<String>,
+    Option<(Vec<String>, Vec<u8>)>,
+);
+
+/// [`Answer`] with the history's samples as Python `bytes`.
+type PyAnswer = (
+    u8,
+    Option<String>,
+    String,
+    Vec<String>,
+    Option<String>,
+    Option<(Vec<String>, Py<PyBytes>)>,
+);
+
+fn answer(outcome: Result<(Report, Option<app::History>), app::Failure>) -> Answer {
+    match outcome {
+        Ok((report, history)) => (
+            report.status,
+            Some(report.json.to_string()),
+            report.text,
+            report.notes,
+            None,
+            history.map(|h| {
+                let bytes = h
+                    .columns
+                    .iter()
+                    .flatten()
+                    .flat_map(|v| v.to_le_bytes())
+                    .collect();
+                (h.names, bytes)
+            }),
+        ),
+        Err(f) => (
+            f.status,
+            Some(serde_json::json!({ "error": f.message }).to_string()),
+            String::new(),
+            vec![],
+            Some(f.message),
+            None,
+        ),
+    }
+}
+
+/// A request built from Python's arguments.
+enum Request {
+    Statics(app::StaticsRequest),
+    Modes(app::ModesRequest),
+    Matrices(app::MatricesRequest),
+    Steady(app::SteadyRequest),
+    Simulate(Box<app::SimulateRequest>),
+    Campbell(app::CampbellRequest),
+}
+
+fn request(command: &str, design: Design, args: &Arguments) -> Result<Request, String> {
+    if command == "campbell" {
+        return campbell_request(design, args).map(Request::Campbell);
+    }
+    let model = args.model()?;
+    Ok(match command {
+        "static" => Request::Statics(app::StaticsRequest {
+            design,
+            model,
+            explain: false,
+        }),
+        "modes" => Request::Modes(app::ModesRequest { design, model }),
+        "matrices" => Request::Matrices(app::MatricesRequest { design, model }),
+        "steady" => {
+            let harmonics = match args.get("harmonics")? {
+                None => (8, 8),
+                Some(v) => v.extract::<(i64, i64)>().map_err(|_| {
+                    Arguments::refuse("harmonics", &v, "two integers (P, Q), each >= 1")
+                })?,
+            };
+            Request::Steady(app::SteadyRequest {
+                design,
+                model,
+                harmonics,
+                deviation: args.deviation()?.unwrap_or_default(),
+            })
+        }
+        "simulate" => {
+            let duration = args.number("duration")?.unwrap_or(0.05);
+            let mut r = app::SimulateRequest::new(design, duration);
+            r.model = model;
+            r.settle = args.number("settle")?;
+            if let Some(n) = args.integer("steps_per_period")? {
+                r.steps_per_period = usize::try_from(n).map_err(|_| {
+                    format!("steps_per_period = {n} is outside the allowed range: at least 1")
+                })?;
+            }
+            r.rho_inf = args.number("rho_inf")?.unwrap_or(r.rho_inf);
+            r.speed_mode = args
+                .choice(
+                    "speed_mode",
+                    &[
+                        ("prescribed", SpeedMode::Prescribed),
+                        ("free", SpeedMode::Free),
+                    ],
+                )?
+                .unwrap_or(r.speed_mode);
+            r.mesh_model = args
+                .choice(
+                    "mesh_model",
+                    &[
+                        ("resolved", MeshModel::Resolved),
+                        ("averaged", MeshModel::Averaged),
+                    ],
+                )?
+                .unwrap_or(r.mesh_model);
+            r.deviation = args.deviation()?.unwrap_or(r.deviation);
+            if args.flag("history")?.unwrap_or(true) {
+                r.history = HistoryTarget::Columns;
+            }
+            r.history_interval = args.number("history_interval")?;
+            r.input_torque = args.number("input_torque")?;
+            r.load_torque = args.number("load_torque")?;
+            r.schedule = args.text("schedule")?.map(Into::into);
+            r.propeller = args.number("propeller")?.unwrap_or(r.propeller);
+            r.control_interval = args
+                .number("control_interval")?
+                .unwrap_or(r.control_interval);
+            r.max_speed_rpm = args.number("max_speed_rpm")?;
+            Request::Simulate(Box::new(r))
+        }
+        other => return Err(format!("no analysis named {other:?}")),
+    })
+}
+
+/// `campbell`'s arguments: `speeds_rpm` (from, to, step), `power_kw`, `bearing`, `orders`,
+/// `out`.
+fn campbell_request(design: Design, args: &Arguments) -> Result<app::CampbellRequest, String> {
+    let grid = match args.get("speeds_rpm")? {
+        None => "500:6000:25".to_string(),
+        Some(v) => {
+            let (from, to, step) = v.extract::<(f64, f64, f64)>().map_err(|_| {
+                Arguments::refuse("speeds_rpm", &v, "three numbers (from, to, step) [r/min]")
+            })?;
+            // The grid's own syntax: Rust's shortest round-trip text of each number.
+            format!("{from}:{to}:{step}")
+        }
+    };
+    let orders = args.integer("orders")?.unwrap_or(3);
+    Ok(app::CampbellRequest {
+        design,
+        speeds_rpm: app::speed_grid(&grid).map_err(|f| f.message)?,
+        power_kw: args.number("power_kw")?,
+        planet_support: args.choice(
+            "bearing",
+            &[
+                ("journal", PlanetSupport::Journal),
+                ("spring", PlanetSupport::Spring),
+            ],
+        )?,
+        orders: usize::try_from(orders)
+            .map_err(|_| format!("orders = {orders} is outside the allowed range 1 to 10"))?,
+        out: args.text("out")?.map(Into::into),
+    })
+}
+
+/// The progress callback of a run under Python: every call re-acquires the GIL, lets Python
+/// handle its signals (Ctrl-C) and calls `callback`; an exception stops the run and is kept in
+/// `raised` to be raised when the run is over.
+fn python_progress(
+    callback: Option<Py<PyAny>>,
+    raised: &mut Option<PyErr>,
+) -> impl FnMut(f64) -> bool + '_ {
+    move |fraction| {
+        if raised.is_some() {
+            return false;
+        }
+        let outcome = Python::attach(|py| -> PyResult<()> {
+            py.check_signals()?;
+            if let Some(cb) = &callback {
+                cb.call1(py, (fraction,))?;
+            }
+            Ok(())
+        });
+        match outcome {
+            Ok(()) => true,
+            Err(e) => {
+                *raised = Some(e);
+                false
+            }
+        }
+    }
+}
+
+/// run(command, design_text, overrides, arguments, progress=None) -> (status, json, text,
+/// notes, error, history)
+///
+/// Runs one analysis ("static", "modes", "matrices", "steady", "simulate", "campbell") of the
+/// design given
+/// as a gearbox file's text and its overrides (`path=value`), with the keyword arguments of
+/// the Python API in `arguments`. `progress` (a callable, for `simulate` and `campbell`) is called with the
+/// fraction done; an exception it raises (or Ctrl-C) stops the run and is raised here, the
+/// partial result discarded. `history` is (column names, little-endian f64 bytes, column after
+/// column) for a simulation that keeps its histories, else None.
+#[pyfunction]
+#[pyo3(signature = (command, design_text, overrides, arguments, progress=None))]
+fn run(
+    py: Python<'_>,
+    command: &str,
+    design_text: String,
+    overrides: Vec<String>,
+    arguments: &Bound<'_, PyDict>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PyAnswer> {
+    let design = Design::text(design_text).with_overrides(overrides);
+    let request = match request(command, design, &Arguments { dict: arguments }) {
+        Ok(r) => r,
+        Err(message) => {
+            let (status, json, text, notes, error, _) =
+                answer(Err(app::Failure { message, status: 1 }));
+            return Ok((status, json, text, notes, error, None));
+        }
+    };
+    let mut raised = None;
+    let outcome = detached(py, || {
+        let outcome = match &request {
+            Request::Statics(r) => app::statics(r).map(|r| (r, None)),
+            Request::Modes(r) => app::modes(r).map(|r| (r, None)),
+            Request::Matrices(r) => app::matrices(r).map(|r| (r, None)),
+            Request::Steady(r) => app::steady(r).map(|r| (r, None)),
+            Request::Simulate(r) => {
+                let mut report = python_progress(progress, &mut raised);
+                app::simulate(r, Some(&mut report))
+            }
+            Request::Campbell(r) => {
+                let mut report = python_progress(progress, &mut raised);
+                app::campbell(r, Some(&mut report)).map(|r| (r, None))
+            }
+        };
+        Ok(answer(outcome))
+    })?;
+    if let Some(e) = raised {
+        return Err(e);
+    }
+    let (status, json, text, notes, error, history) = outcome;
+    let history = history.map(|(names, bytes)| (names, PyBytes::new(py, &bytes).unbind()));
+    Ok((status, json, text, notes, error, history))
+}
+
 /// The extension module.
 #[pymodule]
 #[pyo3(name = "_native")]
 fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(invoke, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(study_gearbox_path, m)?)?;
     m.add_function(wrap_pyfunction!(study_points, m)?)?;
     m.add_function(wrap_pyfunction!(study_rows, m)?)?;

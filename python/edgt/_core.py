@@ -1,4 +1,5 @@
-"""The bridge to the Rust core: one command line in, its JSON out, errors as exceptions."""
+"""The bridge to the Rust core: a request (or a command line) in, its report out, errors as
+exceptions."""
 
 from __future__ import annotations
 
@@ -58,7 +59,12 @@ def run_cli(args: Iterable[Any]) -> tuple[dict | None, str, list[str]]:
     """Runs one ``edgt`` command line in-process (the arguments after the program name) and
     returns (JSON object or None, text, notes); a failure raises an ``EdgtError``."""
     args = [str(a) for a in args]
-    status, js, text, notes, error = _native.invoke(args)
+    return _answer(*_native.invoke(args))
+
+
+def _answer(status: int, js: str | None, text: str, notes: list[str], error: str | None):
+    """(JSON object or None, text, notes) of a report, or its failure raised as an
+    ``EdgtError`` (``UnstableOperatingPoint`` for status 3)."""
     data = json.loads(js) if js is not None else None
     if error is not None:
         cls = UnstableOperatingPoint if status == 3 else InvalidInput

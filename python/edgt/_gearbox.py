@@ -2,15 +2,20 @@
 
 from __future__ import annotations
 
+import math
 import os
 import re
-import tempfile
 import warnings
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping, Union
 
 import numpy as np
 
-from ._core import EdgtError, InvalidInput, ModelWarning, Result, _format, run_cli
+from . import _native
+from ._core import EdgtError, InvalidInput, ModelWarning, Result, _answer, _format
+
+#: A long run's ``progress``: True (a tqdm bar when tqdm is installed, else nothing), False or
+#: None (nothing), or a callable that receives the fraction done (monotone, the last call 1.0).
+ProgressArg = Union[bool, None, Callable[[float], Any]]
 
 
 class SimulationResult(Result):
@@ -32,35 +37,6 @@ class SimulationResult(Result):
         except ImportError as e:  # pragma: no cover - depends on the environment
             raise ImportError("to_pandas() needs pandas: pip install pandas") from e
         return pd.DataFrame(self.history)
-
-
-def _design_file(text: str) -> str:
-    """A private file holding a design's text, written once per process and design (the
-    command line reads designs from files)."""
-    import hashlib
-
-    key = hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
-    path = _DESIGN_FILES.get(key)
-    if path is None or not os.path.exists(path):
-        folder = tempfile.mkdtemp(prefix="edgt-design-")
-        path = os.path.join(folder, "gearbox.toml")
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
-        _DESIGN_FILES[key] = path
-    return path
-
-
-_DESIGN_FILES: dict[str, str] = {}
-
-
-def _read_history(path: str) -> dict[str, np.ndarray]:
-    """The histories `simulate --history-raw` writes: the CSV header line, then rows of
-    little-endian float64 (every digit, no text parsing)."""
-    with open(path, "rb") as f:
-        header = f.readline().decode("utf-8").strip().split(",")
-        values = np.fromfile(f, dtype="<f8")
-    values = values.reshape(-1, len(header))
-    return {name: values[:, k].copy() for k, name in enumerate(header)}
 
 
 #: The command line's flags and the Python arguments they are (error messages name the latter).
@@ -97,16 +73,58 @@ def _python_names(message: str) -> str:
     return _FLAG.sub(lambda m: _ARGUMENTS.get(m.group(0), m.group(0)), message)
 
 
-def _run_named(args: list[str]):
-    """``run_cli``, its errors naming the Python arguments, its notes issued as warnings."""
+def _named(call):
+    """Runs ``call()`` (a report's ``_answer`` tuple), its errors naming the Python arguments,
+    its notes issued as warnings."""
     try:
-        data, text, notes = run_cli(args)
+        data, text, notes = call()
     except EdgtError as e:
         e.args = (_python_names(str(e)),) + e.args[1:]
         raise
+    level = _caller_level()
     for note in notes:
-        warnings.warn(_python_names(note), ModelWarning, stacklevel=4)
+        warnings.warn(_python_names(note), ModelWarning, stacklevel=level)
     return data, text, notes
+
+
+def _caller_level() -> int:
+    """The ``stacklevel`` of the first frame outside this package (a warning names the user's
+    line, whichever method of the package issued it)."""
+    import sys
+
+    here = os.path.dirname(__file__)
+    frame, level = sys._getframe(1), 1
+    while frame is not None and os.path.dirname(frame.f_code.co_filename) == here:
+        frame, level = frame.f_back, level + 1
+    return level
+
+
+def _progress(progress: ProgressArg, what: str):
+    """The callback for the native run and a function that ends it (closes a bar)."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    if progress is not True:
+        raise InvalidInput(f"progress = {progress!r} is outside the allowed range: True, False or a callable")
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return None, lambda: None
+    # Shown only for runs longer than half a second; in a notebook a widget, else on stderr.
+    bar = tqdm(total=100, desc=what, unit="%", leave=False, delay=0.5)
+
+    def advance(fraction: float) -> None:
+        bar.update(int(round(100 * fraction)) - bar.n)
+
+    return advance, bar.close
+
+
+def _check_numbers(arguments: Mapping[str, Any]) -> None:
+    """A number of the arguments must be finite (NaN and infinities are no operating point)."""
+    for name, v in arguments.items():
+        if isinstance(v, (float, np.floating)) and not math.isfinite(float(v)):
+            raise InvalidInput(f"{name} = {float(v)!r} is outside the allowed range: a finite number")
 
 
 class Gearbox:
@@ -179,57 +197,56 @@ class Gearbox:
 
     # -- the command line's model options --------------------------------------------------
 
-    def _design_args(self) -> list[str]:
-        """``--config`` and one ``--set`` per override: the design on the command line, its
-        text in a private file of its own (never a file of the working directory)."""
-        args = [f"--config={_design_file(self.text)}"]
-        args += [f"--set={key}={_format(value, key)}" for key, value in self.overrides.items()]
-        return args
+    def _overrides(self) -> list[str]:
+        """The overrides as ``path=value`` lines (values in the file's TOML syntax)."""
+        return [f"{key}={_format(value, key)}" for key, value in self.overrides.items()]
 
     #: The model options every analysis takes as keywords (besides speed_rpm, power_kw, bearing).
     MODEL_OPTIONS = ("carrier_bearing", "gyroscopic", "input_inertia", "output_inertia")
 
-    def _args(
+    def _arguments(
         self,
         command: str,
         speed_rpm: float | None = None,
         power_kw: float | None = None,
         bearing: str | None = None,
         **model: Any,
-    ) -> list[str]:
+    ) -> dict[str, Any]:
+        """The request's keyword arguments, the model options checked by name and type."""
         unknown = sorted(set(model) - set(self.MODEL_OPTIONS))
         if unknown:
             raise TypeError(
                 f"{command}() got unexpected keyword argument(s) {', '.join(unknown)}; the model options are "
                 f"speed_rpm, power_kw, bearing, {', '.join(self.MODEL_OPTIONS)}"
             )
-        carrier_bearing = model.get("carrier_bearing")
         gyroscopic = model.get("gyroscopic", False)
         if not isinstance(gyroscopic, (bool, np.bool_)):
             raise InvalidInput(
                 f"gyroscopic = {gyroscopic!r} is outside the allowed range: True or False (a bool, not a string)"
             )
-        args = [command, "--json", *self._design_args()]
-        for flag, name, v in [
-            ("--speed", "speed_rpm", speed_rpm),
-            ("--power", "power_kw", power_kw),
-            ("--input-inertia", "input_inertia", model.get("input_inertia")),
-            ("--output-inertia", "output_inertia", model.get("output_inertia")),
-        ]:
-            if v is not None:
-                args.append(f"{flag}={_format(v, name)}")
-        if bearing is not None:
-            args.append(f"--bearing={bearing}")
-        if carrier_bearing is not None:
-            args.append(f"--carrier-bearing={carrier_bearing}")
-        if gyroscopic:
-            args.append("--gyroscopic")
-        return args
+        return {"speed_rpm": speed_rpm, "power_kw": power_kw, "bearing": bearing, **model,
+                "gyroscopic": bool(gyroscopic)}
 
-    @staticmethod
-    def _run(args: list[str], cls=Result) -> Result:
-        data, text, notes = _run_named(args)
-        return cls(data, notes, text)
+    def _request(self, command: str, arguments: dict[str, Any], progress: ProgressArg = False):
+        """Runs the analysis ``command`` on this design: (JSON object, text, notes, history)."""
+        _check_numbers(arguments)
+        callback, end = _progress(progress, command)
+        history = None
+
+        def call():
+            nonlocal history
+            try:
+                *answer, history = _native.run(command, self.text, self._overrides(), arguments, callback)
+            finally:
+                end()
+            return _answer(*answer)
+
+        data, text, notes = _named(call)
+        return data, text, notes, history
+
+    def _run(self, command: str, arguments: dict[str, Any]) -> Result:
+        data, text, notes, _ = self._request(command, arguments)
+        return Result(data, notes, text)
 
     # -- constants of the design -----------------------------------------------------------
 
@@ -258,17 +275,17 @@ class Gearbox:
         supports; default: the file's ``model.planet_support``) and the model options
         ``carrier_bearing`` ("journal" or "spring"), ``gyroscopic`` (bool),
         ``input_inertia`` and ``output_inertia`` [kg·m²] (shaft-line inertias on s1 and H)."""
-        return self._run(self._args("static", speed_rpm, power_kw, bearing, **model))
+        return self._run("static", self._arguments("static", speed_rpm, power_kw, bearing, **model))
 
     def modes(self, speed_rpm=None, power_kw=None, bearing=None, **model) -> Result:
         """Natural frequencies [Hz], mode shapes, damped eigenvalues and mode classes
         (``edgt modes``)."""
-        return self._run(self._args("modes", speed_rpm, power_kw, bearing, **model))
+        return self._run("modes", self._arguments("modes", speed_rpm, power_kw, bearing, **model))
 
     def matrices(self, speed_rpm=None, power_kw=None, bearing=None, **model) -> Result:
         """The assembled system: ``M``, ``C``, ``G``, ``K`` (mean) as NumPy arrays [SI], the
         static force ``F``, every mesh in low-rank form and the conventions (``edgt matrices``)."""
-        return self._run(self._args("matrices", speed_rpm, power_kw, bearing, **model))
+        return self._run("matrices", self._arguments("matrices", speed_rpm, power_kw, bearing, **model))
 
     def steady(
         self,
@@ -283,9 +300,9 @@ class Gearbox:
         """Periodic steady state by harmonic balance: per mesh mean, RMS, dynamic RMS, extremes
         [N], ISO 6336 stresses [Pa], dynamic deviations, load sharing, bearing films
         (``edgt steady``). An unstable operating point raises ``UnstableOperatingPoint``."""
-        args = self._args("steady", speed_rpm, power_kw, bearing, **model)
-        args += [f"--harmonics={int(harmonics[0])},{int(harmonics[1])}", f"--deviation={deviation}"]
-        return self._run(args)
+        arguments = self._arguments("steady", speed_rpm, power_kw, bearing, **model)
+        arguments.update(harmonics=(int(harmonics[0]), int(harmonics[1])), deviation=deviation)
+        return self._run("steady", arguments)
 
     def simulate(
         self,
@@ -308,6 +325,7 @@ class Gearbox:
         control_interval: float | None = None,
         max_speed_rpm: float | None = None,
         history: bool = True,
+        progress: ProgressArg = True,
         **model,
     ) -> SimulationResult:
         """Time integration (generalized-α) from the static state: the summary of
@@ -318,37 +336,40 @@ class Gearbox:
         file of time, input and load torque. In ``speed_mode="free"`` a run beyond
         ``max_speed_rpm`` (default three times the rated input speed) raises
         ``UnstableOperatingPoint`` as a runaway. ``history_interval`` must be > 0; the default
-        records every internal step (a few µs apart: long runs make large histories)."""
+        records every internal step (a few µs apart: long runs make large histories).
+
+        ``progress``: True (default) shows a tqdm bar for runs longer than half a second when
+        tqdm is installed; a callable receives the fraction of the simulated time done
+        (monotone, the last call 1.0); False shows nothing. Ctrl-C (or an exception of the
+        callback) stops the run within a hundredth of its duration and raises
+        ``KeyboardInterrupt`` (or that exception); the partial result is discarded."""
         if history_interval is not None and not (history_interval > 0):
             raise InvalidInput(f"history_interval = {history_interval!r} is outside the allowed range: > 0 s")
-        args = self._args("simulate", speed_rpm, power_kw, bearing, **model)
-        for flag, name, v in [
-            ("--duration", "duration", duration),
-            ("--settle", "settle", settle),
-            ("--steps-per-period", "steps_per_period", steps_per_period),
-            ("--rho-inf", "rho_inf", rho_inf),
-            ("--csv-interval", "history_interval", history_interval),
-            ("--input-torque", "input_torque", input_torque),
-            ("--load-torque", "load_torque", load_torque),
-            ("--propeller", "propeller", propeller),
-            ("--control-interval", "control_interval", control_interval),
-            ("--max-speed", "max_speed_rpm", max_speed_rpm),
-        ]:
-            if v is not None:
-                args.append(f"{flag}={_format(v, name)}")
-        for flag, v in [("--speed-mode", speed_mode), ("--mesh-model", mesh_model), ("--deviation", deviation)]:
-            if v is not None:
-                args.append(f"{flag}={v}")
-        if schedule is not None:
-            args.append(f"--schedule={os.fspath(schedule)}")
-        if not history:
-            data, text, notes = _run_named(args)
-            return SimulationResult(data, notes, text, {})
-        with tempfile.TemporaryDirectory(prefix="edgt-") as tmp:
-            csv = os.path.join(tmp, "history.f64")
-            data, text, notes = _run_named(args + [f"--history-raw={csv}"])
-            hist = _read_history(csv) if os.path.exists(csv) else {}
-        return SimulationResult(data, notes, text, hist)
+        arguments = self._arguments("simulate", speed_rpm, power_kw, bearing, **model)
+        arguments.update(
+            duration=duration,
+            settle=settle,
+            steps_per_period=steps_per_period,
+            rho_inf=rho_inf,
+            speed_mode=speed_mode,
+            mesh_model=mesh_model,
+            deviation=deviation,
+            history_interval=history_interval,
+            input_torque=input_torque,
+            load_torque=load_torque,
+            schedule=None if schedule is None else os.fspath(schedule),
+            propeller=propeller,
+            control_interval=control_interval,
+            max_speed_rpm=max_speed_rpm,
+            history=bool(history),
+        )
+        data, text, notes, raw = self._request("simulate", arguments, progress)
+        columns: dict[str, np.ndarray] = {}
+        if raw is not None:
+            names, samples = raw
+            values = np.frombuffer(samples, dtype="<f8").reshape(len(names), -1)
+            columns = {name: values[k].copy() for k, name in enumerate(names)}
+        return SimulationResult(data, notes, text, columns)
 
     def campbell(
         self,
@@ -358,6 +379,7 @@ class Gearbox:
         power_kw: float | None = None,
         orders: int | None = None,
         out: str | os.PathLike | None = None,
+        progress: ProgressArg = True,
     ) -> Result:
         """Campbell (interference) diagram over ``speeds_rpm`` = (from, to, step) [r/min]
         (``edgt campbell``): the oscillatory damped roots of ``modes()``, each followed over the
@@ -365,19 +387,18 @@ class Gearbox:
         ``damping_ratio`` −Re λ/|λ| (the number ``modes()`` gives for that root at that speed)
         and ``class`` (``None`` where the mode does not live; ``np.asarray(…, dtype=float)``
         reads that as NaN); the mesh-frequency lines; the crossings, whose ``mode`` indexes
-        ``modes`` from 0. With ``out`` also its CSV and figures in that folder."""
+        ``modes`` from 0. With ``out`` also its CSV and figures in that folder. ``progress`` as
+        for ``simulate`` (the fraction of the speeds done)."""
         lo, hi, step = speeds_rpm
-        args = ["campbell", "--json", f"--speeds={_format(lo, 'speeds_rpm')}:{_format(hi, 'speeds_rpm')}:{_format(step, 'speeds_rpm')}"]
-        if bearing is not None:
-            args.append(f"--bearing={bearing}")
-        args += self._design_args()
-        if power_kw is not None:
-            args.append(f"--power={_format(power_kw, 'power_kw')}")
-        if orders is not None:
-            args.append(f"--orders={int(orders)}")
-        if out is not None:
-            args.append(f"--out={os.fspath(out)}")
-        return self._run(args)
+        arguments = {
+            "speeds_rpm": (float(lo), float(hi), float(step)),
+            "bearing": bearing,
+            "power_kw": power_kw,
+            "orders": None if orders is None else int(orders),
+            "out": None if out is None else os.fspath(out),
+        }
+        data, text, notes, _ = self._request("campbell", arguments, progress)
+        return Result(data, notes, text)
 
 
 __all__ = ["Gearbox", "SimulationResult", "InvalidInput"]

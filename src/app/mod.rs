@@ -8,6 +8,7 @@
 //! of an analysis (default settle time, free-speed limits, the bounds of every argument) lives
 //! here with the request, not in the command line.
 
+mod campbell;
 mod dynamics;
 mod modes;
 mod report;
@@ -15,6 +16,7 @@ mod simulate;
 mod statics;
 mod steady;
 
+pub use campbell::{CampbellRequest, campbell, speed_grid};
 pub use modes::{MatricesRequest, ModesRequest, matrices, modes};
 pub use report::{Failure, INTERRUPTED, Progress, Report};
 pub use simulate::{History, HistoryTarget, SimulateRequest, simulate};

@@ -3,7 +3,9 @@
 
 use crate::app::{self, Design, DesignSource, ModelOptions};
 use crate::cli::Failure;
-use crate::cli::options::{BearingArgs, DEFAULT_CONFIG, ModelArgs, StaticArgs, SupportArg};
+use crate::cli::options::{
+    BearingArgs, CampbellArgs, DEFAULT_CONFIG, ModelArgs, StaticArgs, SupportArg,
+};
 use crate::cli::output::Output;
 use crate::model::bearing::{self, JournalBearing};
 use crate::model::schema::number;
@@ -214,4 +216,19 @@ pub fn matrices(a: &ModelArgs) -> Result<Output, Failure> {
         design: design(&a.config, &a.set),
         model: model_options(a),
     })
+}
+
+pub fn campbell(a: &CampbellArgs) -> Result<Output, Failure> {
+    let speeds_rpm = app::speed_grid(&a.speeds)?;
+    app::campbell(
+        &app::CampbellRequest {
+            design: design(&a.config, &a.set),
+            speeds_rpm,
+            power_kw: a.power,
+            planet_support: a.bearing.map(planet_support),
+            orders: a.orders,
+            out: a.out.clone(),
+        },
+        None,
+    )
 }

@@ -5,7 +5,6 @@
 //! Every command prints text by default and one JSON object with `--json`; on failure with
 //! `--json` it prints `{"error": "..."}` on stdout and exits non-zero.
 
-mod campbell_cmd;
 mod commands;
 mod dynamics_cmd;
 pub mod options;
@@ -89,7 +88,7 @@ where
         Command::Simulate(args) => dynamics_cmd::simulate(args),
         Command::Package(args) => package_cmd::package(args),
         Command::Study(args) => study_cmd::study(args),
-        Command::Campbell(args) => campbell_cmd::campbell(args),
+        Command::Campbell(args) => commands::campbell(args),
         Command::Rate(args) => rate_cmd::rate(args),
     };
     match result {

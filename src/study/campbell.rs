@@ -88,6 +88,9 @@ pub enum CampbellError {
     Point { speed_rpm: f64, message: String },
     #[error("{0}")]
     Speeds(String),
+    /// The progress callback of [`campbell_with`] stopped the diagram.
+    #[error("the Campbell diagram was interrupted at {speed_rpm} r/min")]
+    Interrupted { speed_rpm: f64 },
 }
 
 /// A mode being followed: its index in the diagram and its latest shape.
@@ -104,6 +107,20 @@ pub fn campbell(
     power: f64,
     orders: usize,
 ) -> Result<Campbell, CampbellError> {
+    campbell_with(gb, config, speeds_rpm, power, orders, &mut |_| true)
+}
+
+/// Like [`campbell`], `progress` hearing the fraction of the speeds done after each speed (the
+/// last call with 1); when it returns false the diagram stops there with
+/// [`CampbellError::Interrupted`].
+pub fn campbell_with(
+    gb: &Gearbox,
+    config: &ModelConfig,
+    speeds_rpm: &[f64],
+    power: f64,
+    orders: usize,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Campbell, CampbellError> {
     if speeds_rpm.len() < 2 || speeds_rpm.windows(2).any(|w| !(w[1] > w[0])) {
         return Err(CampbellError::Speeds(
             "the speeds must be at least two, ascending".into(),
@@ -118,6 +135,9 @@ pub fn campbell(
     // Where modes end and begin, in the order of the speeds.
     let mut events: Vec<String> = vec![];
     for (j, &rpm) in speeds_rpm.iter().enumerate() {
+        if !progress(j as f64 / n_speeds as f64) {
+            return Err(CampbellError::Interrupted { speed_rpm: rpm });
+        }
         let op = OperatingPoint::from_power(gb, rpm, power);
         let sys = assemble(gb, config, &op).map_err(|e| fail(rpm, e.to_string()))?;
         let an = modes::analyse(&sys).map_err(|e| fail(rpm, e.to_string()))?;
@@ -207,6 +227,8 @@ pub fn campbell(
         ));
     }
     let crossings = crossings(&modes, speeds_rpm, &mesh, orders);
+    // The last call says the diagram is complete; stopping it then loses nothing computed.
+    progress(1.0);
     Ok(Campbell {
         speeds_rpm: speeds_rpm.to_vec(),
         modes,

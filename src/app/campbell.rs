@@ -1,14 +1,31 @@
-//! `edgt campbell`: the Campbell (interference) diagram over a speed range, with its crossings;
-//! CSV and PNG/SVG with `--out`.
+//! `campbell`: the Campbell (interference) diagram over a speed range, with its crossings;
+//! CSV and PNG/SVG into a folder if asked.
 
-use crate::cli::Failure;
-use crate::cli::options::{CampbellArgs, DEFAULT_CONFIG, SupportArg};
-use crate::cli::output::Output;
-use crate::model::params::{PlanetSupport, REFERENCE_TOML};
-use crate::model::{Gearbox, ModelConfig};
-use crate::study::campbell::{CampbellMode, MIN_MAC, ModePoint, campbell as diagram};
+use super::{Design, Failure, Progress, Report};
+use crate::model::ModelConfig;
+use crate::model::params::PlanetSupport;
+use crate::study::campbell::{
+    CampbellError, CampbellMode, MIN_MAC, ModePoint, campbell_with as diagram,
+};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// `edgt campbell`: the diagram of a design over a grid of input speeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampbellRequest {
+    pub design: Design,
+    /// The input speeds [r/min], as [`speed_grid`] makes them.
+    pub speeds_rpm: Vec<f64>,
+    /// Transmitted power [kW]; default: the design's rating.
+    pub power_kw: Option<f64>,
+    /// Planet bearings; default: the design's `model.planet_support`.
+    pub planet_support: Option<PlanetSupport>,
+    /// Harmonic orders of each mesh frequency drawn and crossed (1 to 10).
+    pub orders: usize,
+    /// A folder for campbell.csv, campbell.png and campbell.svg.
+    pub out: Option<PathBuf>,
+}
 
 fn fail(message: impl Into<String>) -> Failure {
     Failure {
@@ -23,8 +40,8 @@ const MAX_SPEED_RPM: f64 = 1e5;
 /// Most speeds of one diagram (each is an assembly and an eigen-decomposition).
 const MAX_SPEEDS: usize = 2000;
 
-/// `FROM:TO:STEP` in r/min, ascending, positive.
-fn speed_grid(text: &str) -> Result<Vec<f64>, Failure> {
+/// `FROM:TO:STEP` in r/min, ascending, positive: the speeds of a diagram.
+pub fn speed_grid(text: &str) -> Result<Vec<f64>, Failure> {
     let parts: Vec<f64> = text
         .split(':')
         .map(|p| p.trim().parse::<f64>())
@@ -65,20 +82,18 @@ fn speed_grid(text: &str) -> Result<Vec<f64>, Failure> {
     Ok((0..n).map(|k| from + k as f64 * step).collect())
 }
 
-pub fn campbell(a: &CampbellArgs) -> Result<Output, Failure> {
-    let speeds = speed_grid(&a.speeds)?;
+/// Draws the diagram; `progress`, if given, hears the fraction of the speeds done and may stop
+/// it.
+pub fn campbell(a: &CampbellRequest, progress: Option<Progress<'_>>) -> Result<Report, Failure> {
+    let speeds = &a.speeds_rpm;
     if !(1..=10).contains(&a.orders) {
         return Err(fail(format!(
             "--orders = {} is outside the allowed range 1 to 10",
             a.orders
         )));
     }
-    let gb = if a.config.as_os_str() == DEFAULT_CONFIG && !a.config.exists() {
-        Gearbox::from_toml_str(REFERENCE_TOML, &a.set)?
-    } else {
-        Gearbox::load(&a.config, &a.set)?
-    };
-    let power = match a.power {
+    let gb = a.design.gearbox()?;
+    let power = match a.power_kw {
         Some(kw) if kw.is_finite() && kw > 0.0 => kw * 1e3,
         Some(kw) => {
             return Err(fail(format!(
@@ -89,16 +104,29 @@ pub fn campbell(a: &CampbellArgs) -> Result<Output, Failure> {
         None => gb.rating().power,
     };
     let config = ModelConfig {
-        planet_support: match a.bearing {
-            Some(SupportArg::Journal) => PlanetSupport::Journal,
-            Some(SupportArg::Spring) => PlanetSupport::Spring,
-            None => gb.model.planet_support,
-        },
+        planet_support: a.planet_support.unwrap_or(gb.model.planet_support),
         gyroscopic: gb.model.gyroscopic,
         ..ModelConfig::default()
     };
-    let mut c = diagram(&gb, &config, &speeds, power, a.orders)?;
-    if let Some(note) = crate::app::default_rating_note(&gb, a.power.is_none()) {
+    let mut go_on = |_: f64| true;
+    let mut c = match diagram(
+        &gb,
+        &config,
+        speeds,
+        power,
+        a.orders,
+        progress.unwrap_or(&mut go_on),
+    ) {
+        Ok(c) => c,
+        Err(e @ CampbellError::Interrupted { .. }) => {
+            return Err(Failure {
+                message: e.to_string(),
+                status: super::INTERRUPTED,
+            });
+        }
+        Err(e) => return Err(e.into()),
+    };
+    if let Some(note) = super::default_rating_note(&gb, a.power_kw.is_none()) {
         c.notes.insert(0, note);
     }
     if let Some(dir) = &a.out {
@@ -142,7 +170,7 @@ pub fn campbell(a: &CampbellArgs) -> Result<Output, Failure> {
             .map(|p| p.as_ref().map_or(Value::Null, f))
             .collect()
     };
-    Ok(Output {
+    Ok(Report {
         text,
         json: json!({
             "speeds_rpm": c.speeds_rpm,
