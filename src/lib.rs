@@ -3,8 +3,10 @@
 //!
 //! `model` holds the physics and knows nothing of FMI.
 //!
-//! Cargo feature `tools` (default): the packager (`package`), the parameter studies (`study`)
-//! and the `edgt` command line (`cli`, shared by the binary and the Python extension). The FMU's library is built without it
+//! Cargo feature `tools` (default): the packager (`package`), the parameter studies (`study`),
+//! the application API (`app`: one typed request per analysis, answered by a report that the
+//! command line and the Python extension both render) and the `edgt` command line (`cli`). The
+//! FMU's library is built without it
 //! (`--no-default-features`, build/fmu-binary): it links only the model, the solvers and the
 //! FMI layer.
 

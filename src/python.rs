@@ -58,6 +58,109 @@ fn invoke(
     })
 }
 
+/// run_studies(files, jobs=None, out=None, progress=None) -> (status, json, text, notes, error,
+/// tables)
+///
+/// Runs study files as `edgt study` does (the same points and tables; the CSV files and figures
+/// only with `out`) and returns the summary report and each study's CSV text. The points are
+/// solved on worker threads while this thread, every tenth of a second, re-acquires the GIL to
+/// let Ctrl-C interrupt the run and to call `progress` with the fraction of points done (the
+/// last call 1.0 when the run completes); an exception of either stops the run before its next
+/// points and is raised here, no partial result kept.
+#[pyfunction]
+#[pyo3(signature = (files, jobs=None, out=None, progress=None))]
+fn run_studies(
+    py: Python<'_>,
+    files: Vec<String>,
+    jobs: Option<usize>,
+    out: Option<String>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<(
+    u8,
+    Option<String>,
+    String,
+    Vec<String>,
+    Option<String>,
+    Vec<String>,
+)> {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let fail = |f: app::Failure| {
+        let json = serde_json::json!({ "error": f.message }).to_string();
+        (
+            f.status,
+            Some(json),
+            String::new(),
+            vec![],
+            Some(f.message),
+            vec![],
+        )
+    };
+    let studies = match py.detach(|| {
+        files
+            .iter()
+            .map(|f| Study::load(Path::new(f)))
+            .collect::<Result<Vec<_>, _>>()
+    }) {
+        Ok(s) => s,
+        Err(e) => return Ok(fail(e.into())),
+    };
+    let total: usize = studies.iter().map(Study::points).sum();
+    let request = app::StudyRequest {
+        studies,
+        jobs,
+        out: out.map(Into::into),
+    };
+    let (done, stop, finished) = (
+        AtomicUsize::new(0),
+        AtomicBool::new(false),
+        AtomicBool::new(false),
+    );
+    let mut raised = None;
+    let mut report = python_progress(progress, &mut raised);
+    let outcome = detached(py, || {
+        Ok(std::thread::scope(|scope| {
+            let worker = scope.spawn(|| {
+                let tick = || {
+                    done.fetch_add(1, Ordering::Relaxed);
+                };
+                let outcome = app::study(&request, &tick, &stop);
+                finished.store(true, Ordering::Release);
+                outcome
+            });
+            while !finished.load(Ordering::Acquire) {
+                std::thread::sleep(std::time::Duration::from_millis(100));
+                let fraction = done.load(Ordering::Relaxed) as f64 / total.max(1) as f64;
+                if !finished.load(Ordering::Acquire) && !report(fraction.min(1.0)) {
+                    stop.store(true, Ordering::Relaxed);
+                }
+            }
+            let outcome = worker.join();
+            if matches!(outcome, Ok(Ok(_))) {
+                report(1.0);
+            }
+            outcome
+        }))
+    })?;
+    drop(report);
+    if let Some(e) = raised {
+        return Err(e);
+    }
+    match outcome {
+        Ok(Ok(r)) => Ok((
+            r.report.status,
+            Some(r.report.json.to_string()),
+            r.report.text,
+            r.report.notes,
+            None,
+            r.tables,
+        )),
+        Ok(Err(f)) => Ok(fail(f)),
+        Err(_) => Err(PyRuntimeError::new_err(
+            "internal error in edgt: a study's worker thread panicked",
+        )),
+    }
+}
+
 /// study_gearbox_path(study_text, source, directory) -> str
 ///
 /// The gearbox file a study file names, resolved as `edgt study` does.
@@ -549,6 +652,7 @@ fn run(
 fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(invoke, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(run_studies, m)?)?;
     m.add_function(wrap_pyfunction!(study_gearbox_path, m)?)?;
     m.add_function(wrap_pyfunction!(study_points, m)?)?;
     m.add_function(wrap_pyfunction!(study_rows, m)?)?;

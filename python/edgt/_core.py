@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping, Union
 
 import numpy as np
 
@@ -53,6 +53,33 @@ def _format(value: Any, name: str = "value") -> str:
     if isinstance(value, (list, tuple, np.ndarray)):
         return "[" + ", ".join(_format(v, name) for v in value) + "]"
     return str(value)
+
+
+#: A long run's ``progress``: True (a tqdm bar when tqdm is installed, else nothing), False or
+#: None (nothing), or a callable that receives the fraction done (monotone, the last call 1.0).
+ProgressArg = Union[bool, None, Callable[[float], Any]]
+
+
+def _progress(progress: ProgressArg, what: str):
+    """The callback for the native run and a function that ends it (closes a bar)."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    if progress is not True:
+        raise InvalidInput(f"progress = {progress!r} is outside the allowed range: True, False or a callable")
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return None, lambda: None
+    # Shown only for runs longer than half a second; in a notebook a widget, else on stderr.
+    bar = tqdm(total=100, desc=what, unit="%", leave=False, delay=0.5)
+
+    def advance(fraction: float) -> None:
+        bar.update(int(round(100 * fraction)) - bar.n)
+
+    return advance, bar.close
+
 
 
 def run_cli(args: Iterable[Any]) -> tuple[dict | None, str, list[str]]:

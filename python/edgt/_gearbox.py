@@ -6,16 +6,12 @@ import math
 import os
 import re
 import warnings
-from typing import Any, Callable, Mapping, Union
+from typing import Any, Mapping
 
 import numpy as np
 
 from . import _native
-from ._core import EdgtError, InvalidInput, ModelWarning, Result, _answer, _format
-
-#: A long run's ``progress``: True (a tqdm bar when tqdm is installed, else nothing), False or
-#: None (nothing), or a callable that receives the fraction done (monotone, the last call 1.0).
-ProgressArg = Union[bool, None, Callable[[float], Any]]
+from ._core import EdgtError, InvalidInput, ModelWarning, ProgressArg, Result, _answer, _format, _progress
 
 
 class SimulationResult(Result):
@@ -97,27 +93,6 @@ def _caller_level() -> int:
     while frame is not None and os.path.dirname(frame.f_code.co_filename) == here:
         frame, level = frame.f_back, level + 1
     return level
-
-
-def _progress(progress: ProgressArg, what: str):
-    """The callback for the native run and a function that ends it (closes a bar)."""
-    if progress is None or progress is False:
-        return None, lambda: None
-    if callable(progress):
-        return progress, lambda: None
-    if progress is not True:
-        raise InvalidInput(f"progress = {progress!r} is outside the allowed range: True, False or a callable")
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:
-        return None, lambda: None
-    # Shown only for runs longer than half a second; in a notebook a widget, else on stderr.
-    bar = tqdm(total=100, desc=what, unit="%", leave=False, delay=0.5)
-
-    def advance(fraction: float) -> None:
-        bar.update(int(round(100 * fraction)) - bar.n)
-
-    return advance, bar.close
 
 
 def _check_numbers(arguments: Mapping[str, Any]) -> None:

@@ -12,13 +12,12 @@ from __future__ import annotations
 
 import io
 import os
-import tempfile
 from typing import Any, Iterator
 
 import numpy as np
 
 from . import _native
-from ._core import InvalidInput, run_cli
+from ._core import InvalidInput, ProgressArg, _answer, _progress
 
 #: Columns of the table, in order (studies/README.md).
 COLUMNS: tuple[str, ...] = tuple(_native.study_header().split(","))
@@ -203,11 +202,16 @@ def run(
     *,
     out: str | os.PathLike | None = None,
     chunk_size: int | None = None,
+    progress: ProgressArg = True,
 ) -> StudyTable:
     """Runs a study file and returns its table (``StudyTable``).
 
-    Without ``client``: ``edgt study PATH --jobs JOBS`` in-process (all cores by default),
-    writing the CSV and the figures into ``out`` (a temporary folder when None).
+    Without ``client``: ``edgt study PATH --jobs JOBS`` in-process (all cores by default): the
+    same points and table; the CSV and the figures are written into ``out`` when given (nothing
+    is written without it). ``progress``: True (default) a tqdm bar when tqdm is installed, a
+    callable receives the fraction of points done (the last call 1.0), False nothing; Ctrl-C
+    (or an exception of the callback) stops the run before its next points and raises
+    ``KeyboardInterrupt`` (or that exception), the partial table discarded.
 
     With ``client`` (``dask.distributed.Client``): the points are split into chunks of
     ``chunk_size`` (default: about four chunks per worker thread) solved on the cluster, each
@@ -216,16 +220,18 @@ def run(
     table) and no notes are collected (a failed point's reason: run it locally).
     """
     if client is None:
-        args = ["study", os.fspath(path), "--json"]
-        if jobs is not None:
-            args.append(f"--jobs={int(jobs)}")
-        with tempfile.TemporaryDirectory(prefix="edgt-study-") as tmp:
-            folder = os.fspath(out) if out is not None else tmp
-            args.append(f"--out={folder}")
-            data, _, notes = run_cli(args)
-            csv_path = data["studies"][0]["csv"]
-            with open(csv_path, encoding="utf-8") as f:
-                return StudyTable(f.read(), data)
+        callback, end = _progress(progress, "study")
+        try:
+            *answer, tables = _native.run_studies(
+                [os.fspath(path)],
+                None if jobs is None else int(jobs),
+                None if out is None else os.fspath(out),
+                callback,
+            )
+        finally:
+            end()
+        data, _, _ = _answer(*answer)
+        return StudyTable(tables[0], data)
     payload = _payload(path)
     n = points(path)
     if chunk_size is None:

@@ -15,6 +15,7 @@ mod report;
 mod simulate;
 mod statics;
 mod steady;
+mod study;
 
 pub use campbell::{CampbellRequest, campbell, speed_grid};
 pub use modes::{MatricesRequest, ModesRequest, matrices, modes};
@@ -22,6 +23,7 @@ pub use report::{Failure, INTERRUPTED, Progress, Report};
 pub use simulate::{History, HistoryTarget, SimulateRequest, simulate};
 pub use statics::{StaticsRequest, statics};
 pub use steady::{SteadyRequest, steady};
+pub use study::{StudyReport, StudyRequest, study};
 
 use crate::model::params::REFERENCE_TOML;
 use crate::model::schema::number;

@@ -1,6 +1,7 @@
-//! The `edgt` command line as a library: argument parsing, every command, and one entry point
-//! [`invoke`] that the binary (src/bin/edgt) and the Python extension both call, so the two
-//! give the same JSON for the same arguments.
+//! The `edgt` command line as a library: argument parsing into the application's requests
+//! (`crate::app`), whose reports it prints, and one entry point [`invoke`] that the binary
+//! (src/bin/edgt) calls (and Python's `edgt.run_cli`). Python builds the same requests from
+//! keyword arguments, so the two give the same JSON for the same arguments.
 //!
 //! Every command prints text by default and one JSON object with `--json`; on failure with
 //! `--json` it prints `{"error": "..."}` on stdout and exits non-zero.

@@ -185,6 +185,19 @@ pub fn run(
     jobs: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<StudyResult>, String> {
+    let never = std::sync::atomic::AtomicBool::new(false);
+    run_until(studies, jobs, progress, &never)
+        .map(|results| results.expect("a run without a stop flag is never stopped"))
+}
+
+/// Like [`run`], stopped when `stop` turns true: the points not yet begun are left out and the
+/// run gives `None` (no partial result).
+pub fn run_until(
+    studies: &[Study],
+    jobs: usize,
+    progress: &(dyn Fn() + Sync),
+    stop: &std::sync::atomic::AtomicBool,
+) -> Result<Option<Vec<StudyResult>>, String> {
     check_jobs(jobs)?;
     if let Some(s) = studies
         .iter()
@@ -210,16 +223,22 @@ pub fn run(
         .num_threads(jobs)
         .build()
         .map_err(|e| format!("cannot start {jobs} worker threads: {e}"))?;
-    let mut results: Vec<PointResult> = pool.install(|| {
+    let results: Option<Vec<PointResult>> = pool.install(|| {
         tasks
             .par_iter()
             .map(|&(s, c, k)| {
+                if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    return None;
+                }
                 let r = solve_point(&studies[s], c, studies[s].speeds[k]);
                 progress();
-                r
+                Some(r)
             })
             .collect()
     });
+    let Some(mut results) = results else {
+        return Ok(None);
+    };
     // `collect` keeps the task order; split it back into studies.
     let mut out = Vec::with_capacity(studies.len());
     for st in studies.iter().rev() {
@@ -229,7 +248,7 @@ pub fn run(
         });
     }
     out.reverse();
-    Ok(out)
+    Ok(Some(out))
 }
 
 /// Solves the points `range` of one study (indices in the order of `StudyResult::points`:

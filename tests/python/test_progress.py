@@ -93,3 +93,41 @@ def test_no_temporary_files(monkeypatch):
     r = gb.simulate(duration=0.002, history_interval=1e-4, progress=False)
     assert isinstance(r.history["time"], np.ndarray) and len(r.history["time"]) == 21
     assert r.to_pandas().shape == (21, len(r.history))
+
+
+def sweep(tmp_path, step=250):
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    study = tmp_path / "sweep.toml"
+    study.write_text(
+        f"gearbox = '{root / 'gearboxes' / 'reference.toml'}'\npower_kw = 1000\n"
+        f'bearings = ["journal"]\n[speed]\nfrom = 1000\nto = 3000\nstep = {step}\n'
+    )
+    return study
+
+
+def test_a_study_reports_progress_and_writes_nothing_without_out(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    seen, record = recorder()
+    table = edgt.study.run(sweep(tmp_path), jobs=1, progress=record)
+    assert len(table) > 0 and table["stable"].all()
+    assert seen and seen[-1] == 1.0 and all(0.0 <= f <= 1.0 for f in seen)
+    assert all(b >= a for a, b in zip(seen, seen[1:])), seen
+    # Without out= nothing is written, and the summary says so.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sweep.toml"]
+    assert table.summary["out"] is None and table.summary["studies"][0]["csv"] is None
+
+
+def test_ctrl_c_interrupts_a_study(tmp_path):
+    calls = []
+
+    def press_ctrl_c(fraction):
+        calls.append(fraction)
+        _thread.interrupt_main()
+
+    with pytest.raises(KeyboardInterrupt):
+        edgt.study.run(sweep(tmp_path, step=25), jobs=1, progress=press_ctrl_c)
+    # Stopped at the first poll: the callback ran once, far from the end (81 points).
+    assert len(calls) == 1 and calls[0] < 0.5, calls
+    assert len(edgt.study.run(sweep(tmp_path, step=1000), jobs=1, progress=False)) > 0
