@@ -18,10 +18,10 @@ mod steady;
 mod study;
 
 pub use campbell::{CampbellRequest, campbell, speed_grid};
-pub use modes::{MatricesRequest, ModesRequest, matrices, modes};
+pub use modes::{MatricesRequest, ModesReport, ModesRequest, matrices, modes, modes_report};
 pub use report::{Failure, INTERRUPTED, Progress, Report};
 pub use simulate::{History, HistoryTarget, SimulateRequest, simulate};
-pub use statics::{StaticsRequest, statics};
+pub use statics::{StaticsReport, StaticsRequest, statics, statics_report};
 pub use steady::{SteadyRequest, steady};
 pub use study::{StudyReport, StudyRequest, study};
 
@@ -30,7 +30,8 @@ use crate::model::schema::number;
 use crate::model::{
     self, CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System, kinematics,
 };
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 use std::path::PathBuf;
 
 fn fail(message: impl Into<String>) -> Failure {
@@ -260,21 +261,74 @@ pub fn default_rating_note(gearbox: &Gearbox, uses_rating: bool) -> Option<Strin
     })
 }
 
-/// The operating point of a report: shaft speeds and mesh frequencies.
-pub fn operating_json(p: &Prepared) -> Value {
+/// A value per stage.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PerStage<T> {
+    pub differential: T,
+    pub encased: T,
+}
+
+impl<T: Copy> PerStage<T> {
+    pub fn of(values: [T; 2]) -> Self {
+        PerStage {
+            differential: values[0],
+            encased: values[1],
+        }
+    }
+}
+
+/// The shaft speeds of an operating point [r/min].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShaftSpeeds {
+    pub s1: f64,
+    #[serde(rename = "H")]
+    pub carrier: f64,
+    pub r1: f64,
+    #[serde(rename = "planet_relative_to_H")]
+    pub planet_relative_to_carrier: f64,
+    pub s2: f64,
+    pub r2: f64,
+    pub star_planet: f64,
+}
+
+/// The operating point of a report: shaft speeds [r/min] and mesh frequencies [Hz].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OperatingPointReport {
+    pub input_speed_rpm: f64,
+    pub output_speed_rpm: f64,
+    pub mesh_frequency_hz: PerStage<f64>,
+    pub speeds_rpm: ShaftSpeeds,
+}
+
+/// The operating point of a prepared analysis.
+pub fn operating_point(p: &Prepared) -> OperatingPointReport {
     let s = &p.system;
     let (f1, f2) = kinematics::mesh_frequencies(&p.gearbox, s.operating_point.input_speed);
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
-    json!({
-        "input_speed_rpm": rpm(s.speeds.sun1),
-        "output_speed_rpm": rpm(s.speeds.carrier),
-        "mesh_frequency_hz": {"differential": f1, "encased": f2},
-        "speeds_rpm": {
-            "s1": rpm(s.speeds.sun1), "H": rpm(s.speeds.carrier), "r1": rpm(s.speeds.ring1),
-            "planet_relative_to_H": rpm(s.speeds.planet_relative), "s2": rpm(s.speeds.sun2),
-            "r2": rpm(s.speeds.ring2), "star_planet": rpm(s.speeds.star_planet),
+    OperatingPointReport {
+        input_speed_rpm: rpm(s.speeds.sun1),
+        output_speed_rpm: rpm(s.speeds.carrier),
+        mesh_frequency_hz: PerStage::of([f1, f2]),
+        speeds_rpm: ShaftSpeeds {
+            s1: rpm(s.speeds.sun1),
+            carrier: rpm(s.speeds.carrier),
+            r1: rpm(s.speeds.ring1),
+            planet_relative_to_carrier: rpm(s.speeds.planet_relative),
+            s2: rpm(s.speeds.sun2),
+            r2: rpm(s.speeds.ring2),
+            star_planet: rpm(s.speeds.star_planet),
         },
-    })
+    }
+}
+
+/// [`operating_point`] as JSON.
+pub fn operating_json(p: &Prepared) -> Value {
+    to_json(&operating_point(p))
+}
+
+/// A typed report's JSON object.
+pub fn to_json(report: &impl Serialize) -> Value {
+    serde_json::to_value(report).expect("a report serializes to JSON (string keys, no maps)")
 }
 
 /// `v` with `decimals` decimals, and no "-0.00": a value that rounds to zero prints as 0.

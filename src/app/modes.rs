@@ -1,9 +1,13 @@
 //! `modes` and `matrices`: natural frequencies, damped roots and mode classes; the assembled
 //! system.
 
-use super::{Design, Failure, ModelOptions, Report, fixed, operating_json, prepare};
+use super::{
+    Design, Failure, ModelOptions, OperatingPointReport, Report, fixed, operating_json,
+    operating_point, prepare, to_json,
+};
 use crate::model::{StageId, System, modes};
 use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -33,27 +37,106 @@ fn vec(v: &DVector<f64>) -> Value {
     json!(v.iter().copied().collect::<Vec<f64>>())
 }
 
-/// A class's dominant members as `[{member, share}]`.
-fn dominant_json(c: &modes::ModeClass) -> Vec<Value> {
+/// The modal analysis: what `modes --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModesReport {
+    pub dof: usize,
+    pub dof_names: Vec<String>,
+    /// Undamped natural frequencies (M, mean K), sorted [Hz], with arg(ω²) and the shapes.
+    pub frequencies_hz: Vec<f64>,
+    pub arg_omega2_deg: Vec<f64>,
+    pub mode_shapes: Vec<Vec<f64>>,
+    pub mode_classes: Vec<ClassReport>,
+    /// Every damped root, and apart by kind.
+    pub damped: Vec<DampedRootReport>,
+    pub damped_oscillatory: Vec<OscillatoryRoot>,
+    pub damped_overdamped: Vec<OverdampedRoot>,
+    pub rigid_body_roots: usize,
+    pub unstable: bool,
+    pub max_relative_growth: f64,
+    pub gyroscopic: bool,
+    pub operating_point: OperatingPointReport,
+    /// The system's notes (the text's notes add the instability).
+    pub notes: Vec<String>,
+}
+
+/// A member's share of a mode's kinetic energy.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Dominant {
+    pub member: String,
+    pub share: f64,
+}
+
+/// A mode's class and its dominant members.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassReport {
+    pub class: &'static str,
+    pub dominant: Vec<Dominant>,
+}
+
+fn dominant(c: &modes::ModeClass) -> Vec<Dominant> {
     c.dominant
         .iter()
-        .map(|(n, share)| json!({"member": n, "share": share}))
+        .map(|(member, share)| Dominant {
+            member: member.clone(),
+            share: *share,
+        })
         .collect()
 }
 
+/// A damped root λ: damped and natural frequency [Hz], damping ratio, λ itself [1/s].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DampedRootReport {
+    pub frequency_hz: f64,
+    pub natural_frequency_hz: f64,
+    pub damping_ratio: f64,
+    pub real: f64,
+    pub imag: f64,
+}
+
+/// An oscillatory damped root with its shape's class.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OscillatoryRoot {
+    pub frequency_hz: f64,
+    pub natural_frequency_hz: f64,
+    pub damping_ratio: f64,
+    pub class: &'static str,
+    pub dominant: Vec<Dominant>,
+}
+
+/// An overdamped (real) root: |λ|/2π [Hz] and λ [1/s].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OverdampedRoot {
+    pub natural_frequency_hz: f64,
+    pub real: f64,
+}
+
+/// The modal analysis as a report rendered as text and JSON.
 pub fn modes(a: &ModesRequest) -> Result<Report, Failure> {
+    let (report, text, notes) = modes_report(a)?;
+    Ok(Report {
+        text,
+        json: to_json(&report),
+        notes,
+        status: 0,
+    })
+}
+
+/// The modal analysis as a typed report, its text rendering and its notes.
+pub fn modes_report(a: &ModesRequest) -> Result<(ModesReport, String, Vec<String>), Failure> {
     let p = prepare(&a.design, &a.model)?;
     let s = &p.system;
     let an = modes::analyse(s)?;
     let freqs: Vec<f64> = an.undamped.iter().map(|m| m.frequency_hz).collect();
-    let damped: Vec<Value> = an
+    let damped: Vec<DampedRootReport> = an
         .damped
         .iter()
-        .map(|r| {
-            json!({
-                "frequency_hz": r.frequency_hz, "natural_frequency_hz": r.natural_frequency_hz,
-                "damping_ratio": r.damping_ratio, "real": r.eigenvalue.re, "imag": r.eigenvalue.im,
-            })
+        .map(|r| DampedRootReport {
+            frequency_hz: r.frequency_hz,
+            natural_frequency_hz: r.natural_frequency_hz,
+            damping_ratio: r.damping_ratio,
+            real: r.eigenvalue.re,
+            imag: r.eigenvalue.im,
         })
         .collect();
     let classes: Vec<modes::ModeClass> = an
@@ -139,36 +222,49 @@ pub fn modes(a: &ModesRequest) -> Result<Report, Failure> {
             modes::INSTABILITY_THRESHOLD
         ));
     }
-    Ok(Report {
-        text,
-        json: json!({
-            "dof": s.dof(),
-            "dof_names": s.layout.names,
-            "frequencies_hz": freqs,
-            "arg_omega2_deg": an.undamped.iter().map(|m| m.arg_omega2_deg).collect::<Vec<f64>>(),
-            "mode_shapes": an.undamped.iter().map(|m| vec(&m.shape)).collect::<Vec<Value>>(),
-            "mode_classes": classes.iter().map(|c| json!({
-                "class": c.class, "dominant": dominant_json(c),
-            })).collect::<Vec<Value>>(),
-            "damped": damped,
-            "damped_oscillatory": oscillatory.iter().map(|m| json!({
-                "frequency_hz": m.root.frequency_hz, "natural_frequency_hz": m.root.natural_frequency_hz,
-                "damping_ratio": m.root.damping_ratio, "class": m.class.class,
-                "dominant": dominant_json(&m.class),
-            })).collect::<Vec<Value>>(),
-            "damped_overdamped": overdamped.iter().map(|r| json!({
-                "natural_frequency_hz": r.natural_frequency_hz, "real": r.eigenvalue.re,
-            })).collect::<Vec<Value>>(),
-            "rigid_body_roots": rigid,
-            "unstable": an.unstable,
-            "max_relative_growth": an.max_relative_growth,
-            "gyroscopic": s.config.gyroscopic,
-            "operating_point": operating_json(&p),
-            "notes": s.notes,
-        }),
-        notes,
-        status: 0,
-    })
+    let report = ModesReport {
+        dof: s.dof(),
+        dof_names: s.layout.names.clone(),
+        frequencies_hz: freqs,
+        arg_omega2_deg: an.undamped.iter().map(|m| m.arg_omega2_deg).collect(),
+        mode_shapes: an
+            .undamped
+            .iter()
+            .map(|m| m.shape.iter().copied().collect())
+            .collect(),
+        mode_classes: classes
+            .iter()
+            .map(|c| ClassReport {
+                class: c.class,
+                dominant: dominant(c),
+            })
+            .collect(),
+        damped,
+        damped_oscillatory: oscillatory
+            .iter()
+            .map(|m| OscillatoryRoot {
+                frequency_hz: m.root.frequency_hz,
+                natural_frequency_hz: m.root.natural_frequency_hz,
+                damping_ratio: m.root.damping_ratio,
+                class: m.class.class,
+                dominant: dominant(&m.class),
+            })
+            .collect(),
+        damped_overdamped: overdamped
+            .iter()
+            .map(|r| OverdampedRoot {
+                natural_frequency_hz: r.natural_frequency_hz,
+                real: r.eigenvalue.re,
+            })
+            .collect(),
+        rigid_body_roots: rigid,
+        unstable: an.unstable,
+        max_relative_growth: an.max_relative_growth,
+        gyroscopic: s.config.gyroscopic,
+        operating_point: operating_point(&p),
+        notes: s.notes.clone(),
+    };
+    Ok((report, text, notes))
 }
 
 pub fn matrices(a: &MatricesRequest) -> Result<Report, Failure> {

@@ -1,9 +1,13 @@
 //! `static`: the static solution at mean stiffness (mesh forces, bearing reactions and films,
 //! torques, load sharing, working geometry, derived values).
 
-use super::{Design, Failure, ModelOptions, Prepared, Report, fixed, operating_json, prepare};
+use super::{
+    Design, Failure, ModelOptions, OperatingPointReport, PerStage, Prepared, Report, fixed,
+    operating_point, prepare, to_json,
+};
+use crate::model::film::FilmData;
 use crate::model::{self, kinematics, statics};
-use serde_json::{Value, json};
+use serde::Serialize;
 use std::fmt::Write;
 
 /// `edgt static`: the static solution of a design at an operating point.
@@ -13,6 +17,150 @@ pub struct StaticsRequest {
     pub model: ModelOptions,
     /// Also list every value the model derived instead of reading it.
     pub explain: bool,
+}
+
+/// The static solution: what `static --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StaticsReport {
+    /// Overall ratio i = input / output speed.
+    pub ratio: f64,
+    /// Torques [N·m]: the operating point's, and the output's with its two paths.
+    pub input_torque: f64,
+    pub load_torque: f64,
+    pub output_torque: f64,
+    pub pin_torque: f64,
+    pub sleeve_torque: f64,
+    /// The static force of one planet mesh of each stage [N].
+    pub static_mesh_force: PerStage<f64>,
+    pub meshes: Vec<MeshForce>,
+    pub bearings: Vec<PlanetBearingReport>,
+    pub carrier_bearing: Option<CarrierBearingReport>,
+    /// K_γ: max/mean of the static planet mesh forces.
+    pub load_sharing: PerStage<f64>,
+    /// Values the model derived instead of reading them.
+    pub derived: Vec<DerivedValue>,
+    pub geometry: Vec<StageGeometry>,
+    /// Planet and carrier bearings [W] (post-processed, not in the lossless power flow).
+    pub bearing_friction_power_total: f64,
+    pub operating_point: OperatingPointReport,
+    pub notes: Vec<String>,
+}
+
+/// One mesh's static line-of-action force [N].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshForce {
+    pub name: String,
+    pub stage: &'static str,
+    pub kind: &'static str,
+    pub planet: usize,
+    pub force: f64,
+}
+
+/// A bearing's oil film where a film carries its load (SI units; angles in degrees).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FilmValues {
+    pub min_film_thickness: f64,
+    pub max_pressure: f64,
+    pub max_pressure_angle_deg: f64,
+    pub attitude_angle_deg: f64,
+    pub specific_load: f64,
+    pub friction_torque: f64,
+    pub friction_power: f64,
+    pub side_flow: f64,
+}
+
+impl FilmValues {
+    fn of(f: &FilmData) -> Self {
+        FilmValues {
+            min_film_thickness: f.min_film_thickness,
+            max_pressure: f.max_pressure,
+            max_pressure_angle_deg: f.max_pressure_angle.to_degrees(),
+            attitude_angle_deg: f.attitude_angle.to_degrees(),
+            specific_load: f.specific_load,
+            friction_torque: f.friction_torque,
+            friction_power: f.friction_power,
+            side_flow: f.side_flow,
+        }
+    }
+}
+
+/// [`FilmValues`] with every field null where no film carries the load (springs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FilmReport {
+    pub min_film_thickness: Option<f64>,
+    pub max_pressure: Option<f64>,
+    pub max_pressure_angle_deg: Option<f64>,
+    pub attitude_angle_deg: Option<f64>,
+    pub specific_load: Option<f64>,
+    pub friction_torque: Option<f64>,
+    pub friction_power: Option<f64>,
+    pub side_flow: Option<f64>,
+}
+
+impl FilmReport {
+    fn of(film: Option<FilmData>) -> Self {
+        let v = film.as_ref().map(FilmValues::of);
+        FilmReport {
+            min_film_thickness: v.map(|v| v.min_film_thickness),
+            max_pressure: v.map(|v| v.max_pressure),
+            max_pressure_angle_deg: v.map(|v| v.max_pressure_angle_deg),
+            attitude_angle_deg: v.map(|v| v.attitude_angle_deg),
+            specific_load: v.map(|v| v.specific_load),
+            friction_torque: v.map(|v| v.friction_torque),
+            friction_power: v.map(|v| v.friction_power),
+            side_flow: v.map(|v| v.side_flow),
+        }
+    }
+}
+
+/// A planet bearing: its static reaction [N] in the bearing frame, the model's eccentricity,
+/// the journal speed and the film that carries the load.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanetBearingReport {
+    pub name: String,
+    pub stage: &'static str,
+    pub planet: usize,
+    pub radial: f64,
+    pub tangential: f64,
+    pub magnitude: f64,
+    pub eccentricity: Option<f64>,
+    pub journal_speed_rad_s: f64,
+    #[serde(flatten)]
+    pub film: FilmReport,
+    pub film_eccentricity: Option<f64>,
+}
+
+/// The carrier bearing: its static load [N] and the film that carries it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CarrierBearingReport {
+    pub name: &'static str,
+    pub load: f64,
+    pub eccentricity: f64,
+    pub journal_speed_rad_s: f64,
+    #[serde(flatten)]
+    pub film: FilmValues,
+    pub film_eccentricity: f64,
+}
+
+/// A value the model derived from the geometry (the file leaves it out).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DerivedValue {
+    pub path: String,
+    pub value: f64,
+    pub unit: &'static str,
+    pub source: String,
+}
+
+/// A stage's working geometry (lengths in m, angles in degrees).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StageGeometry {
+    pub stage: &'static str,
+    pub centre_distance: f64,
+    pub working_pressure_angle_sun_deg: f64,
+    pub working_pressure_angle_ring_deg: f64,
+    pub contact_ratio_sun: f64,
+    pub contact_ratio_ring: f64,
+    pub overlap_ratio: f64,
 }
 
 /// Everything `static --json` holds, as a designer reads it.
@@ -104,40 +252,55 @@ fn statics_text(p: &Prepared, sol: &statics::StaticSolution) -> String {
     t
 }
 
+/// The static solution as a report rendered as text and JSON.
 pub fn statics(args: &StaticsRequest) -> Result<Report, Failure> {
+    let (report, text) = statics_report(args)?;
+    Ok(Report {
+        text,
+        json: to_json(&report),
+        notes: report.notes.clone(),
+        status: 0,
+    })
+}
+
+/// The static solution as a typed report, and its text rendering.
+pub fn statics_report(args: &StaticsRequest) -> Result<(StaticsReport, String), Failure> {
     let p = prepare(&args.design, &args.model)?;
     let s = &p.system;
     let sol = statics::solve(s)?;
     let op = s.operating_point;
-    let meshes: Vec<Value> = sol
+    let meshes: Vec<MeshForce> = sol
         .meshes
         .iter()
-        .map(|m| json!({"name": m.name, "stage": m.stage.as_str(), "kind": m.kind.as_str(), "planet": m.planet, "force": m.force}))
+        .map(|m| MeshForce {
+            name: m.name.clone(),
+            stage: m.stage.as_str(),
+            kind: m.kind.as_str(),
+            planet: m.planet,
+            force: m.force,
+        })
         .collect();
     let loads: Vec<f64> = sol.bearings.iter().map(|r| r.force.norm()).collect();
     let films = model::film::planet_films(&p.gearbox, s, &loads);
-    let bearings: Vec<Value> = sol
+    let bearings: Vec<PlanetBearingReport> = sol
         .bearings
         .iter()
         .zip(&s.planet_bearings)
         .zip(&films)
         .map(|((r, b), film)| {
             let film = film.as_ref().ok().copied().flatten();
-            let f = film.map(|f| f.film);
-            json!({
-                "name": r.name, "stage": r.stage.as_str(), "planet": r.planet,
-                "radial": r.force.x, "tangential": r.force.y, "magnitude": r.force.norm(),
-                "eccentricity": b.eccentricity, "journal_speed_rad_s": b.journal_speed,
-                "min_film_thickness": f.map(|f| f.min_film_thickness),
-                "max_pressure": f.map(|f| f.max_pressure),
-                "max_pressure_angle_deg": f.map(|f| f.max_pressure_angle.to_degrees()),
-                "attitude_angle_deg": f.map(|f| f.attitude_angle.to_degrees()),
-                "specific_load": f.map(|f| f.specific_load),
-                "friction_torque": f.map(|f| f.friction_torque),
-                "friction_power": f.map(|f| f.friction_power),
-                "side_flow": f.map(|f| f.side_flow),
-                "film_eccentricity": film.map(|f| f.eccentricity),
-            })
+            PlanetBearingReport {
+                name: r.name.clone(),
+                stage: r.stage.as_str(),
+                planet: r.planet,
+                radial: r.force.x,
+                tangential: r.force.y,
+                magnitude: r.force.norm(),
+                eccentricity: b.eccentricity,
+                journal_speed_rad_s: b.journal_speed,
+                film: FilmReport::of(film.map(|f| f.film)),
+                film_eccentricity: film.map(|f| f.eccentricity),
+            }
         })
         .collect();
     let mut notes = s.notes.clone();
@@ -179,22 +342,13 @@ pub fn statics(args: &StaticsRequest) -> Result<Report, Failure> {
             &c.film,
         ));
     }
-    let carrier_json = carrier.map(|c| {
-        json!({
-            "name": "carrier bearing",
-            "load": carrier_force,
-            "eccentricity": c.model_eccentricity,
-            "journal_speed_rad_s": s.speeds.carrier.abs(),
-            "min_film_thickness": c.film.min_film_thickness,
-            "max_pressure": c.film.max_pressure,
-            "max_pressure_angle_deg": c.film.max_pressure_angle.to_degrees(),
-            "attitude_angle_deg": c.film.attitude_angle.to_degrees(),
-            "specific_load": c.film.specific_load,
-            "friction_torque": c.film.friction_torque,
-            "friction_power": c.film.friction_power,
-            "side_flow": c.film.side_flow,
-            "film_eccentricity": c.eccentricity,
-        })
+    let carrier_report = carrier.map(|c| CarrierBearingReport {
+        name: "carrier bearing",
+        load: carrier_force,
+        eccentricity: c.model_eccentricity,
+        journal_speed_rad_s: s.speeds.carrier.abs(),
+        film: FilmValues::of(&c.film),
+        film_eccentricity: c.eccentricity,
     });
     let mut text = statics_text(&p, &sol);
     if !carried.is_empty() {
@@ -240,11 +394,16 @@ pub fn statics(args: &StaticsRequest) -> Result<Report, Failure> {
         )
         .unwrap();
     }
-    let derived: Vec<Value> = p
+    let derived: Vec<DerivedValue> = p
         .gearbox
         .derived
         .iter()
-        .map(|d| json!({"path": d.path, "value": d.value, "unit": d.unit, "source": d.source}))
+        .map(|d| DerivedValue {
+            path: d.path.clone(),
+            value: d.value,
+            unit: d.unit,
+            source: d.source.clone(),
+        })
         .collect();
     if args.explain {
         if p.gearbox.derived.is_empty() {
@@ -261,35 +420,36 @@ pub fn statics(args: &StaticsRequest) -> Result<Report, Failure> {
             }
         }
     }
-    Ok(Report {
-        text,
-        json: json!({
-            "ratio": s.ratios.overall,
-            "input_torque": op.input_torque,
-            "load_torque": op.load_torque,
-            "output_torque": sol.output_torque,
-            "pin_torque": sol.pin_torque,
-            "sleeve_torque": sol.sleeve_torque,
-            "static_mesh_force": {"differential": s.static_mesh_force[0], "encased": s.static_mesh_force[1]},
-            "meshes": meshes,
-            "bearings": bearings,
-            "carrier_bearing": carrier_json,
-            "load_sharing": {"differential": sol.load_sharing[0], "encased": sol.load_sharing[1]},
-            "derived": derived,
-            "geometry": s.geometry.iter().zip(["differential", "encased"]).map(|(g, name)| json!({
-                "stage": name,
-                "centre_distance": g.centre_distance,
-                "working_pressure_angle_sun_deg": g.pressure_angle.to_degrees(),
-                "working_pressure_angle_ring_deg": g.pressure_angle_ring.to_degrees(),
-                "contact_ratio_sun": g.contact_ratio_sun,
-                "contact_ratio_ring": g.contact_ratio_ring,
-                "overlap_ratio": g.overlap_ratio,
-            })).collect::<Vec<Value>>(),
-            "bearing_friction_power_total": friction_total,
-            "operating_point": operating_json(&p),
-            "notes": notes,
-        }),
+    let report = StaticsReport {
+        ratio: s.ratios.overall,
+        input_torque: op.input_torque,
+        load_torque: op.load_torque,
+        output_torque: sol.output_torque,
+        pin_torque: sol.pin_torque,
+        sleeve_torque: sol.sleeve_torque,
+        static_mesh_force: PerStage::of(s.static_mesh_force),
+        meshes,
+        bearings,
+        carrier_bearing: carrier_report,
+        load_sharing: PerStage::of(sol.load_sharing),
+        derived,
+        geometry: s
+            .geometry
+            .iter()
+            .zip(["differential", "encased"])
+            .map(|(g, stage)| StageGeometry {
+                stage,
+                centre_distance: g.centre_distance,
+                working_pressure_angle_sun_deg: g.pressure_angle.to_degrees(),
+                working_pressure_angle_ring_deg: g.pressure_angle_ring.to_degrees(),
+                contact_ratio_sun: g.contact_ratio_sun,
+                contact_ratio_ring: g.contact_ratio_ring,
+                overlap_ratio: g.overlap_ratio,
+            })
+            .collect(),
+        bearing_friction_power_total: friction_total,
+        operating_point: operating_point(&p),
         notes,
-        status: 0,
-    })
+    };
+    Ok((report, text))
 }
