@@ -6,33 +6,63 @@
 use super::Failure;
 use crate::model::{System, modes};
 use crate::solve::metrics::{self, Deviation, GROUPS, MeshStats};
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
+/// One mesh's force statistics [N] over a window (or a cycle).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshSummary {
+    pub name: String,
+    pub stage: &'static str,
+    pub kind: &'static str,
+    pub planet: usize,
+    pub mean: f64,
+    pub rms: f64,
+    pub rms_dynamic: f64,
+    pub max: f64,
+    pub min: f64,
+    pub static_force: f64,
+}
+
+pub fn mesh_summaries(stats: &[MeshStats]) -> Vec<MeshSummary> {
+    stats
+        .iter()
+        .map(|s| MeshSummary {
+            name: s.name.clone(),
+            stage: s.stage.as_str(),
+            kind: s.kind.as_str(),
+            planet: s.planet,
+            mean: s.mean,
+            rms: s.rms,
+            rms_dynamic: s.rms_dynamic,
+            max: s.max,
+            min: s.min,
+            static_force: s.static_force,
+        })
+        .collect()
+}
+
 pub fn meshes_json(stats: &[MeshStats]) -> Value {
-    Value::Array(
-        stats
-            .iter()
-            .map(|s| {
-                json!({
-                    "name": s.name, "stage": s.stage.as_str(), "kind": s.kind.as_str(), "planet": s.planet,
-                    "mean": s.mean, "rms": s.rms, "rms_dynamic": s.rms_dynamic, "max": s.max, "min": s.min,
-                    "static_force": s.static_force,
-                })
-            })
-            .collect(),
-    )
+    serde_json::to_value(mesh_summaries(stats)).expect("mesh summaries serialize")
+}
+
+/// The dynamic deviation of every mesh group, by group key (`differential_external`, …).
+pub fn deviations(stats: &[MeshStats], def: Deviation) -> BTreeMap<String, f64> {
+    GROUPS
+        .iter()
+        .map(|&(stage, kind)| {
+            (
+                metrics::group_key(stage, kind),
+                metrics::dynamic_deviation(stats, stage, kind, def),
+            )
+        })
+        .collect()
 }
 
 pub fn deviation_json(stats: &[MeshStats], def: Deviation) -> Value {
-    let mut map = serde_json::Map::new();
-    for (stage, kind) in GROUPS {
-        map.insert(
-            metrics::group_key(stage, kind),
-            json!(metrics::dynamic_deviation(stats, stage, kind, def)),
-        );
-    }
-    Value::Object(map)
+    serde_json::to_value(deviations(stats, def)).expect("deviations serialize")
 }
 
 pub fn summary_text(stats: &[MeshStats], def: Deviation) -> String {

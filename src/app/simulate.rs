@@ -1,9 +1,12 @@
 //! `simulate`: time integration from the static state, at a held speed or driven by torques
 //! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
 
-use super::dynamics::{contact_loss_note, deviation_json, meshes_json, stability, summary_text};
+use super::dynamics::{
+    MeshSummary, contact_loss_note, deviations, mesh_summaries, stability, summary_text,
+};
 use super::{
-    Design, Failure, INTERRUPTED, ModelOptions, Progress, Report, operating_json, prepare_at,
+    Design, Failure, INTERRUPTED, ModelOptions, OperatingPointReport, Progress, Report,
+    operating_point, prepare_at, to_json,
 };
 use crate::model::System;
 use crate::model::assembly::loaded_flank;
@@ -14,7 +17,9 @@ use crate::solve::drive::{Drive, Schedule};
 use crate::solve::driven::{self, Measured};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, StepView};
 use crate::solve::metrics::{Deviation, HannWindow};
+use serde::Serialize;
 use serde_json::json;
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::PathBuf;
@@ -79,6 +84,38 @@ impl SimulateRequest {
             max_speed_rpm: None,
         }
     }
+}
+
+/// A completed simulation's summary: what `simulate --json` prints for a stable run (a diverged
+/// run or a runaway reports its error, status 3).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulateReport {
+    pub stable: bool,
+    /// Mesh-force statistics over the Hann window [N].
+    pub meshes: Vec<MeshSummary>,
+    pub dynamic_deviation: BTreeMap<String, f64>,
+    pub deviation: &'static str,
+    pub contact_loss: bool,
+    /// The planned steps and their size [s], the steps taken and the re-assemblies.
+    pub steps: u64,
+    pub step_size: f64,
+    pub steps_taken: u64,
+    pub reassemblies: u64,
+    pub resolved_frequency_hz: f64,
+    pub duration: f64,
+    pub settle: f64,
+    pub window: &'static str,
+    pub wall_seconds: f64,
+    pub speed_mode: &'static str,
+    pub mesh_model: &'static str,
+    pub final_input_speed_rpm: f64,
+    pub final_output_speed_rpm: f64,
+    pub input_speed_range_rpm: [f64; 2],
+    pub final_input_torque: f64,
+    pub final_load_torque: f64,
+    pub final_output_torque: f64,
+    pub operating_point: OperatingPointReport,
+    pub notes: Vec<String>,
 }
 
 /// Where a simulation's time histories go.
@@ -480,38 +517,39 @@ pub fn simulate(
         a.duration / seconds
     )
     .unwrap();
+    let summary = SimulateReport {
+        stable: true,
+        meshes: mesh_summaries(&stats),
+        dynamic_deviation: deviations(&stats, def),
+        deviation: def.as_str(),
+        contact_loss: loss,
+        steps,
+        step_size: h,
+        steps_taken: sim.steps(),
+        reassemblies: sim.reassemblies(),
+        resolved_frequency_hz: sim.resolved_frequency(),
+        duration: a.duration,
+        settle,
+        window: "hann",
+        wall_seconds: seconds,
+        speed_mode: if free { "free" } else { "prescribed" },
+        mesh_model: match settings.mesh_model {
+            MeshModel::Resolved => "resolved",
+            MeshModel::Averaged => "averaged",
+        },
+        final_input_speed_rpm: rpm(final_input_speed),
+        final_output_speed_rpm: rpm(final_output_speed),
+        input_speed_range_rpm: [rpm(speed_range[0]), rpm(speed_range[1])],
+        final_input_torque: sim.input_torque(),
+        final_load_torque: sim.load_torque(),
+        final_output_torque: sys_output_torque(&sim),
+        operating_point: operating_point(&p),
+        notes,
+    };
     let report = Report {
         text,
-        json: json!({
-            "stable": true,
-            "meshes": meshes_json(&stats),
-            "dynamic_deviation": deviation_json(&stats, def),
-            "deviation": def.as_str(),
-            "contact_loss": loss,
-            "steps": steps,
-            "step_size": h,
-            "steps_taken": sim.steps(),
-            "reassemblies": sim.reassemblies(),
-            "resolved_frequency_hz": sim.resolved_frequency(),
-            "duration": a.duration,
-            "settle": settle,
-            "window": "hann",
-            "wall_seconds": seconds,
-            "speed_mode": if free { "free" } else { "prescribed" },
-            "mesh_model": match settings.mesh_model {
-                MeshModel::Resolved => "resolved",
-                MeshModel::Averaged => "averaged",
-            },
-            "final_input_speed_rpm": rpm(final_input_speed),
-            "final_output_speed_rpm": rpm(final_output_speed),
-            "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
-            "final_input_torque": sim.input_torque(),
-            "final_load_torque": sim.load_torque(),
-            "final_output_torque": sys_output_torque(&sim),
-            "operating_point": operating_json(&p),
-            "notes": notes,
-        }),
-        notes,
+        json: to_json(&summary),
+        notes: summary.notes.clone(),
         status: 0,
     };
     Ok((report, history))
