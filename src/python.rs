@@ -37,15 +37,25 @@ fn detached<T: Send>(py: Python<'_>, f: impl FnOnce() -> Result<T, String> + Sen
     }
 }
 
+/// What a command line or a report gives Python: (status, JSON text, text, notes, error).
+type CliAnswer = (u8, Option<String>, String, Vec<String>, Option<String>);
+
+/// [`CliAnswer`] and every study's table (CSV text).
+type StudyAnswer = (
+    u8,
+    Option<String>,
+    String,
+    Vec<String>,
+    Option<String>,
+    Vec<String>,
+);
+
 /// invoke(args) -> (status, json, text, notes, error)
 ///
 /// Runs one `edgt` command line (the arguments after the program name) exactly as the
 /// command-line tool does. `json` is the JSON text of `--json` runs, else None.
 #[pyfunction]
-fn invoke(
-    py: Python<'_>,
-    args: Vec<String>,
-) -> PyResult<(u8, Option<String>, String, Vec<String>, Option<String>)> {
+fn invoke(py: Python<'_>, args: Vec<String>) -> PyResult<CliAnswer> {
     detached(py, move || {
         let run = crate::cli::invoke(std::iter::once("edgt".to_string()).chain(args));
         Ok((
@@ -75,14 +85,7 @@ fn run_studies(
     jobs: Option<usize>,
     out: Option<String>,
     progress: Option<Py<PyAny>>,
-) -> PyResult<(
-    u8,
-    Option<String>,
-    String,
-    Vec<String>,
-    Option<String>,
-    Vec<String>,
-)> {
+) -> PyResult<StudyAnswer> {
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
     let fail = |f: app::Failure| {
         let json = serde_json::json!({ "error": f.message }).to_string();

@@ -1,8 +1,8 @@
 """Parameter studies (``studies/*.toml``, schema in studies/README.md), locally or on a Dask
 cluster.
 
-``run(path)`` is ``edgt study path``: the same points, the same table (and, locally, the same
-figures). With ``client=`` (a ``dask.distributed.Client``) the operating points are solved in
+``run(path)`` is ``edgt study path``: the same points, the same table (and, locally with
+``out=``, the same CSV file and figures). With ``client=`` (a ``dask.distributed.Client``) the operating points are solved in
 chunks on the cluster's workers and collected by index, so the table is identical whatever the
 cluster size and equal to the local run. The workers need the ``edgt`` package, not the files:
 the study and its gearbox file travel as text.

@@ -131,3 +131,34 @@ def test_ctrl_c_interrupts_a_study(tmp_path):
     # Stopped at the first poll: the callback ran once, far from the end (81 points).
     assert len(calls) == 1 and calls[0] < 0.5, calls
     assert len(edgt.study.run(sweep(tmp_path, step=1000), jobs=1, progress=False)) > 0
+
+
+def test_the_default_progress_is_a_tqdm_bar_when_tqdm_is_there(monkeypatch):
+    # A stand-in for tqdm.auto (the pinned environment has no tqdm): the default progress=True
+    # drives its bar to 100 % and closes it.
+    import sys
+    import types
+
+    bars = []
+
+    class Bar:
+        def __init__(self, total, **kwargs):
+            self.total, self.n, self.closed, self.kwargs = total, 0, False, kwargs
+            bars.append(self)
+
+        def update(self, k):
+            self.n += k
+
+        def close(self):
+            self.closed = True
+
+    fake = types.ModuleType("tqdm.auto")
+    fake.tqdm = Bar
+    monkeypatch.setitem(sys.modules, "tqdm", types.ModuleType("tqdm"))
+    monkeypatch.setitem(sys.modules, "tqdm.auto", fake)
+    edgt.Gearbox.load().simulate(duration=0.003, history=False)
+    assert len(bars) == 1 and bars[0].total == 100 and bars[0].n == 100 and bars[0].closed
+    assert bars[0].kwargs.get("desc") == "simulate"
+    # No bar with progress=False.
+    edgt.Gearbox.load().simulate(duration=0.002, history=False, progress=False)
+    assert len(bars) == 1
