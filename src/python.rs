@@ -164,6 +164,32 @@ fn run_studies(
     }
 }
 
+/// bearing(arguments) -> (status, json, text, notes, error)
+///
+/// The short-bearing coefficients: `eps`, or all of `diameter`, `width`, `clearance_ratio`,
+/// `viscosity`, `speed_rpm` and `load` in `arguments` (SI units, speed in r/min).
+#[pyfunction]
+fn bearing(py: Python<'_>, arguments: &Bound<'_, PyDict>) -> PyResult<CliAnswer> {
+    let args = Arguments { dict: arguments };
+    let request = (|| -> Result<app::BearingRequest, String> {
+        Ok(app::BearingRequest {
+            eps: args.number("eps")?,
+            diameter: args.number("diameter")?,
+            width: args.number("width")?,
+            clearance_ratio: args.number("clearance_ratio")?,
+            viscosity: args.number("viscosity")?,
+            speed_rpm: args.number("speed_rpm")?,
+            load: args.number("load")?,
+        })
+    })();
+    let outcome = match request {
+        Ok(r) => detached(py, move || Ok(answer(app::bearing(&r).map(|r| (r, None)))))?,
+        Err(message) => answer(Err(app::Failure { message, status: 1 })),
+    };
+    let (status, json, text, notes, error, _) = outcome;
+    Ok((status, json, text, notes, error))
+}
+
 /// study_gearbox_path(study_text, source, directory) -> str
 ///
 /// The gearbox file a study file names, resolved as `edgt study` does.
@@ -656,6 +682,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(invoke, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(run_studies, m)?)?;
+    m.add_function(wrap_pyfunction!(bearing, m)?)?;
     m.add_function(wrap_pyfunction!(study_gearbox_path, m)?)?;
     m.add_function(wrap_pyfunction!(study_points, m)?)?;
     m.add_function(wrap_pyfunction!(study_rows, m)?)?;

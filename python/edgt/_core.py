@@ -206,22 +206,22 @@ def bearing(
     (journal relative to the bush [r/min]) and ``load`` W [N] and returns K [N/m], D [N·s/m]
     and the eccentricity that carries the load.
     """
-    args = ["bearing", "--json"]
-    for flag, name, v in [
-        ("--eps", "eps", eps),
-        ("--diameter", "diameter", diameter),
-        ("--width", "width", width),
-        ("--clearance-ratio", "clearance_ratio", clearance_ratio),
-        ("--viscosity", "viscosity", viscosity),
-        ("--speed", "speed_rpm", speed_rpm),
-        ("--load", "load", load),
-    ]:
-        if v is not None:
-            args.append(f"{flag}={_format(v, name)}")
+    arguments = {
+        "eps": eps,
+        "diameter": diameter,
+        "width": width,
+        "clearance_ratio": clearance_ratio,
+        "viscosity": viscosity,
+        "speed_rpm": speed_rpm,
+        "load": load,
+    }
+    for name, v in arguments.items():
+        if isinstance(v, (float, np.floating)) and not math.isfinite(float(v)):
+            raise InvalidInput(f"{name} = {float(v)!r} is outside the allowed range: a finite number")
     if eps is None and None in (diameter, width, clearance_ratio, viscosity, speed_rpm, load):
         missing = [n for n, v in [("diameter", diameter), ("width", width), ("clearance_ratio", clearance_ratio),
                                   ("viscosity", viscosity), ("speed_rpm", speed_rpm), ("load", load)] if v is None]
         raise InvalidInput("bearing() needs eps, or all of diameter, width, clearance_ratio, viscosity, "
                            f"speed_rpm and load (missing: {', '.join(missing)})")
-    data, text, notes = run_cli(args)
+    data, text, notes = _answer(*_native.bearing(arguments))
     return Result(data, notes, text)

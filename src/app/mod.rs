@@ -8,6 +8,7 @@
 //! of an analysis (default settle time, free-speed limits, the bounds of every argument) lives
 //! here with the request, not in the command line.
 
+mod bearing;
 mod campbell;
 mod dynamics;
 mod modes;
@@ -17,10 +18,11 @@ mod statics;
 mod steady;
 mod study;
 
+pub use bearing::{BearingRequest, bearing};
 pub use campbell::{CampbellRequest, campbell, speed_grid};
 pub use modes::{MatricesRequest, ModesReport, ModesRequest, matrices, modes, modes_report};
 pub use report::{Failure, INTERRUPTED, Progress, Report};
-pub use simulate::{History, HistoryTarget, SimulateRequest, simulate};
+pub use simulate::{History, HistoryTarget, SimulateReport, SimulateRequest, simulate};
 pub use statics::{StaticsReport, StaticsRequest, statics, statics_report};
 pub use steady::{SteadyRequest, steady};
 pub use study::{StudyReport, StudyRequest, study};

@@ -1,5 +1,5 @@
-//! The commands: `bearing`, and the model commands' arguments as the application's requests
-//! (`crate::app`), whose reports the command line prints.
+//! The commands' arguments as the application's requests (`crate::app`), whose reports the
+//! command line prints.
 
 use crate::app::{self, Design, DesignSource, ModelOptions};
 use crate::cli::Failure;
@@ -7,155 +7,17 @@ use crate::cli::options::{
     BearingArgs, CampbellArgs, DEFAULT_CONFIG, ModelArgs, StaticArgs, SupportArg,
 };
 use crate::cli::output::Output;
-use crate::model::bearing::{self, JournalBearing};
-use crate::model::schema::number;
-use crate::model::{CarrierSupport, PlanetSupport, kinematics};
-use nalgebra::Matrix2;
-use serde_json::{Value, json};
-use std::fmt::Write;
-
-fn fail(message: impl Into<String>) -> Failure {
-    Failure {
-        message: message.into(),
-        status: 1,
-    }
-}
-
-fn mat2(m: &Matrix2<f64>) -> Value {
-    json!([[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]])
-}
-
-const BEARING_FRAME: &str = "u = index 0, perpendicular to the static load; v = index 1, along the load line \
-(the oil-film force on the journal points to +v); rotation (sum of journal and bush surface speeds) positive from u \
-to v; k_ij = -dF_i/dx_j, matrix rows i, columns j: [[uu, uv], [vu, vv]]";
-
-fn finite_positive(name: &str, v: f64) -> Result<f64, Failure> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(fail(format!(
-            "--{name} = {} is outside the allowed range: finite and > 0",
-            number(v)
-        )))
-    }
-}
+use crate::model::{CarrierSupport, PlanetSupport};
 
 pub fn bearing(a: &BearingArgs) -> Result<Output, Failure> {
-    if let Some(eps) = a.eps {
-        let c = bearing::dimensionless(eps)?;
-        let f = bearing::load_function(eps)?;
-        let att = bearing::attitude_angle(eps)?.to_degrees();
-        let mut text = String::new();
-        writeln!(
-            text,
-            "eps = {eps}, f(eps) = {f:.6}, attitude = {att:.3} deg"
-        )
-        .unwrap();
-        writeln!(
-            text,
-            "K* = [[{:.5}, {:.5}], [{:.5}, {:.5}]]",
-            c.k[(0, 0)],
-            c.k[(0, 1)],
-            c.k[(1, 0)],
-            c.k[(1, 1)]
-        )
-        .unwrap();
-        writeln!(
-            text,
-            "D* = [[{:.5}, {:.5}], [{:.5}, {:.5}]]",
-            c.d[(0, 0)],
-            c.d[(0, 1)],
-            c.d[(1, 0)],
-            c.d[(1, 1)]
-        )
-        .unwrap();
-        writeln!(text, "frame: {BEARING_FRAME}").unwrap();
-        writeln!(
-            text,
-            "k_ij = mu*omega*B^3/(psi^3 d^2) K*_ij, d_ij = mu*B^3/(psi^3 d^2) D*_ij"
-        )
-        .unwrap();
-        return Ok(Output {
-            text,
-            json: json!({
-                "eps": eps, "K": mat2(&c.k), "D": mat2(&c.d), "f": f, "attitude_deg": att,
-                "frame": BEARING_FRAME,
-                "scaling": "k_ij = mu*omega*B^3/(psi^3*d^2)*K_ij [N/m], d_ij = mu*B^3/(psi^3*d^2)*D_ij [N s/m]",
-            }),
-            notes: vec![],
-            status: 0,
-        });
-    }
-    let (Some(d), Some(b), Some(psi), Some(mu), Some(rpm), Some(load)) = (
-        a.diameter,
-        a.width,
-        a.clearance_ratio,
-        a.viscosity,
-        a.speed,
-        a.load,
-    ) else {
-        return Err(fail(
-            "give either --eps E, or all of --diameter --width --clearance-ratio --viscosity --speed --load",
-        ));
-    };
-    let jb = JournalBearing {
-        diameter: d,
-        width: b,
-        viscosity: mu,
-        clearance_ratio: psi,
-    };
-    jb.validate()?;
-    finite_positive("load", load)?;
-    if !rpm.is_finite() || rpm == 0.0 {
-        return Err(fail(format!(
-            "--speed = {} is outside the allowed range: finite and non-zero",
-            number(rpm)
-        )));
-    }
-    let omega = kinematics::rpm_to_rad_s(rpm.abs());
-    let eps = jb.eccentricity_for_load(load, omega, 1.0 - 1e-9)?;
-    let mut c = jb.coefficients(eps, omega)?;
-    let mut notes = vec![];
-    if rpm < 0.0 {
-        c = c.mirrored();
-        notes.push("negative speed: clockwise rotation, cross-coupled terms mirrored".to_string());
-    }
-    let att = bearing::attitude_angle(eps)?.to_degrees();
-    // Sommerfeld number from its definition S = μ N B d/(W ψ²), N in rev/s.
-    let sommerfeld = mu * (rpm.abs() / 60.0) * b * d / (load * psi * psi);
-    let mut text = String::new();
-    writeln!(
-        text,
-        "eps = {eps:.6}, attitude = {att:.3} deg, Sommerfeld S = {sommerfeld:.6}"
-    )
-    .unwrap();
-    writeln!(
-        text,
-        "K [N/m]   = [[{:.4e}, {:.4e}], [{:.4e}, {:.4e}]]",
-        c.k[(0, 0)],
-        c.k[(0, 1)],
-        c.k[(1, 0)],
-        c.k[(1, 1)]
-    )
-    .unwrap();
-    writeln!(
-        text,
-        "D [N s/m] = [[{:.4e}, {:.4e}], [{:.4e}, {:.4e}]]",
-        c.d[(0, 0)],
-        c.d[(0, 1)],
-        c.d[(1, 0)],
-        c.d[(1, 1)]
-    )
-    .unwrap();
-    writeln!(text, "frame: {BEARING_FRAME}").unwrap();
-    Ok(Output {
-        text,
-        json: json!({
-            "eps": eps, "attitude_deg": att, "sommerfeld": sommerfeld,
-            "K": mat2(&c.k), "D": mat2(&c.d), "journal_speed_rad_s": omega, "frame": BEARING_FRAME,
-        }),
-        notes,
-        status: 0,
+    app::bearing(&app::BearingRequest {
+        eps: a.eps,
+        diameter: a.diameter,
+        width: a.width,
+        clearance_ratio: a.clearance_ratio,
+        viscosity: a.viscosity,
+        speed_rpm: a.speed,
+        load: a.load,
     })
 }
 
