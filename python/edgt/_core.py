@@ -1,10 +1,11 @@
-"""The bridge to the Rust core: one command line in, its JSON out, errors as exceptions."""
+"""The bridge to the Rust core: a request (or a command line) in, its report out, errors as
+exceptions."""
 
 from __future__ import annotations
 
 import json
 import math
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping, Union
 
 import numpy as np
 
@@ -54,11 +55,43 @@ def _format(value: Any, name: str = "value") -> str:
     return str(value)
 
 
+#: A long run's ``progress``: True (a tqdm bar when tqdm is installed, else nothing), False or
+#: None (nothing), or a callable that receives the fraction done (monotone, the last call 1.0).
+ProgressArg = Union[bool, None, Callable[[float], Any]]
+
+
+def _progress(progress: ProgressArg, what: str):
+    """The callback for the native run and a function that ends it (closes a bar)."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    if progress is not True:
+        raise InvalidInput(f"progress = {progress!r} is outside the allowed range: True, False or a callable")
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return None, lambda: None
+    # Shown only for runs longer than half a second; in a notebook a widget, else on stderr.
+    bar = tqdm(total=100, desc=what, unit="%", leave=False, delay=0.5)
+
+    def advance(fraction: float) -> None:
+        bar.update(int(round(100 * fraction)) - bar.n)
+
+    return advance, bar.close
+
+
+
 def run_cli(args: Iterable[Any]) -> tuple[dict | None, str, list[str]]:
     """Runs one ``edgt`` command line in-process (the arguments after the program name) and
     returns (JSON object or None, text, notes); a failure raises an ``EdgtError``."""
     args = [str(a) for a in args]
-    status, js, text, notes, error = _native.invoke(args)
+    return _answer(*_native.invoke(args))
+
+
+def _answer(status: int, js: str | None, text: str, notes: list[str], error: str | None):
+    """(JSON object or None, text, notes) of a report, or its failure raised as an
+    ``EdgtError`` (``UnstableOperatingPoint`` for status 3)."""
     data = json.loads(js) if js is not None else None
     if error is not None:
         cls = UnstableOperatingPoint if status == 3 else InvalidInput
@@ -173,22 +206,22 @@ def bearing(
     (journal relative to the bush [r/min]) and ``load`` W [N] and returns K [N/m], D [N·s/m]
     and the eccentricity that carries the load.
     """
-    args = ["bearing", "--json"]
-    for flag, name, v in [
-        ("--eps", "eps", eps),
-        ("--diameter", "diameter", diameter),
-        ("--width", "width", width),
-        ("--clearance-ratio", "clearance_ratio", clearance_ratio),
-        ("--viscosity", "viscosity", viscosity),
-        ("--speed", "speed_rpm", speed_rpm),
-        ("--load", "load", load),
-    ]:
-        if v is not None:
-            args.append(f"{flag}={_format(v, name)}")
+    arguments = {
+        "eps": eps,
+        "diameter": diameter,
+        "width": width,
+        "clearance_ratio": clearance_ratio,
+        "viscosity": viscosity,
+        "speed_rpm": speed_rpm,
+        "load": load,
+    }
+    for name, v in arguments.items():
+        if isinstance(v, (float, np.floating)) and not math.isfinite(float(v)):
+            raise InvalidInput(f"{name} = {float(v)!r} is outside the allowed range: a finite number")
     if eps is None and None in (diameter, width, clearance_ratio, viscosity, speed_rpm, load):
         missing = [n for n, v in [("diameter", diameter), ("width", width), ("clearance_ratio", clearance_ratio),
                                   ("viscosity", viscosity), ("speed_rpm", speed_rpm), ("load", load)] if v is None]
         raise InvalidInput("bearing() needs eps, or all of diameter, width, clearance_ratio, viscosity, "
                            f"speed_rpm and load (missing: {', '.join(missing)})")
-    data, text, notes = run_cli(args)
+    data, text, notes = _answer(*_native.bearing(arguments))
     return Result(data, notes, text)

@@ -1,19 +1,17 @@
-//! The `edgt` command line as a library: argument parsing, every command, and one entry point
-//! [`invoke`] that the binary (src/bin/edgt) and the Python extension both call, so the two
-//! give the same JSON for the same arguments.
+//! The `edgt` command line as a library: argument parsing into the application's requests
+//! (`crate::app`), whose reports it prints, and one entry point [`invoke`] that the binary
+//! (src/bin/edgt) calls (and Python's `edgt.run_cli`). Python builds the same requests from
+//! keyword arguments, so the two give the same JSON for the same arguments.
 //!
 //! Every command prints text by default and one JSON object with `--json`; on failure with
 //! `--json` it prints `{"error": "..."}` on stdout and exits non-zero.
 
-mod campbell_cmd;
 mod commands;
-mod dynamics;
+mod dynamics_cmd;
 pub mod options;
 mod output;
 mod package_cmd;
 mod rate_cmd;
-mod simulate;
-mod steady;
 mod study_cmd;
 
 pub use output::{Failure, Output};
@@ -87,11 +85,11 @@ where
         Command::Static(args) => commands::statics(args),
         Command::Modes(args) => commands::modes(args),
         Command::Matrices(args) => commands::matrices(args),
-        Command::Steady(args) => steady::steady(args),
-        Command::Simulate(args) => simulate::simulate(args),
+        Command::Steady(args) => dynamics_cmd::steady(args),
+        Command::Simulate(args) => dynamics_cmd::simulate(args),
         Command::Package(args) => package_cmd::package(args),
         Command::Study(args) => study_cmd::study(args),
-        Command::Campbell(args) => campbell_cmd::campbell(args),
+        Command::Campbell(args) => commands::campbell(args),
         Command::Rate(args) => rate_cmd::rate(args),
     };
     match result {
