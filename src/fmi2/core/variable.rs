@@ -268,6 +268,16 @@ impl<R: Role> Rows<R> {
     }
 }
 
+/// A row template (name or description) with its `{word}`s filled in from `words`; a word not
+/// among them stays as written, for the tables' tests to find.
+pub fn fill(template: &str, words: &[(&'static str, String)]) -> String {
+    let mut s = template.to_string();
+    for (key, value) in words {
+        s = s.replace(&format!("{{{key}}}"), value);
+    }
+    s
+}
+
 /// A unit: name, base-unit exponents (kg, m, s, rad), display units (name, factor).
 pub type UnitDefinition = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
 

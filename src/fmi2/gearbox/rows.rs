@@ -9,7 +9,7 @@ use super::variables::{
     MAX_INTERNAL_STEPS, OutputId, Role, Table, default_operating_point, rated_input_speed,
 };
 use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_SPEED, MAX_TORQUE};
-use crate::fmi2::core::variable::{self, Bound, Variability};
+use crate::fmi2::core::variable::{self, Bound, Variability, fill};
 use crate::model::assembly::AssemblyError;
 use crate::model::params::{
     BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE,
@@ -837,15 +837,6 @@ fn words(d: &Design, at: At) -> Vec<(&'static str, String)> {
         }
     }
     w
-}
-
-/// A template with its words filled in.
-fn fill(template: &str, words: &[(&'static str, String)]) -> String {
-    let mut s = template.to_string();
-    for (key, value) in words {
-        s = s.replace(&format!("{{{key}}}"), value);
-    }
-    s
 }
 
 /// Assembled system at the default operating point: the source of mesh and bearing names.

@@ -10,7 +10,7 @@
 
 use super::{Kind, RATED_POWER, RATED_SPEED, design_point, propeller_defaults, reference_ratio};
 use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_TORQUE};
-use crate::fmi2::core::variable::{self, Bound, Causality, Variability};
+use crate::fmi2::core::variable::{self, Bound, Causality, Variability, fill};
 use Bound::{Inclusive as In, Unbounded as Un};
 
 /// What a partner variable is: the partners read and write their variables by name, so the
@@ -114,15 +114,6 @@ fn words() -> [(&'static str, String); 1] {
         "cap_seconds",
         format!("{}", DEFAULT_MAX_INTERNAL_STEPS * 1e-3),
     )]
-}
-
-/// A template with its words filled in.
-fn fill(template: &str, words: &[(&'static str, String)]) -> String {
-    let mut s = template.to_string();
-    for (key, value) in words {
-        s = s.replace(&format!("{{{key}}}"), value);
-    }
-    s
 }
 
 /// One variable of a partner, as data.
