@@ -1,11 +1,11 @@
 //! `bearing`: the short-bearing (Ocvirk) oil-film coefficients of docs/model.md §7.3.
 
-use super::{Failure, Report};
+use super::{Failure, Report, to_json};
 use crate::model::bearing::{self, JournalBearing};
 use crate::model::kinematics;
 use crate::model::schema::number;
 use nalgebra::Matrix2;
-use serde_json::{Value, json};
+use serde::Serialize;
 use std::fmt::Write;
 
 fn fail(message: impl Into<String>) -> Failure {
@@ -15,8 +15,47 @@ fn fail(message: impl Into<String>) -> Failure {
     }
 }
 
-fn mat2(m: &Matrix2<f64>) -> Value {
-    json!([[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]])
+/// A 2×2 matrix by rows: [[uu, uv], [vu, vv]].
+fn mat2(m: &Matrix2<f64>) -> [[f64; 2]; 2] {
+    [[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]]
+}
+
+const SCALING: &str =
+    "k_ij = mu*omega*B^3/(psi^3*d^2)*K_ij [N/m], d_ij = mu*B^3/(psi^3*d^2)*D_ij [N s/m]";
+
+/// The dimensionless coefficients at an eccentricity ratio: what `bearing --eps E --json`
+/// prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DimensionlessReport {
+    pub eps: f64,
+    /// Stiffness K* and damping D* coefficients.
+    #[serde(rename = "K")]
+    pub stiffness: [[f64; 2]; 2],
+    #[serde(rename = "D")]
+    pub damping: [[f64; 2]; 2],
+    /// The load function f(ε) and the attitude angle [deg].
+    pub f: f64,
+    pub attitude_deg: f64,
+    pub frame: &'static str,
+    pub scaling: &'static str,
+}
+
+/// The coefficients of a bearing under its load: what `bearing --json` prints with the
+/// geometry, oil, speed and load.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DimensionalReport {
+    /// The eccentricity ratio that carries the load, the attitude angle [deg] and the
+    /// Sommerfeld number.
+    pub eps: f64,
+    pub attitude_deg: f64,
+    pub sommerfeld: f64,
+    /// Stiffness [N/m] and damping [N s/m] coefficients.
+    #[serde(rename = "K")]
+    pub stiffness: [[f64; 2]; 2],
+    #[serde(rename = "D")]
+    pub damping: [[f64; 2]; 2],
+    pub journal_speed_rad_s: f64,
+    pub frame: &'static str,
 }
 
 const BEARING_FRAME: &str = "u = index 0, perpendicular to the static load; v = index 1, along the load line \
@@ -103,10 +142,14 @@ pub fn bearing(a: &BearingRequest) -> Result<Report, Failure> {
         .unwrap();
         return Ok(Report {
             text,
-            json: json!({
-                "eps": eps, "K": mat2(&c.k), "D": mat2(&c.d), "f": f, "attitude_deg": att,
-                "frame": BEARING_FRAME,
-                "scaling": "k_ij = mu*omega*B^3/(psi^3*d^2)*K_ij [N/m], d_ij = mu*B^3/(psi^3*d^2)*D_ij [N s/m]",
+            json: to_json(&DimensionlessReport {
+                eps,
+                stiffness: mat2(&c.k),
+                damping: mat2(&c.d),
+                f,
+                attitude_deg: att,
+                frame: BEARING_FRAME,
+                scaling: SCALING,
             }),
             notes: vec![],
             status: 0,
@@ -176,9 +219,14 @@ pub fn bearing(a: &BearingRequest) -> Result<Report, Failure> {
     writeln!(text, "frame: {BEARING_FRAME}").unwrap();
     Ok(Report {
         text,
-        json: json!({
-            "eps": eps, "attitude_deg": att, "sommerfeld": sommerfeld,
-            "K": mat2(&c.k), "D": mat2(&c.d), "journal_speed_rad_s": omega, "frame": BEARING_FRAME,
+        json: to_json(&DimensionalReport {
+            eps,
+            attitude_deg: att,
+            sommerfeld,
+            stiffness: mat2(&c.k),
+            damping: mat2(&c.d),
+            journal_speed_rad_s: omega,
+            frame: BEARING_FRAME,
         }),
         notes,
         status: 0,

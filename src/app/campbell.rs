@@ -1,13 +1,13 @@
 //! `campbell`: the Campbell (interference) diagram over a speed range, with its crossings;
 //! CSV and PNG/SVG into a folder if asked.
 
-use super::{Design, Failure, Progress, Report};
+use super::{Design, Failure, PerStage, Progress, Report, to_json};
 use crate::model::ModelConfig;
 use crate::model::params::PlanetSupport;
 use crate::study::campbell::{
-    CampbellError, CampbellMode, MIN_MAC, ModePoint, campbell_with as diagram,
+    CampbellError, CampbellMode, Crossing, MIN_MAC, ModePoint, campbell_with as diagram,
 };
-use serde_json::{Value, json};
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -25,6 +25,73 @@ pub struct CampbellRequest {
     pub orders: usize,
     /// A folder for campbell.csv, campbell.png and campbell.svg.
     pub out: Option<PathBuf>,
+}
+
+/// The diagram: what `campbell --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CampbellReport {
+    pub speeds_rpm: Vec<f64>,
+    /// Mesh frequencies [Hz] of each stage at each speed.
+    pub mesh_frequency_hz: PerStage<Vec<f64>>,
+    pub orders: usize,
+    /// How modes are followed from speed to speed.
+    pub tracking: String,
+    pub min_mac: f64,
+    pub modes: Vec<ModeCurves>,
+    pub crossings: Vec<CrossingReport>,
+    pub notes: Vec<String>,
+}
+
+/// One mode over the speeds: one entry per speed, null where the mode does not live.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeCurves {
+    pub frequency_hz: Vec<Option<f64>>,
+    pub natural_frequency_hz: Vec<Option<f64>>,
+    pub damping_ratio: Vec<Option<f64>>,
+    pub class: Vec<Option<&'static str>>,
+    /// Also null at the mode's first speed.
+    pub mac_to_previous: Vec<Option<f64>>,
+}
+
+impl ModeCurves {
+    fn of(m: &CampbellMode) -> ModeCurves {
+        fn column<T>(m: &CampbellMode, f: impl Fn(&ModePoint) -> Option<T>) -> Vec<Option<T>> {
+            m.points.iter().map(|p| p.as_ref().and_then(&f)).collect()
+        }
+        ModeCurves {
+            frequency_hz: column(m, |p| Some(p.frequency_hz)),
+            natural_frequency_hz: column(m, |p| Some(p.natural_frequency_hz)),
+            damping_ratio: column(m, |p| Some(p.damping_ratio)),
+            class: column(m, |p| Some(p.class)),
+            mac_to_previous: column(m, |p| p.mac_to_previous),
+        }
+    }
+}
+
+/// A mode's frequency meeting an excitation line (`order` × a stage's mesh frequency).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CrossingReport {
+    pub speed_rpm: f64,
+    pub frequency_hz: f64,
+    pub order: usize,
+    pub stage: &'static str,
+    pub mode: usize,
+    pub class: &'static str,
+    pub damping_ratio: f64,
+}
+
+impl CrossingReport {
+    fn of(x: &Crossing) -> CrossingReport {
+        CrossingReport {
+            speed_rpm: x.speed_rpm,
+            frequency_hz: x.frequency_hz,
+            order: x.order,
+            stage: x.stage,
+            mode: x.mode,
+            class: x.class,
+            damping_ratio: x.damping_ratio,
+        }
+    }
 }
 
 fn fail(message: impl Into<String>) -> Failure {
@@ -163,39 +230,27 @@ pub fn campbell(a: &CampbellRequest, progress: Option<Progress<'_>>) -> Result<R
             x.speed_rpm, x.frequency_hz, x.stage, x.order, x.mode, x.class, x.damping_ratio
         );
     }
-    // One array per field over the speeds, null where the mode does not live.
-    let column = |m: &CampbellMode, f: &dyn Fn(&ModePoint) -> Value| -> Vec<Value> {
-        m.points
-            .iter()
-            .map(|p| p.as_ref().map_or(Value::Null, f))
-            .collect()
+    let report = CampbellReport {
+        speeds_rpm: c.speeds_rpm,
+        mesh_frequency_hz: PerStage {
+            differential: c.mesh_frequency_hz[0].clone(),
+            encased: c.mesh_frequency_hz[1].clone(),
+        },
+        orders: c.orders,
+        tracking: format!(
+            "modes are the oscillatory damped roots (edgt modes: damped_oscillatory), followed from \
+             speed to speed by the mass-weighted MAC of their shapes with a one-to-one assignment \
+             maximising the summed MAC; a MAC below {MIN_MAC} ends a mode and begins a new one"
+        ),
+        min_mac: MIN_MAC,
+        modes: c.modes.iter().map(ModeCurves::of).collect(),
+        crossings: c.crossings.iter().map(CrossingReport::of).collect(),
+        notes: c.notes,
     };
     Ok(Report {
         text,
-        json: json!({
-            "speeds_rpm": c.speeds_rpm,
-            "mesh_frequency_hz": {"differential": c.mesh_frequency_hz[0], "encased": c.mesh_frequency_hz[1]},
-            "orders": c.orders,
-            "tracking": format!(
-                "modes are the oscillatory damped roots (edgt modes: damped_oscillatory), followed from \
-                 speed to speed by the mass-weighted MAC of their shapes with a one-to-one assignment \
-                 maximising the summed MAC; a MAC below {MIN_MAC} ends a mode and begins a new one"
-            ),
-            "min_mac": MIN_MAC,
-            "modes": c.modes.iter().map(|m| json!({
-                "frequency_hz": column(m, &|p| json!(p.frequency_hz)),
-                "natural_frequency_hz": column(m, &|p| json!(p.natural_frequency_hz)),
-                "damping_ratio": column(m, &|p| json!(p.damping_ratio)),
-                "class": column(m, &|p| json!(p.class)),
-                "mac_to_previous": column(m, &|p| json!(p.mac_to_previous)),
-            })).collect::<Vec<_>>(),
-            "crossings": c.crossings.iter().map(|x| json!({
-                "speed_rpm": x.speed_rpm, "frequency_hz": x.frequency_hz, "order": x.order,
-                "stage": x.stage, "mode": x.mode, "class": x.class, "damping_ratio": x.damping_ratio,
-            })).collect::<Vec<_>>(),
-            "notes": c.notes,
-        }),
-        notes: c.notes.clone(),
+        json: to_json(&report),
+        notes: report.notes,
         status: 0,
     })
 }

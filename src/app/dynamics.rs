@@ -7,7 +7,6 @@ use super::Failure;
 use crate::model::{System, modes};
 use crate::solve::metrics::{self, Deviation, GROUPS, MeshStats};
 use serde::Serialize;
-use serde_json::Value;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -44,10 +43,6 @@ pub fn mesh_summaries(stats: &[MeshStats]) -> Vec<MeshSummary> {
         .collect()
 }
 
-pub fn meshes_json(stats: &[MeshStats]) -> Value {
-    serde_json::to_value(mesh_summaries(stats)).expect("mesh summaries serialize")
-}
-
 /// The dynamic deviation of every mesh group, by group key (`differential_external`, …).
 pub fn deviations(stats: &[MeshStats], def: Deviation) -> BTreeMap<String, f64> {
     GROUPS
@@ -59,10 +54,6 @@ pub fn deviations(stats: &[MeshStats], def: Deviation) -> BTreeMap<String, f64> 
             )
         })
         .collect()
-}
-
-pub fn deviation_json(stats: &[MeshStats], def: Deviation) -> Value {
-    serde_json::to_value(deviations(stats, def)).expect("deviations serialize")
 }
 
 pub fn summary_text(stats: &[MeshStats], def: Deviation) -> String {

@@ -18,14 +18,19 @@ mod statics;
 mod steady;
 mod study;
 
-pub use bearing::{BearingRequest, bearing};
-pub use campbell::{CampbellRequest, campbell, speed_grid};
-pub use modes::{MatricesRequest, ModesReport, ModesRequest, matrices, modes, modes_report};
+pub use bearing::{BearingRequest, DimensionalReport, DimensionlessReport, bearing};
+pub use campbell::{CampbellReport, CampbellRequest, campbell, speed_grid};
+pub use modes::{
+    MatricesReport, MatricesRequest, ModesReport, ModesRequest, matrices, modes, modes_report,
+};
 pub use report::{Failure, INTERRUPTED, Progress, Report};
-pub use simulate::{History, HistoryTarget, SimulateReport, SimulateRequest, simulate};
+pub use simulate::{
+    DivergedReport, History, HistoryTarget, RunawayReport, SimulateReport, SimulateRequest,
+    simulate,
+};
 pub use statics::{StaticsReport, StaticsRequest, statics, statics_report};
-pub use steady::{SteadyRequest, steady};
-pub use study::{StudyReport, StudyRequest, study};
+pub use steady::{SteadyReport, SteadyRequest, UnstableReport, steady};
+pub use study::{StudyReport, StudyRequest, StudySummary, study};
 
 use crate::model::params::REFERENCE_TOML;
 use crate::model::schema::number;
@@ -321,11 +326,6 @@ pub fn operating_point(p: &Prepared) -> OperatingPointReport {
             star_planet: rpm(s.speeds.star_planet),
         },
     }
-}
-
-/// [`operating_point`] as JSON.
-pub fn operating_json(p: &Prepared) -> Value {
-    to_json(&operating_point(p))
 }
 
 /// A typed report's JSON object.

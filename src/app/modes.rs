@@ -2,13 +2,12 @@
 //! system.
 
 use super::{
-    Design, Failure, ModelOptions, OperatingPointReport, Report, fixed, operating_json,
-    operating_point, prepare, to_json,
+    Design, Failure, ModelOptions, OperatingPointReport, PerStage, Report, fixed, operating_point,
+    prepare, to_json,
 };
-use crate::model::{StageId, System, modes};
+use crate::model::{System, modes};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
-use serde_json::{Value, json};
 use std::fmt::Write;
 
 /// `edgt modes`: the modal analysis of a design at an operating point.
@@ -25,16 +24,62 @@ pub struct MatricesRequest {
     pub model: ModelOptions,
 }
 
-fn mat(m: &DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| json!((0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<f64>>()))
-            .collect(),
-    )
+/// A matrix as its rows.
+fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
 }
 
-fn vec(v: &DVector<f64>) -> Value {
-    json!(v.iter().copied().collect::<Vec<f64>>())
+fn vec(v: &DVector<f64>) -> Vec<f64> {
+    v.iter().copied().collect()
+}
+
+/// The assembled system: what `matrices --json` prints (SI units, the DOF order of `dof_names`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MatricesReport {
+    pub dof: usize,
+    pub dof_names: Vec<String>,
+    pub dof_units: Vec<&'static str>,
+    /// Mass, damping, gyroscopic and mean stiffness matrices, by rows.
+    #[serde(rename = "M")]
+    pub mass: Vec<Vec<f64>>,
+    #[serde(rename = "C")]
+    pub damping: Vec<Vec<f64>>,
+    #[serde(rename = "G")]
+    pub gyroscopic: Vec<Vec<f64>>,
+    #[serde(rename = "K")]
+    pub stiffness: Vec<Vec<f64>>,
+    /// The static load vector and the rigid-body mode.
+    #[serde(rename = "F")]
+    pub force: Vec<f64>,
+    pub rigid_body: Vec<f64>,
+    pub meshes: Vec<MeshMatrices>,
+    pub static_mesh_force: PerStage<f64>,
+    pub operating_point: OperatingPointReport,
+    pub conventions: &'static str,
+    pub notes: Vec<String>,
+}
+
+/// One mesh of the assembled system: its direction vector, stiffness series and excitation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshMatrices {
+    pub name: String,
+    pub stage: &'static str,
+    pub kind: &'static str,
+    pub planet: usize,
+    pub w: Vec<f64>,
+    pub k0: f64,
+    pub fourier_a: Vec<f64>,
+    pub fourier_b: Vec<f64>,
+    pub phase: f64,
+    pub frequency_hz: f64,
+    pub error_amplitude: f64,
+    pub error_phase: f64,
+    pub damping: f64,
+    pub cos_base_helix: f64,
+    pub flank: f64,
+    pub static_force: f64,
 }
 
 /// The modal analysis: what `modes --json` prints.
@@ -270,17 +315,26 @@ pub fn modes_report(a: &ModesRequest) -> Result<(ModesReport, String, Vec<String
 pub fn matrices(a: &MatricesRequest) -> Result<Report, Failure> {
     let p = prepare(&a.design, &a.model)?;
     let s = &p.system;
-    let meshes: Vec<Value> = s
+    let meshes = s
         .meshes
         .iter()
-        .map(|m| {
-            json!({
-                "name": m.name, "stage": m.stage.as_str(), "kind": m.kind.as_str(), "planet": m.planet,
-                "w": vec(&m.w), "k0": m.k0, "fourier_a": m.series.a, "fourier_b": m.series.b,
-                "phase": m.phase, "frequency_hz": m.frequency_hz, "error_amplitude": m.error_amplitude,
-                "error_phase": m.error_phase, "damping": m.damping, "cos_base_helix": m.cos_base_helix, "flank": m.flank,
-                "static_force": m.static_force,
-            })
+        .map(|m| MeshMatrices {
+            name: m.name.clone(),
+            stage: m.stage.as_str(),
+            kind: m.kind.as_str(),
+            planet: m.planet,
+            w: vec(&m.w),
+            k0: m.k0,
+            fourier_a: m.series.a.clone(),
+            fourier_b: m.series.b.clone(),
+            phase: m.phase,
+            frequency_hz: m.frequency_hz,
+            error_amplitude: m.error_amplitude,
+            error_phase: m.error_phase,
+            damping: m.damping,
+            cos_base_helix: m.cos_base_helix,
+            flank: m.flank,
+            static_force: m.static_force,
         })
         .collect();
     let text = format!(
@@ -289,28 +343,26 @@ pub fn matrices(a: &MatricesRequest) -> Result<Report, Failure> {
         s.meshes.len(),
         System::conventions()
     );
-    let stages = StageId::ALL;
+    let report = MatricesReport {
+        dof: s.dof(),
+        dof_names: s.layout.names.clone(),
+        dof_units: s.layout.units.clone(),
+        mass: rows(&s.mass),
+        damping: rows(&s.damping),
+        gyroscopic: rows(&s.gyroscopic),
+        stiffness: rows(&s.stiffness),
+        force: vec(&s.force),
+        rigid_body: vec(&s.rigid_body),
+        meshes,
+        static_mesh_force: PerStage::of(s.static_mesh_force),
+        operating_point: operating_point(&p),
+        conventions: System::conventions(),
+        notes: s.notes.clone(),
+    };
     Ok(Report {
         text,
-        json: json!({
-            "dof": s.dof(),
-            "dof_names": s.layout.names,
-            "dof_units": s.layout.units,
-            "M": mat(&s.mass),
-            "C": mat(&s.damping),
-            "G": mat(&s.gyroscopic),
-            "K": mat(&s.stiffness),
-            "F": vec(&s.force),
-            "rigid_body": vec(&s.rigid_body),
-            "meshes": meshes,
-            "static_mesh_force": {
-                stages[0].as_str(): s.static_mesh_force[0], stages[1].as_str(): s.static_mesh_force[1]
-            },
-            "operating_point": operating_json(&p),
-            "conventions": System::conventions(),
-            "notes": s.notes,
-        }),
-        notes: s.notes.clone(),
+        json: to_json(&report),
+        notes: report.notes,
         status: 0,
     })
 }

@@ -5,7 +5,7 @@ use super::dynamics::{
     MeshSummary, contact_loss_note, deviations, mesh_summaries, stability, summary_text,
 };
 use super::{
-    Design, Failure, INTERRUPTED, ModelOptions, OperatingPointReport, Progress, Report,
+    Design, Failure, INTERRUPTED, ModelOptions, OperatingPointReport, Prepared, Progress, Report,
     operating_point, prepare_at, to_json,
 };
 use crate::model::System;
@@ -18,7 +18,6 @@ use crate::solve::driven::{self, Measured};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, StepView};
 use crate::solve::metrics::{Deviation, HannWindow};
 use serde::Serialize;
-use serde_json::json;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -268,33 +267,51 @@ fn drive(a: &SimulateRequest, power_torque: Option<f64>, ratio: f64) -> Result<D
     })
 }
 
+/// A run that gave no summary (status 3): the response diverged.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DivergedReport {
+    pub error: String,
+    /// Simulated time of the divergence [s].
+    pub diverged_at: f64,
+    pub stable: bool,
+    pub notes: Vec<String>,
+}
+
+/// A run that gave no summary (status 3): the free-speed train ran away.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunawayReport {
+    pub error: String,
+    pub stable: bool,
+    /// The runaway limit and the input speeds the run reached [r/min].
+    pub max_speed_rpm: f64,
+    pub input_speed_range_rpm: [f64; 2],
+    pub notes: Vec<String>,
+}
+
 /// Runs the simulation; `progress`, if given, hears the fraction of the simulated time done and
 /// may stop the run.
 pub fn simulate(
     a: &SimulateRequest,
     progress: Option<Progress<'_>>,
 ) -> Result<(Report, Option<History>), Failure> {
+    check_duration(a)?;
+    let set_up = set_up(a)?;
+    let run = run(a, &set_up, progress)?;
+    report(a, set_up, run)
+}
+
+fn check_duration(a: &SimulateRequest) -> Result<(), Failure> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
         return Err(fail(format!(
             "--duration = {} is outside the allowed range: finite and > 0",
             a.duration
         )));
     }
-    // Gearbox, ratio and options first (an assembly at zero torque), then the start torques.
-    let p0 = prepare_at(&a.design, &a.model, Some((0.0, 0.0)))?;
-    let ratio = p0.system.ratios.overall;
-    let input_speed = kinematics::rpm_to_rad_s(p0.speed_rpm);
-    let power_torque = (input_speed != 0.0)
-        .then(|| kinematics::input_torque(p0.power_kw * 1e3, input_speed))
-        .filter(|t| t.is_finite());
-    let drive = drive(a, power_torque, ratio)?;
-    let ([td0, tl0], _) = drive.base(0.0);
-    let p = prepare_at(
-        &a.design,
-        &a.model,
-        Some((td0, tl0 + drive.propeller_torque(input_speed / ratio))),
-    )?;
-    let def = a.deviation;
+    Ok(())
+}
+
+/// `--max-speed`: for the free speed mode only, and a finite speed > 0.
+fn check_max_speed(a: &SimulateRequest) -> Result<(), Failure> {
     let free = a.speed_mode == SpeedMode::Free;
     if let Some(v) = a.max_speed_rpm
         && !(v.is_finite() && v > 0.0 && free)
@@ -312,6 +329,44 @@ pub fn simulate(
         )
         .into());
     }
+    Ok(())
+}
+
+/// The free-speed runaway limit [r/min]: `--max-speed`, or three times the rated input speed.
+fn speed_limit(a: &SimulateRequest, p: &Prepared) -> f64 {
+    a.max_speed_rpm
+        .unwrap_or(3.0 * p.gearbox.rating().input_speed_rpm)
+}
+
+/// What a run starts from: the design at the start torques, the drive, the integrator's
+/// settings, the start of the summary window and the notes so far.
+struct SetUp {
+    p: Prepared,
+    ratio: f64,
+    drive: Drive,
+    settings: Settings,
+    settle: f64,
+    free: bool,
+    notes: Vec<String>,
+}
+
+fn set_up(a: &SimulateRequest) -> Result<SetUp, Failure> {
+    // Gearbox, ratio and options first (an assembly at zero torque), then the start torques.
+    let p0 = prepare_at(&a.design, &a.model, Some((0.0, 0.0)))?;
+    let ratio = p0.system.ratios.overall;
+    let input_speed = kinematics::rpm_to_rad_s(p0.speed_rpm);
+    let power_torque = (input_speed != 0.0)
+        .then(|| kinematics::input_torque(p0.power_kw * 1e3, input_speed))
+        .filter(|t| t.is_finite());
+    let drive = drive(a, power_torque, ratio)?;
+    let ([td0, tl0], _) = drive.base(0.0);
+    let p = prepare_at(
+        &a.design,
+        &a.model,
+        Some((td0, tl0 + drive.propeller_torque(input_speed / ratio))),
+    )?;
+    let free = a.speed_mode == SpeedMode::Free;
+    check_max_speed(a)?;
     let settings = Settings {
         steps_per_period: a.steps_per_period,
         rho_inf: a.rho_inf,
@@ -321,13 +376,37 @@ pub fn simulate(
     };
     let mut notes = p.system.notes.clone();
     notes.extend(crate::model::film::static_film_notes(&p.gearbox, &p.system));
-    let settle = match a.settle {
-        Some(s) if s.is_finite() && s >= 0.0 && s < a.duration => s,
-        Some(s) => {
-            return Err(fail(format!(
-                "--settle = {s} is outside the allowed range 0 <= settle < duration"
-            )));
+    let settle = settle_time(a, &p, &mut notes)?;
+    if free {
+        let limit = speed_limit(a, &p);
+        let start = p.operating_point.input_speed.abs() * 30.0 / std::f64::consts::PI;
+        if start > limit {
+            return Err(format!(
+                "--speed {start:.0} r/min is above --max-speed {limit:.0} r/min (the free-speed \
+                 runaway limit; raise --max-speed to start there)"
+            )
+            .into());
         }
+    }
+    Ok(SetUp {
+        p,
+        ratio,
+        drive,
+        settings,
+        settle,
+        free,
+        notes,
+    })
+}
+
+/// The start of the summary window: `--settle`, or ten decay times of the slowest mode of the
+/// averaged system, at most half the duration (with a note when limited or unstable).
+fn settle_time(a: &SimulateRequest, p: &Prepared, notes: &mut Vec<String>) -> Result<f64, Failure> {
+    match a.settle {
+        Some(s) if s.is_finite() && s >= 0.0 && s < a.duration => Ok(s),
+        Some(s) => Err(fail(format!(
+            "--settle = {s} is outside the allowed range 0 <= settle < duration"
+        ))),
         None => {
             let an = stability(&p.system)?;
             if an.unstable {
@@ -344,23 +423,30 @@ pub fn simulate(
                     wanted
                 ));
             }
-            wanted.min(0.5 * a.duration)
-        }
-    };
-    if free {
-        let limit = a
-            .max_speed_rpm
-            .unwrap_or(3.0 * p.gearbox.rating().input_speed_rpm);
-        let start = p.operating_point.input_speed.abs() * 30.0 / std::f64::consts::PI;
-        if start > limit {
-            return Err(format!(
-                "--speed {start:.0} r/min is above --max-speed {limit:.0} r/min (the free-speed \
-                 runaway limit; raise --max-speed to start there)"
-            )
-            .into());
+            Ok(wanted.min(0.5 * a.duration))
         }
     }
-    let sim = Simulator::new(&p.gearbox, &p.config, settings, &p.operating_point)?;
+}
+
+/// What a run leaves: the simulator at its end, the assembled system, the outcome, the wall
+/// time [s], the planned steps and their size [s], and the histories kept in memory.
+struct Run {
+    sim: Simulator,
+    sys: System,
+    result: Result<Measured, SimError>,
+    seconds: f64,
+    steps: u64,
+    h: f64,
+    history: Option<History>,
+}
+
+fn run(
+    a: &SimulateRequest,
+    set_up: &SetUp,
+    progress: Option<Progress<'_>>,
+) -> Result<Run, Failure> {
+    let p = &set_up.p;
+    let sim = Simulator::new(&p.gearbox, &p.config, set_up.settings, &p.operating_point)?;
     let sys = sim.system().clone();
     let mut history = match &a.history {
         HistoryTarget::None => None,
@@ -383,15 +469,15 @@ pub fn simulate(
         values: Vec::new(),
     });
     let window = HannWindow {
-        start: settle,
-        length: a.duration - settle,
+        start: set_up.settle,
+        length: a.duration - set_up.settle,
     };
     let mut io_error = None;
     let (steps, h) = sim.step_plan(a.duration);
     let start = std::time::Instant::now();
     let mut stepper = Stepper::new(sim);
     let mut progress = progress.map(|report| Reporter::new(report, a.duration));
-    let result = driven::run_while(&mut stepper, &drive, a.duration, window, |v| {
+    let result = driven::run_while(&mut stepper, &set_up.drive, a.duration, window, |v| {
         if let Some(c) = history.as_mut()
             && let Err(e) = c.row(v)
         {
@@ -431,6 +517,51 @@ pub fn simulate(
         }),
         Rows::Csv { .. } => None,
     });
+    Ok(Run {
+        sim,
+        sys,
+        result,
+        seconds,
+        steps,
+        h,
+        history,
+    })
+}
+
+/// A run that gave no summary: its message as the text, status 3.
+fn no_summary(msg: &str, json: serde_json::Value, notes: Vec<String>) -> Report {
+    Report {
+        text: format!("{msg}\n"),
+        json,
+        notes,
+        status: 3,
+    }
+}
+
+fn report(
+    a: &SimulateRequest,
+    set_up: SetUp,
+    run: Run,
+) -> Result<(Report, Option<History>), Failure> {
+    let SetUp {
+        p,
+        ratio,
+        settings,
+        settle,
+        free,
+        mut notes,
+        ..
+    } = set_up;
+    let Run {
+        sim,
+        sys,
+        result,
+        seconds,
+        steps,
+        h,
+        history,
+    } = run;
+    let def = a.deviation;
     if let Err(SimError::Diverged { time }) = result {
         let msg = if free {
             format!(
@@ -441,15 +572,13 @@ pub fn simulate(
             format!("the response diverged at t = {time:.6} s: unstable operating point")
         };
         notes.push(msg.clone());
-        return Ok((
-            Report {
-                text: format!("{msg}\n"),
-                json: json!({"error": msg, "diverged_at": time, "stable": false, "notes": notes}),
-                notes,
-                status: 3,
-            },
-            None,
-        ));
+        let json = to_json(&DivergedReport {
+            error: msg.clone(),
+            diverged_at: time,
+            stable: false,
+            notes: notes.clone(),
+        });
+        return Ok((no_summary(&msg, json, notes), None));
     }
     let Measured {
         mut stats,
@@ -459,8 +588,7 @@ pub fn simulate(
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
     // A free-speed runaway is no result: refuse it as the FMU's max_speed does.
     if free {
-        let max_speed_rpm = a.max_speed_rpm;
-        let limit = max_speed_rpm.unwrap_or(3.0 * p.gearbox.rating().input_speed_rpm);
+        let limit = speed_limit(a, &p);
         let reached = rpm(speed_range[0]).abs().max(rpm(speed_range[1]).abs());
         if reached > limit {
             let msg = format!(
@@ -468,17 +596,14 @@ pub fn simulate(
                  runaway of the free-speed train (the input and load torques do not balance)"
             );
             notes.push(msg.clone());
-            return Ok((
-                Report {
-                    text: format!("{msg}\n"),
-                    json: json!({"error": msg, "stable": false, "max_speed_rpm": limit,
-                                 "input_speed_range_rpm": [rpm(speed_range[0]), rpm(speed_range[1])],
-                                 "notes": notes}),
-                    notes,
-                    status: 3,
-                },
-                None,
-            ));
+            let json = to_json(&RunawayReport {
+                error: msg.clone(),
+                stable: false,
+                max_speed_rpm: limit,
+                input_speed_range_rpm: [rpm(speed_range[0]), rpm(speed_range[1])],
+                notes: notes.clone(),
+            });
+            return Ok((no_summary(&msg, json, notes), None));
         }
     }
     if settings.mesh_model == MeshModel::Averaged {

@@ -1,10 +1,16 @@
 //! `steady`: periodic steady state by harmonic balance.
 
-use super::dynamics::{contact_loss, deviation_json, meshes_json, stability, summary_text};
-use super::{Design, Failure, ModelOptions, Prepared, Report, operating_json, prepare};
+use super::dynamics::{
+    MeshSummary, contact_loss, deviations, mesh_summaries, stability, summary_text,
+};
+use super::{
+    Design, Failure, ModelOptions, OperatingPointReport, PerStage, Prepared, Report,
+    operating_point, prepare, to_json,
+};
 use crate::solve::harmonic::{self, HarmonicOrders};
-use crate::solve::metrics::Deviation;
-use serde_json::json;
+use crate::solve::metrics::{Deviation, MeshStats};
+use serde::Serialize;
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 /// `edgt steady`: the periodic steady state of a design by harmonic balance.
@@ -31,6 +37,100 @@ pub fn harmonic_orders((p, q): (i64, i64)) -> Result<HarmonicOrders, Failure> {
     }
 }
 
+/// The periodic steady state: what `steady --json` prints for a stable operating point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyReport {
+    pub stable: bool,
+    /// Mesh-force statistics over the cycle [N] with the stresses at its peak force.
+    pub meshes: Vec<MeshStress>,
+    pub dynamic_deviation: BTreeMap<String, f64>,
+    pub deviation: &'static str,
+    /// The retained orders (P, Q).
+    pub harmonics: [usize; 2],
+    pub contact_loss: bool,
+    /// K_γ: max/mean of the time-mean planet mesh forces.
+    pub load_sharing_factor: PerStage<f64>,
+    pub stress_edition: String,
+    pub bearings: Vec<PlanetBearingCycle>,
+    pub carrier_bearing: Option<CarrierBearingCycle>,
+    pub iterations: usize,
+    pub residual: f64,
+    pub wall_seconds: f64,
+    pub max_relative_growth: f64,
+    pub operating_point: OperatingPointReport,
+    pub notes: Vec<String>,
+}
+
+/// An unstable operating point: no steady state (status 3); the fields of a steady state are
+/// null.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UnstableReport {
+    pub stable: bool,
+    pub meshes: Option<()>,
+    pub dynamic_deviation: Option<()>,
+    pub contact_loss: Option<()>,
+    pub harmonics: [usize; 2],
+    pub max_relative_growth: f64,
+    pub operating_point: OperatingPointReport,
+    pub notes: Vec<String>,
+}
+
+/// One mesh's statistics over the cycle and its ISO 6336 stresses [Pa].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshStress {
+    #[serde(flatten)]
+    pub summary: MeshSummary,
+    /// σ_H at the peak and at the static force.
+    pub contact_stress: f64,
+    pub static_contact_stress: f64,
+    /// K_v = peak / static force (0 without a static force).
+    pub dynamic_factor: f64,
+    /// σ_F of the larger of its external gears, at the peak and at the static force.
+    pub root_stress: f64,
+    pub static_root_stress: f64,
+    /// By gear ("sun", "planet").
+    pub root_stresses: BTreeMap<&'static str, RootStress>,
+    /// With the file's `[material]` allowables only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_safety_factor: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub root_safety_factor: Option<f64>,
+}
+
+/// One gear's ISO 6336-3 root stress [Pa] and its factors.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RootStress {
+    pub root_stress: f64,
+    pub static_root_stress: f64,
+    pub form_factor: f64,
+    pub stress_correction_factor: f64,
+    pub helix_factor: f64,
+    pub f_epsilon: f64,
+    pub rim_factor: f64,
+}
+
+/// A planet bearing over the cycle: its largest force [N] and displacement [m], its thinnest
+/// film [m] (null where no film carries the load).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanetBearingCycle {
+    pub name: String,
+    pub max_force: Option<f64>,
+    pub max_displacement: Option<f64>,
+    pub min_film_thickness: Option<f64>,
+    pub film_eccentricity: Option<f64>,
+}
+
+/// The carrier bearing over the cycle, with its friction [W].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CarrierBearingCycle {
+    pub name: &'static str,
+    pub max_force: f64,
+    pub max_displacement: f64,
+    pub min_film_thickness: f64,
+    pub film_eccentricity: f64,
+    pub friction_power: f64,
+}
+
 pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
     let orders = harmonic_orders(a.harmonics)?;
     let def = a.deviation;
@@ -48,10 +148,15 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         notes.push(msg.clone());
         return Ok(Report {
             text: format!("{msg}\n"),
-            json: json!({
-                "stable": false, "meshes": null, "dynamic_deviation": null, "contact_loss": null,
-                "harmonics": [orders.p, orders.q], "max_relative_growth": an.max_relative_growth,
-                "operating_point": operating_json(&p), "notes": notes,
+            json: to_json(&UnstableReport {
+                stable: false,
+                meshes: None,
+                dynamic_deviation: None,
+                contact_loss: None,
+                harmonics: [orders.p, orders.q],
+                max_relative_growth: an.max_relative_growth,
+                operating_point: operating_point(&p),
+                notes: notes.clone(),
             }),
             notes,
             status: 3,
@@ -80,18 +185,16 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         |pp, qq| ss.coefficient(pp, qq),
         &times,
     );
-    let bearings_json: Vec<serde_json::Value> = sys
+    let bearings: Vec<PlanetBearingCycle> = sys
         .planet_bearings
         .iter()
         .zip(&films)
-        .map(|(b, f)| {
-            json!({
-                "name": b.name,
-                "max_force": f.map(|f| f.max_force),
-                "max_displacement": f.map(|f| f.max_displacement),
-                "min_film_thickness": f.map(|f| f.film.min_film_thickness),
-                "film_eccentricity": f.map(|f| f.eccentricity),
-            })
+        .map(|(b, f)| PlanetBearingCycle {
+            name: b.name.clone(),
+            max_force: f.map(|f| f.max_force),
+            max_displacement: f.map(|f| f.max_displacement),
+            min_film_thickness: f.map(|f| f.film.min_film_thickness),
+            film_eccentricity: f.map(|f| f.eccentricity),
         })
         .collect();
     // The carrier's static force from the mean deflection (zero for a balanced train).
@@ -106,15 +209,13 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         |pp, qq| ss.coefficient(pp, qq),
         &times,
     );
-    let carrier_json = carrier.map(|c| {
-        json!({
-            "name": "carrier bearing",
-            "max_force": c.max_force,
-            "max_displacement": c.max_displacement,
-            "min_film_thickness": c.film.min_film_thickness,
-            "film_eccentricity": c.eccentricity,
-            "friction_power": c.film.friction_power,
-        })
+    let carrier_bearing = carrier.map(|c| CarrierBearingCycle {
+        name: "carrier bearing",
+        max_force: c.max_force,
+        max_displacement: c.max_displacement,
+        min_film_thickness: c.film.min_film_thickness,
+        film_eccentricity: c.eccentricity,
+        friction_power: c.film.friction_power,
     });
     if let Some(c) = &carrier {
         for w in crate::model::film::warnings(
@@ -140,7 +241,7 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
             }
         }
     }
-    let meshes = with_stresses(meshes_json(&stats), &stats, &p);
+    let meshes = with_stresses(mesh_summaries(&stats), &stats, &p);
     for (stage, params) in [
         ("differential", &p.gearbox.differential),
         ("encased", &p.gearbox.encased),
@@ -165,27 +266,28 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         seconds * 1e3
     )
     .unwrap();
+    let report = SteadyReport {
+        stable: true,
+        meshes,
+        dynamic_deviation: deviations(&stats, def),
+        deviation: def.as_str(),
+        harmonics: [orders.p, orders.q],
+        contact_loss: loss,
+        load_sharing_factor: PerStage::of(k_gamma),
+        stress_edition: stress_edition(),
+        bearings,
+        carrier_bearing,
+        iterations: ss.iterations(),
+        residual: ss.residual(),
+        wall_seconds: seconds,
+        max_relative_growth: an.max_relative_growth,
+        operating_point: operating_point(&p),
+        notes,
+    };
     Ok(Report {
         text,
-        json: json!({
-            "stable": true,
-            "meshes": meshes,
-            "dynamic_deviation": deviation_json(&stats, def),
-            "deviation": def.as_str(),
-            "harmonics": [orders.p, orders.q],
-            "contact_loss": loss,
-            "load_sharing_factor": {"differential": k_gamma[0], "encased": k_gamma[1]},
-            "stress_edition": stress_edition(),
-            "bearings": bearings_json,
-            "carrier_bearing": carrier_json,
-            "iterations": ss.iterations(),
-            "residual": ss.residual(),
-            "wall_seconds": seconds,
-            "max_relative_growth": an.max_relative_growth,
-            "operating_point": operating_json(&p),
-            "notes": notes,
-        }),
-        notes,
+        json: to_json(&report),
+        notes: report.notes,
         status: 0,
     })
 }
@@ -196,13 +298,17 @@ fn stress_edition() -> String {
     format!("{CONTACT_EDITION} (flank), {ROOT_EDITION} (root)")
 }
 
+/// A value as its JSON shows it: a non-finite one is null.
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
 /// The stress table of the text output: per mesh K_v, σ_H and σ_F at the cycle's peak force
 /// [MPa], and the safety factors where the file gives allowables.
-fn stress_text(meshes: &serde_json::Value) -> String {
-    let list = meshes.as_array().map(Vec::as_slice).unwrap_or(&[]);
-    let with_safety = list.first().is_some_and(|m| {
-        m.get("contact_safety_factor").is_some() || m.get("root_safety_factor").is_some()
-    });
+fn stress_text(meshes: &[MeshStress]) -> String {
+    let with_safety = meshes
+        .first()
+        .is_some_and(|m| m.contact_safety_factor.is_some() || m.root_safety_factor.is_some());
     let mut out = format!(
         "stresses at the cycle's peak force, {}\n{:<24}{:>8}{:>16}{:>16}",
         stress_edition(),
@@ -215,23 +321,27 @@ fn stress_text(meshes: &serde_json::Value) -> String {
         out.push_str(&format!("{:>8}{:>8}", "S_H", "S_F"));
     }
     out.push('\n');
-    let num = |m: &serde_json::Value, k: &str| m.get(k).and_then(serde_json::Value::as_f64);
-    for m in list {
+    // As the JSON has them: a non-finite value prints as a missing one.
+    let num = |v: f64| finite(v).unwrap_or(f64::NAN);
+    for m in meshes {
         let _ = write!(
             out,
             "{:<24}{:>8.4}{:>16.1}{:>16.1}",
-            m["name"].as_str().unwrap_or(""),
-            num(m, "dynamic_factor").unwrap_or(f64::NAN),
-            num(m, "contact_stress").unwrap_or(f64::NAN) / 1e6,
-            num(m, "root_stress").unwrap_or(f64::NAN) / 1e6
+            m.summary.name,
+            num(m.dynamic_factor),
+            num(m.contact_stress) / 1e6,
+            num(m.root_stress) / 1e6
         );
         if with_safety {
-            let cell = |k: &str| num(m, k).map_or("-".to_string(), |v| format!("{v:.2}"));
+            let cell = |v: Option<f64>| {
+                v.and_then(finite)
+                    .map_or("-".to_string(), |v| format!("{v:.2}"))
+            };
             let _ = write!(
                 out,
                 "{:>8}{:>8}",
-                cell("contact_safety_factor"),
-                cell("root_safety_factor")
+                cell(m.contact_safety_factor),
+                cell(m.root_safety_factor)
             );
         }
         out.push('\n');
@@ -239,50 +349,33 @@ fn stress_text(meshes: &serde_json::Value) -> String {
     out
 }
 
-/// Adds to every mesh its ISO 6336-2 contact stress at the peak force of the cycle
+/// Every mesh's summary with its ISO 6336-2 contact stress at the peak force of the cycle
 /// (`contact_stress` [Pa]), at the static force (`static_contact_stress`), the dynamic factor
 /// the model gives, K_v = peak / static force (`dynamic_factor`), the ISO 6336-3 root stresses
 /// of its external gears (`root_stresses` by gear, `root_stress` the larger, and the static
 /// ones) and, with the file's `[material]` allowables, the safety factors.
-fn with_stresses(
-    mut meshes: serde_json::Value,
-    stats: &[crate::solve::metrics::MeshStats],
-    p: &Prepared,
-) -> serde_json::Value {
+fn with_stresses(meshes: Vec<MeshSummary>, stats: &[MeshStats], p: &Prepared) -> Vec<MeshStress> {
     use crate::model::stress::{Member, contact_stress, root_stress};
     use crate::model::{MeshKind, StageId};
     let sys = &p.system;
     let gb = &p.gearbox;
     let material = gb.material.unwrap_or_default();
-    if let Some(list) = meshes.as_array_mut() {
-        for ((entry, s), m) in list.iter_mut().zip(stats).zip(&sys.meshes) {
+    meshes
+        .into_iter()
+        .zip(stats)
+        .zip(&sys.meshes)
+        .map(|((summary, s), m)| {
             let (params, geometry) = match m.stage {
                 StageId::Differential => (&gb.differential, &sys.geometry[0]),
                 StageId::Encased => (&gb.encased, &sys.geometry[1]),
             };
             let c = contact_stress(params, geometry, m.kind);
             let peak = s.max.abs().max(s.min.abs());
-            let Some(obj) = entry.as_object_mut() else {
-                continue;
-            };
-            obj.insert("contact_stress".into(), json!(c.stress(peak)));
-            obj.insert(
-                "static_contact_stress".into(),
-                json!(c.stress(s.static_force)),
-            );
-            obj.insert(
-                "dynamic_factor".into(),
-                json!(if s.static_force != 0.0 {
-                    peak / s.static_force.abs()
-                } else {
-                    0.0
-                }),
-            );
-            let members: &[(Member, &str)] = match m.kind {
+            let members: &[(Member, &'static str)] = match m.kind {
                 MeshKind::External => &[(Member::Sun, "sun"), (Member::Planet, "planet")],
                 MeshKind::Internal => &[(Member::Planet, "planet")],
             };
-            let mut by_gear = serde_json::Map::new();
+            let mut root_stresses = BTreeMap::new();
             let (mut worst, mut worst_static) = (0.0_f64, 0.0_f64);
             let mut root_safety = f64::INFINITY;
             for &(member, name) in members {
@@ -292,17 +385,17 @@ fn with_stresses(
                 let sigma = r.stress(peak);
                 worst = worst.max(sigma);
                 worst_static = worst_static.max(r.stress(s.static_force));
-                by_gear.insert(
-                    name.into(),
-                    json!({
-                        "root_stress": sigma,
-                        "static_root_stress": r.stress(s.static_force),
-                        "form_factor": r.factors.form_factor,
-                        "stress_correction_factor": r.factors.stress_correction,
-                        "helix_factor": r.factors.helix,
-                        "f_epsilon": r.factors.load_sharing,
-                        "rim_factor": r.factors.rim,
-                    }),
+                root_stresses.insert(
+                    name,
+                    RootStress {
+                        root_stress: sigma,
+                        static_root_stress: r.stress(s.static_force),
+                        form_factor: r.factors.form_factor,
+                        stress_correction_factor: r.factors.stress_correction,
+                        helix_factor: r.factors.helix,
+                        f_epsilon: r.factors.load_sharing,
+                        rim_factor: r.factors.rim,
+                    },
                 );
                 if let Some(limit) = material.bending_stress_limit {
                     root_safety = root_safety.min(crate::model::stress::root_safety_factor(
@@ -310,19 +403,23 @@ fn with_stresses(
                     ));
                 }
             }
-            obj.insert("root_stress".into(), json!(worst));
-            obj.insert("static_root_stress".into(), json!(worst_static));
-            obj.insert("root_stresses".into(), serde_json::Value::Object(by_gear));
-            if let Some(limit) = material.contact_stress_limit {
-                obj.insert(
-                    "contact_safety_factor".into(),
-                    json!(limit / c.stress(peak)),
-                );
+            MeshStress {
+                summary,
+                contact_stress: c.stress(peak),
+                static_contact_stress: c.stress(s.static_force),
+                dynamic_factor: if s.static_force != 0.0 {
+                    peak / s.static_force.abs()
+                } else {
+                    0.0
+                },
+                root_stress: worst,
+                static_root_stress: worst_static,
+                root_stresses,
+                contact_safety_factor: material
+                    .contact_stress_limit
+                    .map(|limit| limit / c.stress(peak)),
+                root_safety_factor: material.bending_stress_limit.map(|_| root_safety),
             }
-            if material.bending_stress_limit.is_some() {
-                obj.insert("root_safety_factor".into(), json!(root_safety));
-            }
-        }
-    }
-    meshes
+        })
+        .collect()
 }

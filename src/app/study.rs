@@ -1,9 +1,9 @@
 //! `study`: parameter studies (`studies/*.toml`, schema in studies/README.md) → one tidy table
 //! per study, and where asked its CSV file and four-panel figure (PNG and SVG).
 
-use super::{Failure, Report};
+use super::{Failure, Report, to_json};
 use crate::study::{self, PointStatus, Study, run};
-use serde_json::{Value, json};
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
@@ -25,6 +25,51 @@ pub struct StudyRequest {
 pub struct StudyReport {
     pub report: Report,
     pub tables: Vec<String>,
+}
+
+/// The run of the studies: what `study --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudySummary {
+    pub studies: Vec<StudyRun>,
+    /// Points of all studies, worker threads, wall time [s] and points per wall second.
+    pub points: usize,
+    pub jobs: usize,
+    pub wall_seconds: f64,
+    pub points_per_second: f64,
+    /// The folder the files went to (null: none written).
+    pub out: Option<String>,
+    pub notes: Vec<String>,
+}
+
+/// One study's run: what it is, how its points ended, and its files (null: none written).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudyRun {
+    pub name: String,
+    pub file: String,
+    pub title: String,
+    pub gearbox: String,
+    pub solver: &'static str,
+    /// The varied design parameter (null: none).
+    pub parameter: Option<String>,
+    pub cases: Vec<CaseReport>,
+    pub speeds: usize,
+    pub points: usize,
+    pub unstable: usize,
+    pub diverged: usize,
+    pub failed: usize,
+    pub contact_loss_points: usize,
+    pub solver_seconds: f64,
+    pub csv: Option<String>,
+    pub png: Option<String>,
+    pub svg: Option<String>,
+}
+
+/// One case of a study: its planet bearings and the parameter's value (null: not varied).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseReport {
+    pub bearing: &'static str,
+    pub value: Option<String>,
+    pub label: String,
 }
 
 /// Runs the studies; `tick` hears every point as it is solved (from the worker threads), and
@@ -134,25 +179,33 @@ pub fn study(
                 model_notes.len()
             ));
         }
-        summaries.push(json!({
-            "name": s.name,
-            "file": s.source,
-            "title": s.title,
-            "gearbox": s.gearbox_file.display().to_string(),
-            "solver": s.solver.as_str(),
-            "parameter": (!s.parameter.is_empty()).then(|| s.parameter.clone()),
-            "cases": s.cases.iter().map(|c| json!({"bearing": c.bearing.as_str(), "value": c.value, "label": c.label})).collect::<Vec<Value>>(),
-            "speeds": s.speeds.len(),
-            "points": s.points(),
-            "unstable": unstable,
-            "diverged": diverged,
-            "failed": failed,
-            "contact_loss_points": contact,
-            "solver_seconds": r.solver_seconds(),
-            "csv": files.as_ref().map(|f| f[0].display().to_string()),
-            "png": files.as_ref().map(|f| f[1].display().to_string()),
-            "svg": files.as_ref().map(|f| f[2].display().to_string()),
-        }));
+        summaries.push(StudyRun {
+            name: s.name.clone(),
+            file: s.source.clone(),
+            title: s.title.clone(),
+            gearbox: s.gearbox_file.display().to_string(),
+            solver: s.solver.as_str(),
+            parameter: (!s.parameter.is_empty()).then(|| s.parameter.clone()),
+            cases: s
+                .cases
+                .iter()
+                .map(|c| CaseReport {
+                    bearing: c.bearing.as_str(),
+                    value: c.value.clone(),
+                    label: c.label.clone(),
+                })
+                .collect(),
+            speeds: s.speeds.len(),
+            points: s.points(),
+            unstable,
+            diverged,
+            failed,
+            contact_loss_points: contact,
+            solver_seconds: r.solver_seconds(),
+            csv: files.as_ref().map(|f| f[0].display().to_string()),
+            png: files.as_ref().map(|f| f[1].display().to_string()),
+            svg: files.as_ref().map(|f| f[2].display().to_string()),
+        });
     }
     let rate = total as f64 / wall;
     writeln!(
@@ -161,18 +214,19 @@ pub fn study(
         if jobs == 1 { "" } else { "s" }
     )
     .unwrap();
+    let summary = StudySummary {
+        studies: summaries,
+        points: total,
+        jobs,
+        wall_seconds: wall,
+        points_per_second: rate,
+        out: a.out.as_ref().map(|out| out.display().to_string()),
+        notes,
+    };
     let report = Report {
         text,
-        json: json!({
-            "studies": summaries,
-            "points": total,
-            "jobs": jobs,
-            "wall_seconds": wall,
-            "points_per_second": rate,
-            "out": a.out.as_ref().map(|out| out.display().to_string()),
-            "notes": notes,
-        }),
-        notes,
+        json: to_json(&summary),
+        notes: summary.notes,
         status: 0,
     };
     Ok(StudyReport { report, tables })
