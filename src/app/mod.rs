@@ -12,6 +12,7 @@ mod bearing;
 mod campbell;
 mod dynamics;
 mod modes;
+mod rate;
 mod report;
 mod simulate;
 mod statics;
@@ -23,6 +24,7 @@ pub use campbell::{CampbellReport, CampbellRequest, campbell, speed_grid};
 pub use modes::{
     MatricesReport, MatricesRequest, ModesReport, ModesRequest, matrices, modes, modes_report,
 };
+pub use rate::{RateReport, RateRequest, rate};
 pub use report::{Failure, INTERRUPTED, Progress, Report};
 pub use simulate::{
     DivergedReport, History, HistoryTarget, RunawayReport, SimulateReport, SimulateRequest,

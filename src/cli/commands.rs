@@ -4,7 +4,7 @@
 use crate::app::{self, Design, DesignSource, ModelOptions};
 use crate::cli::Failure;
 use crate::cli::options::{
-    BearingArgs, CampbellArgs, DEFAULT_CONFIG, ModelArgs, StaticArgs, SupportArg,
+    BearingArgs, CampbellArgs, DEFAULT_CONFIG, ModelArgs, RateArgs, StaticArgs, SupportArg,
 };
 use crate::cli::output::Output;
 use crate::model::{CarrierSupport, PlanetSupport};
@@ -18,6 +18,12 @@ pub fn bearing(a: &BearingArgs) -> Result<Output, Failure> {
         viscosity: a.viscosity,
         speed_rpm: a.speed,
         load: a.load,
+    })
+}
+
+pub fn rate(a: &RateArgs) -> Result<Output, Failure> {
+    app::rate(&app::RateRequest {
+        pair: a.pair.clone(),
     })
 }
 

@@ -11,7 +11,6 @@ mod dynamics_cmd;
 pub mod options;
 mod output;
 mod package_cmd;
-mod rate_cmd;
 mod study_cmd;
 
 pub use output::{Failure, Output};
@@ -90,7 +89,7 @@ where
         Command::Package(args) => package_cmd::package(args),
         Command::Study(args) => study_cmd::study(args),
         Command::Campbell(args) => commands::campbell(args),
-        Command::Rate(args) => rate_cmd::rate(args),
+        Command::Rate(args) => commands::rate(args),
     };
     match result {
         Ok(output) => Invocation {
