@@ -32,6 +32,7 @@ pub mod cli;
 pub mod fmi2;
 pub mod linalg;
 pub mod model;
+pub mod numbers;
 #[cfg(feature = "tools")]
 pub mod package;
 pub mod propulsion;

@@ -34,6 +34,7 @@ pub use statics::{StaticsReport, StaticsRequest, statics, statics_report};
 pub use steady::{SteadyReport, SteadyRequest, UnstableReport, steady};
 pub use study::{StudyReport, StudyRequest, StudySummary, study};
 
+use crate::fmi2::chain::MAX_TORQUE;
 use crate::model::params::REFERENCE_TOML;
 use crate::model::schema::number;
 use crate::model::{
@@ -138,10 +139,9 @@ pub struct Prepared {
     pub system: System,
 }
 
-/// Bounds of the analyses (as the FMU's): far beyond any marine gearbox, but finite.
+/// Bounds of the analyses: far beyond any marine gearbox, but finite (the torques' is the FMU's).
 const MAX_SPEED_RPM: f64 = 1e5;
 const MAX_POWER_KW: f64 = 1e6;
-const MAX_TORQUE: f64 = 1e9;
 
 fn finite_positive(name: &str, v: f64) -> Result<f64, Failure> {
     if v.is_finite() && v > 0.0 {

@@ -2,6 +2,8 @@
 //! inputs and speed outputs and the partners' shaft variables declare the same bounds, so an
 //! output of one never leaves the range of the input it feeds.
 
+#![forbid(unsafe_code)]
+
 /// Largest input or load torque the FMU accepts [N·m] (ten times the largest marine engines).
 pub const MAX_TORQUE: f64 = 1e9;
 /// Largest |initial_speed| and max_speed [rad/s] (about 95 000 r/min).

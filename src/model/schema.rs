@@ -238,14 +238,7 @@ fn join(prefix: &str, key: &str) -> String {
     }
 }
 
-/// A number as a designer writes it: plain for ordinary magnitudes, exponent form otherwise.
-pub fn number(x: f64) -> String {
-    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) || !x.is_finite() {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+pub use crate::numbers::number;
 
 /// "lo <= value < hi unit", as the messages state a range.
 pub(crate) fn range_text(lo: Bound, hi: Bound, unit: &str) -> String {

@@ -95,7 +95,7 @@ pub fn check_communication_point(
     now: f64,
     stop: Option<f64>,
 ) -> Result<Option<String>, SlaveError> {
-    use crate::model::schema::number;
+    use crate::numbers::number;
     if !t.is_finite() {
         return Err(SlaveError::Rejected(format!(
             "currentCommunicationPoint = {} is outside the allowed range: a finite time [s]",
@@ -144,7 +144,7 @@ pub fn check_communication_point(
 
 /// fmi2SetupExperiment's times: a finite start, a stop (when defined) finite and not before it.
 pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), SlaveError> {
-    use crate::model::schema::number;
+    use crate::numbers::number;
     if !start.is_finite() {
         return Err(SlaveError::Rejected(format!(
             "startTime = {} is outside the allowed range: a finite time [s]",

@@ -4,7 +4,7 @@
 //! the allowed range, and the units the models use. The gearbox's and the partners' tables
 //! (`gearbox::variables`, `partner::table`) are rows of this.
 
-use crate::model::schema::number;
+use crate::numbers::number;
 
 /// A model's own column of its variable table: what a variable reads or writes. Its causality
 /// and default variability follow from it.

@@ -15,8 +15,8 @@ use crate::model::params::{
     BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE,
     MAX_PIN_ERROR, PlanetSupport, STIFFNESS, StageParams, StagePaths, VISCOSITY,
 };
-use crate::model::schema::number;
 use crate::model::{Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble};
+use crate::numbers::number;
 use crate::solve::metrics::{GROUPS, group_key};
 use Bound::{Inclusive as In, Unbounded as Un};
 
@@ -260,7 +260,7 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 Some("1"),
                 Makes::Computed(|_, at| Role::GearboxField(Design::stage_paths(at).planet_bearing.eccentricity)),
                 "Eccentricity ratio epsilon of the {stage}-stage planet journal bearings, 0 < epsilon < 1 \
-                 (gearbox file: {stage}.planet_bearing.eccentricity).{mode_note}",
+                 (gearbox file: {field}).{mode_note}",
                 (In(ECCENTRICITY.min), In(ECCENTRICITY.max)),
                 |d, at| Some(d.stage(at).planet_bearing.eccentricity),
             ),
@@ -723,7 +723,7 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 Role::GearboxListItem(path, planet)
             }),
             "{Direction} pin-position error of planet {planet} of the {stage} stage (gearbox file: \
-             {path}[{index}]): the pin's offset from its nominal position, entering as a \
+             {field}[{index}]): the pin's offset from its nominal position, entering as a \
              static offset of the planet bearing (documentation/model.md, load sharing).",
             (In(-MAX_PIN_ERROR), In(MAX_PIN_ERROR)),
             |d, at| {
@@ -827,13 +827,10 @@ fn words(d: &Design, at: At) -> Vec<(&'static str, String)> {
             planet,
         } => {
             stage_words(&mut w, stage);
-            let paths = Design::stage_paths(at);
-            let path = [paths.pin_tangential_errors, paths.pin_radial_errors][direction];
             w.push(("direction", ["tangential", "radial"][direction].to_string()));
             w.push(("Direction", ["Tangential", "Radial"][direction].to_string()));
             w.push(("planet", (planet + 1).to_string()));
             w.push(("index", planet.to_string()));
-            w.push(("path", path.to_string()));
         }
     }
     w
@@ -859,11 +856,16 @@ pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
         for at in repetitions(*over, &d) {
             let words = words(&d, at);
             for spec in specs.iter() {
-                let (name, text, role) = (
-                    fill(spec.name, &words),
-                    fill(spec.text, &words),
-                    spec.role.role(&d, at),
-                );
+                let role = spec.role.role(&d, at);
+                // A gearbox field's description names it as the file does.
+                let field = match role {
+                    Role::GearboxField(path) | Role::GearboxListItem(path, _) => {
+                        Some(("field", path.dotted()))
+                    }
+                    _ => None,
+                };
+                let words: Vec<_> = words.iter().cloned().chain(field).collect();
+                let (name, text) = (fill(spec.name, &words), fill(spec.text, &words));
                 let mut row = match spec.unit {
                     Some(unit) => Row::real(name, unit, role, text),
                     None => Row::integer(&name, role, text),

@@ -16,10 +16,10 @@ use crate::fmi2::core::model::{
 use crate::fmi2::core::variable::{RangeError, VarType};
 use crate::model::declare::{FieldPath, FieldValue};
 use crate::model::kinematics;
-use crate::model::schema::number;
 use crate::model::{
     CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System,
 };
+use crate::numbers::number;
 use crate::solve::cosim::{LastGood, StepRecord, Stepper};
 use crate::solve::envelope::{EnvelopeCache, MeshEnvelope, Rated};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, State};

@@ -7,7 +7,7 @@ use crate::fmi2::core::model::{
     Model, SlaveError, check_communication_point, check_experiment, check_settable, layout_of,
 };
 use crate::fmi2::core::variable::{Causality, VarType};
-use crate::model::schema::number;
+use crate::numbers::number;
 use crate::propulsion::engine::{EngineParams, EngineState, Gear};
 use crate::propulsion::hull::HullParams;
 use crate::propulsion::propeller::PropellerParams;
