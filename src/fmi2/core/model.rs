@@ -163,6 +163,51 @@ pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), SlaveError>
     Ok(())
 }
 
+/// The variable with value reference `vr` of a table, if it has type `ty`; the message names it
+/// and the functions that take it.
+pub fn variable_of<R>(
+    variables: &[Variable<R>],
+    vr: u32,
+    ty: VarType,
+) -> Result<&Variable<R>, SlaveError> {
+    let v = variables.get(vr as usize).ok_or_else(|| {
+        SlaveError::Rejected(format!(
+            "unknown value reference {vr}: this model has value references 0 to {}",
+            variables.len().saturating_sub(1)
+        ))
+    })?;
+    if v.var_type != ty {
+        let (article, is) = match v.var_type {
+            VarType::Real => ("a", "Real"),
+            VarType::Integer => ("an", "Integer"),
+        };
+        return Err(SlaveError::Rejected(format!(
+            "{} (value reference {vr}) is {article} {is} variable: use fmi2Get{is}/fmi2Set{is}",
+            v.name
+        )));
+    }
+    Ok(v)
+}
+
+/// Checks a batch of values before any is applied: each variable exists with type `ty`, may be
+/// set now (`check_settable`) and takes the value (its range).
+pub fn check_values<R>(
+    variables: &[Variable<R>],
+    vrs: &[u32],
+    values: &[f64],
+    ty: VarType,
+    before_run: bool,
+    state: &str,
+) -> Result<(), SlaveError> {
+    for (&vr, &value) in vrs.iter().zip(values) {
+        let v = variable_of(variables, vr, ty)?;
+        check_settable(v, vr, before_run, state)?;
+        v.check(value)
+            .map_err(|e| SlaveError::Rejected(e.to_string()))?;
+    }
+    Ok(())
+}
+
 /// Whether variable `v` (value reference `vr`) may be set now (FMI 2.0 §4.2.4): never an output
 /// or a calculated parameter; a fixed parameter only before fmi2ExitInitializationMode
 /// (`before_run`; `state` names the instance state for the message). The range is checked apart.

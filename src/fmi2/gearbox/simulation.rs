@@ -7,11 +7,11 @@
 
 use super::description::Description;
 use super::variables::{
-    Control, InputId, OutputId, Role, Variable, rated_input_speed, rated_input_torque,
+    Control, InputId, OutputId, Role, Table, Variable, rated_input_speed, rated_input_torque,
 };
 pub use crate::fmi2::core::model::SlaveError;
 use crate::fmi2::core::model::{
-    Model, check_communication_point, check_experiment, check_settable, layout_of,
+    Model, check_communication_point, check_experiment, check_values, layout_of, variable_of,
 };
 use crate::fmi2::core::variable::{RangeError, VarType};
 use crate::model::declare::{FieldPath, FieldValue};
@@ -206,7 +206,7 @@ struct Slots {
     outputs: Vec<(usize, OutputId)>,
     gearbox_fields: Vec<(usize, FieldPath)>,
     /// List fields written element by element: (slot, path, index).
-    gearbox_list_items: Vec<(usize, FieldPath, usize)>,
+    gearbox_list_items: Vec<(usize, (FieldPath, usize))>,
 }
 
 /// What an FMU state holds of the model side.
@@ -246,6 +246,15 @@ pub struct Slave {
     input_rates: [f64; 2],
 }
 
+/// (slot, what `pick` takes from its role) for every variable whose role it takes.
+fn slots_of<T>(t: &Table, pick: impl Fn(Role) -> Option<T>) -> Vec<(usize, T)> {
+    t.variables
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| pick(v.role).map(|x| (i, x)))
+        .collect()
+}
+
 impl Slave {
     pub fn new(desc: Description, gearbox_toml: String) -> Slave {
         let t = &desc.table;
@@ -264,33 +273,18 @@ impl Slave {
             output_inertia: find(Role::Control(Control::OutputInertia)),
             max_speed: find(Role::Control(Control::MaxSpeed)),
             max_internal_steps: find(Role::Control(Control::MaxInternalSteps)),
-            outputs: t
-                .variables
-                .iter()
-                .enumerate()
-                .filter_map(|(i, v)| match v.role {
-                    Role::Output(o) => Some((i, o)),
-                    _ => None,
-                })
-                .collect(),
-            gearbox_fields: t
-                .variables
-                .iter()
-                .enumerate()
-                .filter_map(|(i, v)| match v.role {
-                    Role::GearboxField(p) => Some((i, p)),
-                    _ => None,
-                })
-                .collect(),
-            gearbox_list_items: t
-                .variables
-                .iter()
-                .enumerate()
-                .filter_map(|(i, v)| match v.role {
-                    Role::GearboxListItem(p, k) => Some((i, p, k)),
-                    _ => None,
-                })
-                .collect(),
+            outputs: slots_of(t, |role| match role {
+                Role::Output(o) => Some(o),
+                _ => None,
+            }),
+            gearbox_fields: slots_of(t, |role| match role {
+                Role::GearboxField(p) => Some(p),
+                _ => None,
+            }),
+            gearbox_list_items: slots_of(t, |role| match role {
+                Role::GearboxListItem(p, k) => Some((p, k)),
+                _ => None,
+            }),
         };
         let values = t.start_values();
         let stats = Statistics::new(t.meshes.len(), values[slots.statistics_start_time]);
@@ -342,25 +336,7 @@ impl Slave {
     }
 
     fn variable(&self, vr: u32, ty: VarType) -> Result<(usize, &Variable), SlaveError> {
-        let n = self.desc.table.variables.len();
-        let v = self.desc.table.by_vr(vr).ok_or_else(|| {
-            SlaveError::Rejected(format!(
-                "unknown value reference {vr}: this model has value references 0 to {}",
-                n - 1
-            ))
-        })?;
-        if v.var_type != ty {
-            let (is, setter) = match v.var_type {
-                VarType::Real => ("Real", "Real"),
-                VarType::Integer => ("Integer", "Integer"),
-            };
-            return Err(SlaveError::Rejected(format!(
-                "{} (value reference {vr}) is a{} {is} variable: use fmi2Get{setter}/fmi2Set{setter}",
-                v.name,
-                if is == "Integer" { "n" } else { "" }
-            )));
-        }
-        Ok((vr as usize, v))
+        variable_of(&self.desc.table.variables, vr, ty).map(|v| (vr as usize, v))
     }
 
     /// Checks and applies a batch of values; nothing is applied if one is refused.
@@ -373,12 +349,14 @@ impl Slave {
         before_run: bool,
         state: &str,
     ) -> Result<(), SlaveError> {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            let (_, v) = self.variable(vr, ty)?;
-            check_settable(v, vr, before_run, state)?;
-            v.check(value)
-                .map_err(|e| SlaveError::Rejected(e.to_string()))?;
-        }
+        check_values(
+            &self.desc.table.variables,
+            vrs,
+            values,
+            ty,
+            before_run,
+            state,
+        )?;
         for (&vr, &value) in vrs.iter().zip(values) {
             let i = vr as usize;
             if value.to_bits() == self.values[i].to_bits() {
@@ -486,7 +464,7 @@ impl Slave {
             .collect();
         // Each list whole, its elements in index order.
         let mut lists: Vec<(FieldPath, Vec<(usize, f64)>)> = Vec::new();
-        for &(i, path, k) in &self.slots.gearbox_list_items {
+        for &(i, (path, k)) in &self.slots.gearbox_list_items {
             match lists.iter_mut().find(|(p, _)| *p == path) {
                 Some((_, items)) => items.push((k, values[i])),
                 None => lists.push((path, vec![(k, values[i])])),

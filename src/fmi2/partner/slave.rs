@@ -4,7 +4,8 @@ use super::Kind;
 use super::describe::describe;
 use super::table::{MAX_SHIP_SPEED, Variable, table};
 use crate::fmi2::core::model::{
-    Model, SlaveError, check_communication_point, check_experiment, check_settable, layout_of,
+    Model, SlaveError, check_communication_point, check_experiment, check_values, layout_of,
+    variable_of,
 };
 use crate::fmi2::core::variable::{Causality, VarType};
 use crate::numbers::number;
@@ -186,23 +187,7 @@ impl PartnerSlave {
     }
 
     fn variable(&self, vr: u32, ty: VarType) -> Result<&Variable, SlaveError> {
-        let v = self.vars.get(vr as usize).ok_or_else(|| {
-            SlaveError::Rejected(format!(
-                "unknown value reference {vr}: this model has value references 0 to {}",
-                self.vars.len() - 1
-            ))
-        })?;
-        if v.var_type != ty {
-            return Err(SlaveError::Rejected(format!(
-                "{} (value reference {vr}) is {} variable",
-                v.name,
-                match v.var_type {
-                    VarType::Real => "a Real",
-                    VarType::Integer => "an Integer",
-                }
-            )));
-        }
-        Ok(v)
+        variable_of(&self.vars, vr, ty)
     }
 
     /// Why the outputs cannot be given, if one is not finite or outside its declared range
@@ -301,12 +286,7 @@ impl Model for PartnerSlave {
         before_run: bool,
         state: &str,
     ) -> Result<(), SlaveError> {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            let v = self.variable(vr, ty)?;
-            check_settable(v, vr, before_run, state)?;
-            v.check(value)
-                .map_err(|e| SlaveError::Rejected(e.to_string()))?;
-        }
+        check_values(&self.vars, vrs, values, ty, before_run, state)?;
         for (&vr, &value) in vrs.iter().zip(values) {
             self.values[vr as usize] = value;
         }
