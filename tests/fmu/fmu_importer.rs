@@ -899,11 +899,29 @@ fn divergence_returns_discard_with_the_last_successful_time() {
     // Stepping on from stepFailed is illegal; the state can be rolled back.
     assert!(is_error(inst.do_step(t, h, true)));
     assert!(inst.set_fmu_state(&saved).ok().is_ok());
+    // The FMU state carries the instance's clock: back to the time it was taken at.
+    assert_eq!(inst.last_successful_time().unwrap(), 0.0);
     inst.do_step(0.0, h, true).unwrap();
+    assert!((inst.last_successful_time().unwrap() - h).abs() < 1e-15);
     FmiInstance::terminate(&mut inst).unwrap();
+    // fmi2Reset: start values and start time, as freshly instantiated — the same run as a new
+    // instance's, bit for bit.
     FmiInstance::reset(&mut inst).unwrap();
     init(&mut inst);
+    assert_eq!(inst.last_successful_time().unwrap(), 0.0);
+    let mut fresh = new_instance("diverge-fresh");
+    init(&mut fresh);
+    assert_eq!(
+        get(&mut inst, "differential_eccentricity"),
+        get(&mut fresh, "differential_eccentricity")
+    );
     inst.do_step(0.0, 1e-3, true).unwrap();
+    fresh.do_step(0.0, 1e-3, true).unwrap();
+    let (a, b) = (outputs(&mut inst), outputs(&mut fresh));
+    assert!(
+        a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+        "a reset instance steps as a new one"
+    );
 }
 
 #[test]

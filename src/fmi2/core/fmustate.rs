@@ -7,7 +7,7 @@
 //!
 //! ```text
 //! magic "EDGTFMUS" | format version u32 | layout u64 | GUID length u32 | GUID bytes |
-//! payload length u64 | payload (postcard: mode + Snapshot) | SHA-256 of everything before
+//! payload length u64 | payload (postcard: mode, clock, snapshot) | SHA-256 of everything before
 //!
 //! The layout word is the model's (`Model::layout`: a hash of the format version and the
 //! declared schema of its snapshot type, every field's name and type), so a state written by a
@@ -24,11 +24,30 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"EDGTFMUS";
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
+
+/// The instance's times, alike for every model: fmi2SetupExperiment's start and stop, and the
+/// end of the last successful step (fmi2LastSuccessfulTime).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Clock {
+    pub start: f64,
+    pub stop: Option<f64>,
+    pub last_successful: f64,
+}
+
+impl Clock {
+    /// Every time finite (a state's clock is checked before it is restored).
+    pub fn is_finite(&self) -> bool {
+        self.start.is_finite()
+            && self.last_successful.is_finite()
+            && self.stop.is_none_or(f64::is_finite)
+    }
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Payload {
     mode: Mode,
+    clock: Clock,
     snapshot: Vec<u8>,
 }
 
@@ -84,21 +103,24 @@ pub enum StateDecodeError {
     ErrorState,
 }
 
-/// The object an `fmi2FMUstate` points to: the instance mode and the model's encoded snapshot.
+/// The object an `fmi2FMUstate` points to: the instance mode and clock and the model's
+/// encoded snapshot.
 #[derive(Debug, Clone)]
 pub struct FmuState {
     pub guid: String,
     pub layout: u64,
     pub mode: Mode,
+    pub clock: Clock,
     pub snapshot: Vec<u8>,
 }
 
 impl FmuState {
-    pub fn new(guid: &str, layout: u64, mode: Mode, snapshot: Vec<u8>) -> FmuState {
+    pub fn new(guid: &str, layout: u64, mode: Mode, clock: Clock, snapshot: Vec<u8>) -> FmuState {
         FmuState {
             guid: guid.to_string(),
             layout,
             mode,
+            clock,
             snapshot,
         }
     }
@@ -106,6 +128,7 @@ impl FmuState {
     pub fn encode(&self) -> Vec<u8> {
         let payload = postcard::to_stdvec(&Payload {
             mode: self.mode,
+            clock: self.clock,
             snapshot: self.snapshot.clone(),
         })
         .expect("postcard encodes plain data into a Vec");
@@ -173,6 +196,6 @@ impl FmuState {
         if matches!(p.mode, Mode::Error | Mode::Fatal) {
             return Err(E::ErrorState);
         }
-        Ok(FmuState::new(guid, layout, p.mode, p.snapshot))
+        Ok(FmuState::new(guid, layout, p.mode, p.clock, p.snapshot))
     }
 }

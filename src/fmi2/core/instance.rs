@@ -11,9 +11,9 @@
 //! There is no global mutable state: everything lives in the `Instance` behind the
 //! `fmi2Component` pointer, so several instances can run in one process and on different threads.
 
-use super::fmustate::{FmuState, StateDecodeError};
+use super::fmustate::{Clock, FmuState, StateDecodeError};
 use super::logging::{CATEGORIES, Category, Host, Status, Switches};
-use super::model::{Model, SlaveError};
+use super::model::{Model, SlaveError, check_communication_point, check_experiment};
 use super::state_machine::{Call, Mode};
 use super::states::{Handle, Registry, RegistryError};
 use super::variable::VarType;
@@ -51,7 +51,7 @@ impl From<SlaveError> for FmiError {
     fn from(e: SlaveError) -> FmiError {
         match e {
             SlaveError::Rejected(m) => FmiError::Rejected(m),
-            SlaveError::Diverged(m) => FmiError::Discard(m),
+            SlaveError::Diverged { why, .. } => FmiError::Discard(why),
             SlaveError::Failed(m) => FmiError::Failed(m),
         }
     }
@@ -100,6 +100,10 @@ pub struct Instance {
     log: Switches,
     mode: Mode,
     model: Box<dyn Model>,
+    /// fmi2SetupExperiment's times and the last successful time.
+    clock: Clock,
+    /// The model as instantiated, encoded: fmi2Reset restores it.
+    initial: Vec<u8>,
     /// The FMU states this instance handed out (freed with it).
     states: Registry,
 }
@@ -162,7 +166,9 @@ impl Instance {
             host,
             log: Switches::initial(given.logging_on),
             mode: Mode::Instantiated,
+            initial: model.snapshot(),
             model,
+            clock: Clock::default(),
             states: Registry::default(),
         };
         instance.trace(|| format!("fmi2Instantiate(guid={guid}, fmuResourceLocation={location})"));
@@ -303,7 +309,12 @@ impl Instance {
                 "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start}, stopTime={stop:?})"
             )
         });
-        self.model.setup_experiment(start, stop)?;
+        check_experiment(start, stop)?;
+        self.clock = Clock {
+            start,
+            stop,
+            last_successful: start,
+        };
         Ok(Done::Ok)
     }
 
@@ -313,7 +324,8 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        self.model.start()?;
+        self.model.start(self.clock.start)?;
+        self.clock.last_successful = self.model.time();
         self.mode = Mode::StepComplete;
         Ok(Done::Ok)
     }
@@ -324,7 +336,10 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Outcome {
-        self.model.reset();
+        self.model.restore(&self.initial).map_err(|e| {
+            FmiError::Failed(format!("the model cannot be reset (internal error: {e:?})"))
+        })?;
+        self.clock = Clock::default();
         self.mode = Mode::Instantiated;
         Ok(Done::Ok)
     }
@@ -334,13 +349,17 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        self.model.get(vrs, out, VarType::Real)?;
+        self.model.variables().check_readable(vrs, VarType::Real)?;
+        self.model.get(vrs, out)?;
         Ok(Done::Ok)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
         let mut tmp = vec![0.0; vrs.len()];
-        self.model.get(vrs, &mut tmp, VarType::Integer)?;
+        self.model
+            .variables()
+            .check_readable(vrs, VarType::Integer)?;
+        self.model.get(vrs, &mut tmp)?;
         for (o, v) in out.iter_mut().zip(tmp) {
             *o = v as i32;
         }
@@ -350,8 +369,14 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         self.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
         let before = self.before_run();
-        self.model
-            .set(vrs, values, VarType::Real, before, self.mode.name())?;
+        self.model.variables().check_settable(
+            vrs,
+            values,
+            VarType::Real,
+            before,
+            self.mode.name(),
+        )?;
+        self.model.set(vrs, values, before)?;
         Ok(Done::Ok)
     }
 
@@ -359,8 +384,14 @@ impl Instance {
         self.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
         let before = self.before_run();
         let v: Vec<f64> = values.iter().map(|&x| f64::from(x)).collect();
-        self.model
-            .set(vrs, &v, VarType::Integer, before, self.mode.name())?;
+        self.model.variables().check_settable(
+            vrs,
+            &v,
+            VarType::Integer,
+            before,
+            self.mode.name(),
+        )?;
+        self.model.set(vrs, &v, before)?;
         Ok(Done::Ok)
     }
 
@@ -368,14 +399,18 @@ impl Instance {
     pub fn no_variables_of(&self, type_name: &str, vrs: &[u32]) -> Outcome {
         match vrs.first() {
             None => Ok(Done::Ok),
-            Some(&vr) => Err(FmiError::Rejected(match self.model.variable_name(vr) {
-                Some(name) => format!(
-                    "{name} (value reference {vr}) is not a {type_name} variable (this model has no {type_name} variables)"
-                ),
-                None => {
-                    format!("unknown value reference {vr}: this model has no {type_name} variables")
-                }
-            })),
+            Some(&vr) => Err(FmiError::Rejected(
+                match self.model.variables().name_of(vr) {
+                    Some(name) => format!(
+                        "{name} (value reference {vr}) is not a {type_name} variable (this model has no {type_name} variables)"
+                    ),
+                    None => {
+                        format!(
+                            "unknown value reference {vr}: this model has no {type_name} variables"
+                        )
+                    }
+                },
+            )),
         }
     }
 
@@ -396,9 +431,25 @@ impl Instance {
         self.trace(|| {
             format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")
         });
-        match self.model.do_step(t, h)? {
-            None => Ok(Done::Ok),
-            Some(w) => Ok(Done::Warning(w)),
+        let late = check_communication_point(t, h, self.model.time(), self.clock.stop)?;
+        match self.model.step(t, h) {
+            Ok(warning) => {
+                self.clock.last_successful = self.model.time();
+                let text: Vec<String> = late.into_iter().chain(warning).collect();
+                Ok(match text.is_empty() {
+                    true => Done::Ok,
+                    false => Done::Warning(text.join("; ")),
+                })
+            }
+            Err(e) => {
+                if let SlaveError::Diverged {
+                    last_good: Some(t), ..
+                } = e
+                {
+                    self.clock.last_successful = t;
+                }
+                Err(e.into())
+            }
         }
     }
 
@@ -407,6 +458,7 @@ impl Instance {
             self.guid(),
             self.model.layout(),
             self.mode,
+            self.clock,
             self.model.snapshot(),
         );
         self.states.store(slot, state)?;
@@ -418,7 +470,7 @@ impl Instance {
     /// be set after it: that would leave the instance without a simulation.
     pub fn set_fmu_state(&mut self, ptr: Handle) -> Outcome {
         let state = self.states.borrow(ptr)?;
-        let (mode, snapshot) = (state.mode, state.snapshot.clone());
+        let (mode, clock, snapshot) = (state.mode, state.clock, state.snapshot.clone());
         let before = |m: Mode| matches!(m, Mode::Instantiated | Mode::InitializationMode);
         if matches!(mode, Mode::Error | Mode::Fatal) {
             return Err(FmiError::Rejected(format!(
@@ -435,7 +487,14 @@ impl Instance {
                 self.mode.name()
             )));
         }
+        if !clock.is_finite() {
+            return Err(FmiError::Rejected(
+                "the FMU state is not valid: a start, stop or last successful time is NaN or infinite"
+                    .into(),
+            ));
+        }
         self.model.restore(&snapshot)?;
+        self.clock = clock;
         self.mode = mode;
         Ok(Done::Ok)
     }
@@ -490,7 +549,7 @@ impl Instance {
     pub fn get_real_status(&mut self, kind: i32, out: &mut f64) -> Outcome {
         match kind {
             LAST_SUCCESSFUL_TIME => {
-                *out = self.model.last_successful_time();
+                *out = self.clock.last_successful;
                 Ok(Done::Ok)
             }
             k => Ok(Done::Unavailable(format!(

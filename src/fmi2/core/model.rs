@@ -12,13 +12,22 @@ use super::variable::{Causality, VarType, Variability, Variable};
 pub enum SlaveError {
     /// The request was refused; nothing changed.
     Rejected(String),
-    /// The step could not be completed: the outputs hold the last good internal step.
-    Diverged(String),
+    /// The step could not be completed: the outputs hold the last good internal step, which
+    /// ended at `last_good` (`None`: at the start of the step, the time reported before it).
+    Diverged { why: String, last_good: Option<f64> },
     /// The model failed half-way; the instance cannot go on.
     Failed(String),
 }
 
 impl SlaveError {
+    /// A step that diverged after its last good internal step ended at `last_good`.
+    pub fn diverged(last_good: f64, why: String) -> SlaveError {
+        SlaveError::Diverged {
+            why,
+            last_good: Some(last_good),
+        }
+    }
+
     /// A fixed parameter set after fmi2ExitInitializationMode (`state`: the instance state).
     pub fn fixed_parameter(name: &str, vr: u32, state: &str) -> SlaveError {
         SlaveError::Rejected(format!(
@@ -28,47 +37,98 @@ impl SlaveError {
     }
 }
 
+/// A model side: its identity, its variables and what it does with values and time. What
+/// every FMU does alike — the experiment's times, the communication-point and stopTime
+/// checks, the checks of a batch of values against the variable table, the last successful
+/// time, fmi2Reset (back to the state taken at instantiation) and the FMU-state envelope — is
+/// the instance's (`core::instance`); value references arrive here already checked.
 pub trait Model: Send {
     /// The GUID of the rendered model description.
     fn guid(&self) -> &str;
-    /// The name of the variable with this value reference (for messages).
-    fn variable_name(&self, vr: u32) -> Option<&str>;
-    fn setup_experiment(
-        &mut self,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Result<(), SlaveError>;
-    /// fmi2ExitInitializationMode.
-    fn start(&mut self) -> Result<(), SlaveError>;
-    /// fmi2Reset: start values and start time.
-    fn reset(&mut self);
-    fn last_successful_time(&self) -> f64;
-    fn get(&mut self, vrs: &[u32], out: &mut [f64], ty: VarType) -> Result<(), SlaveError>;
-    /// Checks and applies a batch (nothing is applied if one value is refused); `before_run`:
-    /// fixed parameters may still be set; `state`: the instance state, for messages.
-    fn set(
-        &mut self,
-        vrs: &[u32],
-        values: &[f64],
-        ty: VarType,
-        before_run: bool,
-        state: &str,
-    ) -> Result<(), SlaveError>;
+    /// The variable table, by value reference (for the instance's checks and messages).
+    fn variables(&self) -> &dyn VariableTable;
+    /// The model's time: the start time before the first step, then the end of the last one.
+    fn time(&self) -> f64;
+    /// Reads values of variables the instance has checked (outputs computed first if needed).
+    fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), SlaveError>;
+    /// Applies values the instance has checked (type, causality, variability, range);
+    /// `before_run`: before fmi2ExitInitializationMode.
+    fn set(&mut self, vrs: &[u32], values: &[f64], before_run: bool) -> Result<(), SlaveError>;
+    /// fmi2SetRealInputDerivatives; a model that does not interpolate its inputs refuses them.
     fn set_input_derivatives(
         &mut self,
         vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), SlaveError>;
-    /// One communication step; Ok(Some(text)): done with a warning.
-    fn do_step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError>;
-    /// Everything an FMU state must hold, encoded.
+        _orders: &[i32],
+        _values: &[f64],
+    ) -> Result<(), SlaveError> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(_) => Err(SlaveError::Rejected(
+                "this model does not interpolate inputs (canInterpolateInputs = false)".into(),
+            )),
+        }
+    }
+    /// fmi2ExitInitializationMode: the run starts at `start_time` (fmi2SetupExperiment's).
+    fn start(&mut self, start_time: f64) -> Result<(), SlaveError>;
+    /// One communication step from the master's time `t` (checked against `time()` within
+    /// tolerance); Ok(Some(text)): done with a warning.
+    fn step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError>;
+    /// Everything of the model an FMU state must hold, encoded.
     fn snapshot(&self) -> Vec<u8>;
     /// Restores a snapshot (checked first: nothing changes if it does not fit).
     fn restore(&mut self, bytes: &[u8]) -> Result<(), SlaveError>;
     /// A word that changes with the encoding of the snapshot (a serialized state of another
     /// build's layout is refused by name, not misread).
     fn layout(&self) -> u64;
+}
+
+/// A variable table seen without the model's role column: what the instance checks a batch
+/// against and names in its messages.
+pub trait VariableTable {
+    /// The name of the variable with this value reference.
+    fn name_of(&self, vr: u32) -> Option<&str>;
+    /// Every value reference exists with type `ty` (fmi2Get*).
+    fn check_readable(&self, vrs: &[u32], ty: VarType) -> Result<(), SlaveError>;
+    /// Every value may be set now and lies in its variable's range (fmi2Set*); `before_run`:
+    /// before fmi2ExitInitializationMode, `state`: the instance state, for messages.
+    fn check_settable(
+        &self,
+        vrs: &[u32],
+        values: &[f64],
+        ty: VarType,
+        before_run: bool,
+        state: &str,
+    ) -> Result<(), SlaveError>;
+}
+
+impl<R> VariableTable for Vec<Variable<R>> {
+    fn name_of(&self, vr: u32) -> Option<&str> {
+        self.get(vr as usize).map(|v| v.name.as_str())
+    }
+
+    fn check_readable(&self, vrs: &[u32], ty: VarType) -> Result<(), SlaveError> {
+        for &vr in vrs {
+            variable_of(self, vr, ty)?;
+        }
+        Ok(())
+    }
+
+    fn check_settable(
+        &self,
+        vrs: &[u32],
+        values: &[f64],
+        ty: VarType,
+        before_run: bool,
+        state: &str,
+    ) -> Result<(), SlaveError> {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = variable_of(self, vr, ty)?;
+            settable(v, vr, before_run, state)?;
+            v.check(value)
+                .map_err(|e| SlaveError::Rejected(e.to_string()))?;
+        }
+        Ok(())
+    }
 }
 
 /// The layout word of a snapshot type: the first 8 bytes of SHA-256 over the FMU-state format
@@ -189,34 +249,10 @@ pub fn variable_of<R>(
     Ok(v)
 }
 
-/// Checks a batch of values before any is applied: each variable exists with type `ty`, may be
-/// set now (`check_settable`) and takes the value (its range).
-pub fn check_values<R>(
-    variables: &[Variable<R>],
-    vrs: &[u32],
-    values: &[f64],
-    ty: VarType,
-    before_run: bool,
-    state: &str,
-) -> Result<(), SlaveError> {
-    for (&vr, &value) in vrs.iter().zip(values) {
-        let v = variable_of(variables, vr, ty)?;
-        check_settable(v, vr, before_run, state)?;
-        v.check(value)
-            .map_err(|e| SlaveError::Rejected(e.to_string()))?;
-    }
-    Ok(())
-}
-
 /// Whether variable `v` (value reference `vr`) may be set now (FMI 2.0 §4.2.4): never an output
 /// or a calculated parameter; a fixed parameter only before fmi2ExitInitializationMode
 /// (`before_run`; `state` names the instance state for the message). The range is checked apart.
-pub fn check_settable<R>(
-    v: &Variable<R>,
-    vr: u32,
-    before_run: bool,
-    state: &str,
-) -> Result<(), SlaveError> {
+fn settable<R>(v: &Variable<R>, vr: u32, before_run: bool, state: &str) -> Result<(), SlaveError> {
     match v.causality {
         Causality::Output => Err(SlaveError::Rejected(format!(
             "{} (value reference {vr}) is an output and cannot be set",

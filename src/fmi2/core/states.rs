@@ -88,7 +88,13 @@ mod tests {
     use crate::fmi2::core::state_machine::Mode;
 
     fn state() -> FmuState {
-        FmuState::new("{guid}", 1, Mode::StepComplete, vec![1, 2, 3])
+        FmuState::new(
+            "{guid}",
+            1,
+            Mode::StepComplete,
+            Default::default(),
+            vec![1, 2, 3],
+        )
     }
 
     /// A freed handle stays refused after new states are made, and one instance does not

@@ -3,11 +3,8 @@
 use super::Kind;
 use super::describe::describe;
 use super::table::{MAX_SHIP_SPEED, Variable, table};
-use crate::fmi2::core::model::{
-    Model, SlaveError, check_communication_point, check_experiment, check_values, layout_of,
-    variable_of,
-};
-use crate::fmi2::core::variable::{Causality, VarType};
+use crate::fmi2::core::model::{Model, SlaveError, VariableTable, layout_of};
+use crate::fmi2::core::variable::Causality;
 use crate::numbers::number;
 use crate::propulsion::engine::{EngineParams, EngineState, Gear};
 use crate::propulsion::hull::HullParams;
@@ -22,9 +19,6 @@ struct Snapshot {
     engine: EngineState,
     ship_speed: f64,
     time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    last_successful_time: f64,
     running: bool,
 }
 
@@ -36,9 +30,6 @@ pub struct PartnerSlave {
     engine: EngineState,
     ship_speed: f64,
     time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    last_successful_time: f64,
     /// After fmi2ExitInitializationMode.
     running: bool,
 }
@@ -59,9 +50,6 @@ impl PartnerSlave {
             engine: EngineState::default(),
             ship_speed: 0.0,
             time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            last_successful_time: 0.0,
             running: false,
         };
         s.initial_state();
@@ -186,10 +174,6 @@ impl PartnerSlave {
         }
     }
 
-    fn variable(&self, vr: u32, ty: VarType) -> Result<&Variable, SlaveError> {
-        variable_of(&self.vars, vr, ty)
-    }
-
     /// Why the outputs cannot be given, if one is not finite or outside its declared range
     /// (what the partner promises the input it feeds): the output, its range and the inputs
     /// of the operating point.
@@ -228,43 +212,26 @@ impl Model for PartnerSlave {
         &self.guid
     }
 
-    fn variable_name(&self, vr: u32) -> Option<&str> {
-        self.vars.get(vr as usize).map(|v| v.name.as_str())
+    fn variables(&self) -> &dyn VariableTable {
+        &self.vars
     }
 
-    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), SlaveError> {
-        check_experiment(start, stop)?;
-        self.start_time = start;
-        self.time = start;
-        self.stop_time = stop;
-        self.last_successful_time = start;
-        Ok(())
+    fn time(&self) -> f64 {
+        self.time
     }
 
-    fn start(&mut self) -> Result<(), SlaveError> {
+    fn start(&mut self, start_time: f64) -> Result<(), SlaveError> {
         self.initial_state();
         self.update_outputs();
         if let Some(why) = self.outputs_outside_range() {
             return Err(SlaveError::Rejected(why));
         }
-        self.time = self.start_time;
-        self.last_successful_time = self.start_time;
+        self.time = start_time;
         self.running = true;
         Ok(())
     }
 
-    fn reset(&mut self) {
-        *self = PartnerSlave::new(self.kind);
-    }
-
-    fn last_successful_time(&self) -> f64 {
-        self.last_successful_time
-    }
-
-    fn get(&mut self, vrs: &[u32], out: &mut [f64], ty: VarType) -> Result<(), SlaveError> {
-        for &vr in vrs {
-            self.variable(vr, ty)?;
-        }
+    fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), SlaveError> {
         if !self.running {
             self.initial_state();
         }
@@ -278,37 +245,14 @@ impl Model for PartnerSlave {
         Ok(())
     }
 
-    fn set(
-        &mut self,
-        vrs: &[u32],
-        values: &[f64],
-        ty: VarType,
-        before_run: bool,
-        state: &str,
-    ) -> Result<(), SlaveError> {
-        check_values(&self.vars, vrs, values, ty, before_run, state)?;
+    fn set(&mut self, vrs: &[u32], values: &[f64], _before_run: bool) -> Result<(), SlaveError> {
         for (&vr, &value) in vrs.iter().zip(values) {
             self.values[vr as usize] = value;
         }
         Ok(())
     }
 
-    fn set_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        _: &[i32],
-        _: &[f64],
-    ) -> Result<(), SlaveError> {
-        match vrs.first() {
-            None => Ok(()),
-            Some(_) => Err(SlaveError::Rejected(
-                "this partner does not interpolate inputs (canInterpolateInputs = false)".into(),
-            )),
-        }
-    }
-
-    fn do_step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError> {
-        let warning = check_communication_point(t, h, self.time, self.stop_time)?;
+    fn step(&mut self, t: f64, h: f64) -> Result<Option<String>, SlaveError> {
         // Bounded work (the gearbox's rule): refused before anything changes.
         let needed = (h / MAX_SUBSTEP).ceil().max(1.0);
         if self.kind != Kind::Propeller && needed > self.max_internal_steps() {
@@ -342,16 +286,18 @@ impl Model for PartnerSlave {
                         // A runaway, as the gearbox's overspeed: stop at the last good substep.
                         let good = t + k as f64 * dt;
                         self.time = good;
-                        self.last_successful_time = good;
                         self.update_outputs();
-                        return Err(SlaveError::Diverged(format!(
-                            "the thrust {} N drives the ship beyond its speed range {MAX_SHIP_SPEED} m/s \
+                        return Err(SlaveError::diverged(
+                            good,
+                            format!(
+                                "the thrust {} N drives the ship beyond its speed range {MAX_SHIP_SPEED} m/s \
                              (the propeller's ship_speed range; this hull's equilibrium speed at that thrust is {} \
                              m/s); the last good internal step ended at t = {} s, the outputs hold its values",
-                            number(thrust),
-                            number(p.equilibrium_speed(thrust)),
-                            number(good)
-                        )));
+                                number(thrust),
+                                number(p.equilibrium_speed(thrust)),
+                                number(good)
+                            ),
+                        ));
                     }
                     self.ship_speed = next;
                 }
@@ -369,8 +315,7 @@ impl Model for PartnerSlave {
             )));
         }
         self.time = t + h;
-        self.last_successful_time = self.time;
-        Ok(warning)
+        Ok(None)
     }
 
     fn snapshot(&self) -> Vec<u8> {
@@ -379,9 +324,6 @@ impl Model for PartnerSlave {
             engine: self.engine,
             ship_speed: self.ship_speed,
             time: self.time,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            last_successful_time: self.last_successful_time,
             running: self.running,
         })
         .expect("postcard encodes plain data")
@@ -396,8 +338,6 @@ impl Model for PartnerSlave {
             s.engine.neutral_time,
             s.ship_speed,
             s.time,
-            s.start_time,
-            s.last_successful_time,
         ];
         if s.values.len() != self.vars.len()
             || numbers.iter().chain(&s.values).any(|x| !x.is_finite())
@@ -418,9 +358,6 @@ impl Model for PartnerSlave {
         self.engine = s.engine;
         self.ship_speed = s.ship_speed;
         self.time = s.time;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.last_successful_time = s.last_successful_time;
         self.running = s.running;
         Ok(())
     }

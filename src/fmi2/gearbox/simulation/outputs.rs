@@ -1,0 +1,179 @@
+//! The outputs computed from the integrator state (or the last good internal step after a
+//! divergence) into the value vector.
+
+use super::*;
+use statistics::deviation;
+
+/// A borrowed integrator state the outputs are computed from.
+pub(super) struct View<'a> {
+    carrier_speed: f64,
+    carrier_angle: f64,
+    /// `Simulator::transfer_angles`: left out of the reported shaft angles.
+    transfer_angles: [f64; 2],
+    d: &'a [f64],
+    v: &'a [f64],
+    forces: &'a [f64],
+    deflections: &'a [f64],
+}
+
+impl View<'_> {
+    pub(super) fn of(sim: &Simulator) -> View<'_> {
+        View {
+            carrier_speed: sim.carrier_speed(),
+            carrier_angle: sim.carrier_angle(),
+            transfer_angles: sim.transfer_angles(),
+            d: sim.displacement().as_slice(),
+            v: sim.velocity().as_slice(),
+            forces: sim.mesh_forces(),
+            deflections: sim.mesh_deflections(),
+        }
+    }
+
+    pub(super) fn of_last_good(lg: &LastGood) -> View<'_> {
+        View {
+            carrier_speed: lg.carrier_speed,
+            carrier_angle: lg.carrier_angle,
+            transfer_angles: lg.transfer_angles,
+            d: lg.d.as_slice(),
+            v: lg.v.as_slice(),
+            forces: &lg.forces,
+            deflections: &lg.deflections,
+        }
+    }
+}
+
+impl Slave {
+    /// The first output that is NaN, infinite or outside its declared range, if any (an
+    /// output's range is what the FMU promises the variable it feeds).
+    pub(super) fn output_outside_range(&self) -> Option<RangeError> {
+        self.slots
+            .outputs
+            .iter()
+            .find_map(|(i, _)| self.desc.table.variables[*i].check(self.values[*i]).err())
+    }
+
+    /// Fills every output from the simulator (or from the last good step).
+    pub(super) fn compute_outputs(&mut self, from_last_good: bool) {
+        let Some(run) = self.run.as_ref() else {
+            return;
+        };
+        let sys = run.stepper.sim().system();
+        let view = if from_last_good {
+            View::of_last_good(&run.stepper.last_good)
+        } else {
+            View::of(run.stepper.sim())
+        };
+        let input_torque = self.values[self.slots.input_torque];
+        let o = outputs(sys, &view, input_torque);
+        // The film of each planet bearing at its instantaneous force, once per refresh (two kinds
+        // of output read it).
+        let films: Vec<Option<crate::model::film::FilmData>> = (0..sys.planet_bearings.len())
+            .map(|b| {
+                let [fr, ft] = bearing_force(sys, &view, b);
+                crate::model::film::instantaneous_film(
+                    run.stepper.sim().gearbox(),
+                    sys,
+                    b,
+                    fr.hypot(ft),
+                )
+                .map(|(_, f)| f)
+            })
+            .collect();
+        for &(i, id) in &self.slots.outputs {
+            self.values[i] = match id {
+                OutputId::InputSpeed => o.input_speed,
+                OutputId::OutputSpeed => o.output_speed,
+                OutputId::InputSpeedMean => run
+                    .stepper
+                    .record
+                    .mean_speeds
+                    .map_or(o.input_speed, |m| m[0]),
+                OutputId::OutputSpeedMean => run
+                    .stepper
+                    .record
+                    .mean_speeds
+                    .map_or(o.output_speed, |m| m[1]),
+                OutputId::StaticMeshForce(k) => run.static_force_per_torque[k] * input_torque,
+                OutputId::ContactLoss => f64::from(u8::from(run.stepper.record.contact_loss)),
+                OutputId::InputAngle => o.input_angle - run.angle_origin[0],
+                OutputId::OutputAngle => o.output_angle - run.angle_origin[1],
+                OutputId::OutputTorque => o.output_torque,
+                OutputId::InputPower => o.input_power,
+                OutputId::OutputPower => o.output_torque * o.output_speed,
+                OutputId::LoadSharing(k)
+                    if input_torque.abs()
+                        < DEVIATION_MIN_LOAD * rated_input_torque(run.stepper.sim().gearbox()) =>
+                {
+                    // No load, no sharing (the description's 0).
+                    let _ = k;
+                    0.0
+                }
+                OutputId::LoadSharing(k) => sys.load_sharing(view.forces, StageId::ALL[k]),
+                OutputId::LoadSharingFactor(k) => {
+                    self.stats.load_sharing_factor(sys, StageId::ALL[k])
+                }
+                OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
+                OutputId::MeshForce(j) => view.forces[j],
+                OutputId::Dte(j) => sys.transmission_error(j, view.deflections[j]),
+                OutputId::BearingRadial(b) => bearing_force(sys, &view, b)[0],
+                OutputId::BearingTangential(b) => bearing_force(sys, &view, b)[1],
+                OutputId::MeshForceRms(j) => self.stats.rms(j),
+                OutputId::MeshForceMax(j) => run.stepper.record.force_max[j],
+                OutputId::MeshForceMin(j) => run.stepper.record.force_min[j],
+                OutputId::BearingMinFilm(b) => films[b].map_or(0.0, |f| f.min_film_thickness),
+                // + 0.0: an empty sum is −0.0.
+                OutputId::BearingFrictionPowerTotal => {
+                    let carrier = crate::model::film::carrier_film(
+                        run.stepper.sim().gearbox(),
+                        sys,
+                        crate::model::film::carrier_force(sys, view.d, view.v),
+                    );
+                    films
+                        .iter()
+                        .flatten()
+                        .chain(carrier.as_ref().map(|c| &c.film))
+                        .map(|f| f.friction_power)
+                        .sum::<f64>()
+                        + 0.0
+                }
+            };
+        }
+        self.outputs_fresh = true;
+    }
+}
+
+/// Outputs that need more than a copy.
+struct Outputs {
+    input_speed: f64,
+    output_speed: f64,
+    input_angle: f64,
+    output_angle: f64,
+    output_torque: f64,
+    input_power: f64,
+}
+
+/// Rotation of the input sun and the output carrier since the start [rad]: the shaft angles
+/// less the re-assembly transfers' shifts (which are not rotation).
+pub(super) fn shaft_angles(sys: &System, view: &View) -> [f64; 2] {
+    let [a, b] = sys.shaft_angles(view.carrier_angle, view.d);
+    [a - view.transfer_angles[0], b - view.transfer_angles[1]]
+}
+
+/// Force of planet bearing b on its pin, (radial, tangential) [N].
+fn bearing_force(sys: &System, view: &View, b: usize) -> [f64; 2] {
+    let f = sys.bearing_force(b, view.d, view.v);
+    [f.x, f.y]
+}
+
+fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
+    let [input_speed, output_speed] = sys.shaft_speeds(view.carrier_speed, view.v);
+    let [input_angle, output_angle] = shaft_angles(sys, view);
+    Outputs {
+        input_speed,
+        output_speed,
+        input_angle,
+        output_angle,
+        output_torque: sys.output_torque(view.d, view.v),
+        input_power: input_torque * input_speed,
+    }
+}
