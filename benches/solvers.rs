@@ -52,8 +52,18 @@ fn dense_step_cost(sys: &edgt::model::System, h: f64, steps: usize) -> f64 {
 /// Per-step cost of the bare generalized-α kernel on the assembled model at the simulator's
 /// speed and step, with the given capacitance solver (the elimination of every step is the
 /// earlier kernel, the baseline of the Neumann series).
-fn kernel_cost(sim: &Simulator, h: f64, solver: CapacitanceSolver, steps: usize) -> f64 {
-    let model = edgt::solve::integrator::linear_model(sim.system());
+fn kernel_cost(
+    sim: &Simulator,
+    h: f64,
+    solver: CapacitanceSolver,
+    contact: bool,
+    steps: usize,
+) -> f64 {
+    let mut model = edgt::solve::integrator::linear_model(sim.system());
+    if !contact {
+        // Linear meshes that never separate: the kernel without the contact bookkeeping.
+        model.meshes.iter_mut().for_each(|m| m.other = None);
+    }
     let n = model.mass.len();
     let omega = sim.carrier_speed();
     let mut ga = GeneralizedAlpha::new(model, Settings::default().rho_inf);
@@ -178,26 +188,37 @@ fn averaged(gb: &Gearbox) {
 }
 
 /// The generalized-α kernel alone: the Neumann-series capacitance solve against elimination at
-/// every step (the earlier kernel), same model, step and speed.
+/// every step (the earlier kernel), same model, step and speed; and the meshes as contacts
+/// (two flanks, the backlash, the check for a contact change after every step) against linear
+/// meshes that never separate, in loaded running (no change happens).
 fn kernels(gb: &Gearbox) {
     println!("\ngeneralized-alpha kernel alone (median of 5 x 50 000 steps):");
     println!(
-        "{:>6} {:>9} {:>14} {:>17} {:>9}",
-        "r/min", "h [µs]", "series µs/st", "elimination µs/st", "ratio"
+        "{:>6} {:>9} {:>14} {:>17} {:>9} {:>15} {:>9}",
+        "r/min",
+        "h [µs]",
+        "series µs/st",
+        "elimination µs/st",
+        "ratio",
+        "linear µs/st",
+        "contact/linear"
     );
     for rpm in [500.0, 3000.0, 6000.0] {
         let op = OperatingPoint::from_power(gb, rpm, 1.0e6);
         let sim = Simulator::new(gb, &ModelConfig::default(), Settings::default(), &op).unwrap();
         let h = sim.nominal_step();
-        let series = kernel_cost(&sim, h, CapacitanceSolver::Auto, 50_000);
-        let elimination = kernel_cost(&sim, h, CapacitanceSolver::Elimination, 50_000);
+        let series = kernel_cost(&sim, h, CapacitanceSolver::Auto, true, 50_000);
+        let elimination = kernel_cost(&sim, h, CapacitanceSolver::Elimination, true, 50_000);
+        let linear = kernel_cost(&sim, h, CapacitanceSolver::Auto, false, 50_000);
         println!(
-            "{:>6.0} {:>9.3} {:>14.3} {:>17.3} {:>9.2}",
+            "{:>6.0} {:>9.3} {:>14.3} {:>17.3} {:>9.2} {:>15.3} {:>9.2}",
             rpm,
             h * 1e6,
             series * 1e6,
             elimination * 1e6,
-            elimination / series
+            elimination / series,
+            linear * 1e6,
+            series / linear
         );
     }
 }

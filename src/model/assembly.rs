@@ -236,6 +236,7 @@ fn held_journal_speed(omega: f64, gb: &Gearbox, label: &str, notes: &mut Vec<Str
 }
 
 /// Geometry of one stage's mesh w-vectors. `sense` = +1 when the sun drives CCW, −1 when CW.
+#[derive(Clone, Copy)]
 struct StageFrame<'a> {
     stage: &'a StageParams,
     geom: &'a StageGeometry,
@@ -631,11 +632,29 @@ fn add_stage(
         st.planets,
         stage.frame.sense > 0.0,
     );
+    // The other flank: the mirrored sense (§15.3), with its own line of action and phases.
+    let other_frame = StageFrame {
+        sense: -stage.frame.sense,
+        ..stage.frame
+    };
+    let other_phases = mesh_phases(
+        st.sun_teeth,
+        st.ring_teeth,
+        st.planets,
+        other_frame.sense > 0.0,
+    );
+    // Coordinates of the drive flank: it touches at δ = 0, the coast flank a backlash away.
+    let backlash = st.normal_backlash(geom.centre_distance);
+    let (gap, other_gap) = if flank > 0.0 {
+        (0.0, backlash)
+    } else {
+        (backlash, 0.0)
+    };
     let m_sun = st.sun.inertia / geom.sun_base_radius.powi(2);
     let m_planet = st.planet.inertia / geom.planet_base_radius.powi(2);
     let m_ring = st.ring.inertia / geom.ring_base_radius.powi(2);
     for (i, &p) in stage.planets.iter().enumerate() {
-        for (kind, central, k0, series, m_central, phase) in [
+        for (kind, central, k0, series, m_central, phase, other_phase) in [
             (
                 MeshKind::External,
                 stage.sun,
@@ -643,6 +662,7 @@ fn add_stage(
                 &series_sun,
                 m_sun,
                 phases[i].0,
+                other_phases[i].0,
             ),
             (
                 MeshKind::Internal,
@@ -651,8 +671,14 @@ fn add_stage(
                 &series_ring,
                 m_ring,
                 phases[i].1,
+                other_phases[i].1,
             ),
         ] {
+            let other = OtherFlank {
+                w: other_frame.mesh_gradient(bld.n, kind, central, p, i),
+                phase: other_phase,
+                gap: other_gap,
+            };
             let mesh = mesh(
                 bld,
                 gb,
@@ -666,6 +692,8 @@ fn add_stage(
                     series,
                     reduced_mass: reduced(m_central, m_planet),
                     phase,
+                    gap,
+                    other,
                 },
                 flank,
             );
@@ -687,6 +715,8 @@ struct MeshSpec<'a> {
     series: &'a StiffnessSeries,
     reduced_mass: f64,
     phase: f64,
+    gap: f64,
+    other: OtherFlank,
 }
 
 /// A mesh in low-rank form: its gradient w, mean stiffness k0 and damping, added as rank-one
@@ -715,6 +745,8 @@ fn mesh(bld: &mut Builder, gb: &Gearbox, stage: &StageAssembly, m: MeshSpec, fla
         cos_base_helix: cos_bb,
         flank,
         static_force: stage.static_force,
+        gap: m.gap,
+        other: m.other,
     }
 }
 

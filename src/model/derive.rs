@@ -30,6 +30,15 @@ pub const DEFAULT_RING_OUTER_RATIO: f64 = 1.15;
 /// rack, c′ [N/(mm·µm)], used for the derived mean mesh stiffness.
 pub const SINGLE_STIFFNESS: f64 = 14.0;
 
+/// The recommended minimum normal backlash of ISO/TR 10064-2:1996 (ferrous gears in a ferrous
+/// housing, also AGMA 2002-B88's) [m]: j_bn,min = 2/3 (0.06 + 0.0005 a + 0.03 m_n) mm with the
+/// centre distance a and the normal module m_n in mm — the default of a stage that gives no
+/// `backlash` (docs/model.md §15.3).
+pub fn default_backlash(centre_distance: f64, normal_module: f64) -> f64 {
+    let (a, m_n) = (centre_distance * 1e3, normal_module * 1e3);
+    2.0 / 3.0 * (0.06 + 0.0005 * a + 0.03 * m_n) * 1e-3
+}
+
 /// Mean normal-plane mesh stiffness of a herringbone mesh [N/m]: c_γα = c′ (0.75 ε_α + 0.25)
 /// per unit face width (ISO 6336-1), times the two helices' face width 2B.
 pub fn mesh_stiffness(contact_ratio: f64, face_width_per_helix: f64) -> f64 {

@@ -139,6 +139,8 @@ pub const JOURNAL_SPEED: Range = Range {
 pub const MAX_DAMPING_RATIO: f64 = 0.5;
 /// Largest transmission-error amplitude [m].
 pub const MAX_ERROR_AMPLITUDE: f64 = 1e-3;
+/// Largest normal backlash [m]: 5 mm, a worn-out marine gear several times over.
+pub const MAX_BACKLASH: f64 = 5e-3;
 /// Largest planet pin-position error magnitude [m]: 1 mm, far beyond any tolerance class.
 pub const MAX_PIN_ERROR: f64 = 1e-3;
 
@@ -366,6 +368,17 @@ declare_table! {
             unit: "deg",
             words: "an angle in degrees",
             example: "0.0",
+        }),
+        /// Normal backlash j_bn of every mesh of the stage [m]: the free play between the coast
+        /// flanks when the drive flanks touch (left out: ISO/TR 10064-2's recommended minimum
+        /// for the stage's centre distance and module, `derive::default_backlash`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        backlash: Option<f64> => optional(Kind::Number {
+            lo: Bound::Inclusive(0.0),
+            hi: Bound::Inclusive(MAX_BACKLASH),
+            unit: "m",
+            words: "a normal backlash in metres",
+            example: "2.0e-4",
         }),
         sun: SunBody => table(SunPaths),
         planet: PlanetBody => table(PlanetPaths),
@@ -618,6 +631,13 @@ impl StageParams {
             helix_angle: self.helix_angle_deg.to_radians(),
             face_width: self.face_width_per_helix,
         }
+    }
+
+    /// Normal backlash of every mesh [m]: the file's, or ISO/TR 10064-2's recommended minimum
+    /// at the centre distance `centre_distance` [m] (`derive::default_backlash`).
+    pub fn normal_backlash(&self, centre_distance: f64) -> f64 {
+        self.backlash
+            .unwrap_or_else(|| super::derive::default_backlash(centre_distance, self.normal_module))
     }
 
     /// Profile-shift coefficients [x_s, x_p, x_r] (0 where the file gives none).

@@ -86,15 +86,21 @@ fn constrained(sys: &System, f: &DVector<f64>) -> Result<(DVector<f64>, f64), St
     Ok((x.rows(0, n).into_owned(), x[n] * scale * mr.norm()))
 }
 
-/// Elastic static deflection at mean stiffness under a generalized force f, M-orthogonal to the
-/// rigid-body rotation (the time integrator's re-assemblies carry its change over).
+/// Elastic static deflection at mean stiffness under a generalized force f (the gap force
+/// `System::gap_force` included), M-orthogonal to the rigid-body rotation (the time
+/// integrator's re-assemblies carry its change over).
 pub fn elastic_deflection(sys: &System, f: &DVector<f64>) -> Result<DVector<f64>, StaticError> {
     Ok(constrained(sys, f)?.0)
 }
 
 /// Solves K̄ q = F subject to (M r)ᵀ q = 0.
+/// The gap force (`System::gap_force`) holds the loaded flanks a gap away from q = 0: the coast
+/// flank loaded, its static compression is wᵀq − backlash (§15.3).
 pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
-    let (q, constraint_torque) = constrained(sys, &sys.force)?;
+    let (q, constraint_torque) = match sys.gap_force() {
+        None => constrained(sys, &sys.force)?,
+        Some(gap) => constrained(sys, &(&sys.force + gap))?,
+    };
 
     let meshes: Vec<MeshForce> = sys
         .meshes
@@ -104,7 +110,7 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
             stage: m.stage,
             kind: m.kind,
             planet: m.planet,
-            force: m.report_scale() * m.k0 * m.w.dot(&q),
+            force: m.report_scale() * m.k0 * (m.w.dot(&q) - m.gap),
         })
         .collect();
     // At rest: the bearing force K Δ (System::bearing_force with zero velocity).

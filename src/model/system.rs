@@ -154,6 +154,25 @@ pub struct Mesh {
     pub flank: f64,
     /// Static transverse force of the stage T/(N r_b) [N], for deviations.
     pub static_force: f64,
+    /// Normal-plane gap of the loaded flank at q = 0 [m]: δ_n = wᵀq + e_n − gap. The
+    /// coordinates are those of the drive flank: its gap is 0, the coast flank's the backlash.
+    pub gap: f64,
+    /// The other flank, across the backlash (docs/model.md §15.3).
+    pub other: OtherFlank,
+}
+
+/// The flank of a mesh that the assembly does not load: its own line of action, phase and
+/// gap; the stiffness series, error amplitude, damping and k0 are the mesh's (symmetric
+/// teeth), its mesh angle runs the other way (−`System::mesh_angle_per_carrier_angle`) and its
+/// reported force has the other sign.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OtherFlank {
+    /// Normal-plane compression gradient of this flank.
+    pub w: DVector<f64>,
+    /// Mesh phase γ [fraction of a mesh period].
+    pub phase: f64,
+    /// Normal-plane gap at q = 0 [m]: the backlash for the coast flank, 0 for the drive flank.
+    pub gap: f64,
 }
 
 impl Mesh {
@@ -297,6 +316,18 @@ pub fn loaded_flank(input_torque: f64) -> f64 {
 }
 
 impl System {
+    /// Σ k0 gap w over the loaded flanks: the constant force that holds them a gap away from
+    /// q = 0 (the coast flank loaded: the backlash); `None` when every gap is zero.
+    pub fn gap_force(&self) -> Option<DVector<f64>> {
+        let mut force = None;
+        for m in self.meshes.iter().filter(|m| m.gap != 0.0) {
+            force
+                .get_or_insert_with(|| DVector::zeros(self.dof()))
+                .axpy(m.k0 * m.gap, &m.w, 1.0);
+        }
+        force
+    }
+
     pub fn dof(&self) -> usize {
         self.layout.len()
     }

@@ -33,7 +33,9 @@ before fmi2ExitInitializationMode; the run starts from the static solution at th
 step; the derivatives are cleared after it.</li>\n\
 <li><b>Through zero and astern</b>: speeds and mesh forces change sign with the rotation and the torque; \
 use <code>mesh_force_max_*</code>/<code>_min_*</code> (every internal step) for fatigue and contact checks \
-and <code>contact_loss</code> for a change of the loaded flank.</li>\n</ul>\n";
+and <code>contact_state_*</code>, <code>impacts_*</code> and <code>contact_loss</code> for the teeth \
+leaving a flank (resolved mesh model: separation inside the backlash and the impact on the other \
+flank).</li>\n</ul>\n";
 
 /// documentation/index.html: the model, the variable table with units, references and
 /// limitations (rendered from the same table as the XML).
@@ -156,10 +158,11 @@ pub fn gearbox_html(desc: &Description, gb: &Gearbox) -> String {
         h,
         "<h2>Limitations</h2>\n<ul>\n\
          {provenance}\
-         <li>Linear lumped-parameter model without backlash: the loaded flank follows the sign of the input \
-         torque (the coast flank is the mirror image of the drive flank); a mesh force on the other flank \
-         (<code>contact_loss</code>) is one where real teeth would separate. Short-bearing \
-         theory without finite-length corrections.</li>\n\
+         <li>Lumped-parameter model with tooth contact: with the resolved mesh model (mesh_model = 0) the \
+         teeth separate inside the backlash (backlash_differential, backlash_encased) and strike the other \
+         flank (contact_state_*, impacts_*); the averaged model (mesh_model = 1) is linear about the flank \
+         the torque loads and does not separate them. Short-bearing theory without finite-length \
+         corrections.</li>\n\
          <li>Paper-mode bearings (eccentricity given) are not self-consistent: at low speed and high torque the \
          film is far too soft for its load; below model.min_journal_speed the direct film terms are held and \
          the cross-coupling falls with the speed, so the coefficients pass continuously through a standstill.</li>\n\

@@ -14,6 +14,7 @@
 use super::envelope::MeshEnvelope;
 use super::integrator::{SimError, Simulator, StepView};
 use crate::model::assembly::loaded_flank;
+use crate::solve::galpha::Contact;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
@@ -51,6 +52,19 @@ pub struct LastGood {
     pub v: DVector<f64>,
     pub forces: Vec<f64>,
     pub deflections: Vec<f64>,
+    /// The flank of every mesh: 1 drive, 0 free, −1 coast.
+    pub contact: Vec<i8>,
+}
+
+/// The flank a mesh in contact state `c` is on, its assembly loading `flank` (±1): 1 drive,
+/// 0 free, −1 coast.
+pub fn flank_of(c: Contact, flank: f64) -> i8 {
+    let loaded = if flank > 0.0 { 1 } else { -1 };
+    match c {
+        Contact::Loaded => loaded,
+        Contact::Free => 0,
+        Contact::Other => -loaded,
+    }
 }
 
 impl LastGood {
@@ -64,6 +78,7 @@ impl LastGood {
             v: sim.velocity().clone(),
             forces: sim.mesh_forces().to_vec(),
             deflections: sim.mesh_deflections().to_vec(),
+            contact: sim.contact_states(),
         }
     }
 
@@ -78,6 +93,7 @@ impl LastGood {
         self.v.copy_from(sim.velocity());
         self.forces.copy_from_slice(sim.mesh_forces());
         self.deflections.copy_from_slice(sim.mesh_deflections());
+        self.contact.copy_from_slice(&sim.contact_states());
     }
 
     /// Copies an internal step in.
@@ -90,6 +106,9 @@ impl LastGood {
         self.v.copy_from(v.velocity);
         self.forces.copy_from_slice(v.mesh_forces);
         self.deflections.copy_from_slice(v.mesh_deflections);
+        for ((x, &c), m) in self.contact.iter_mut().zip(v.contact).zip(&v.system.meshes) {
+            *x = flank_of(c, m.flank);
+        }
     }
 
     /// The shaft angles of this state (as [`Simulator::shaft_angles`]) on the system `sim`
@@ -190,6 +209,8 @@ impl Stepper {
                 record.force_min[j] = record.force_min[j].min(lo);
                 record.contact_loss |= hi * flank < 0.0 || lo * flank < 0.0;
             }
+            // A mesh off the flank its assembly loads (free in the backlash or on the other).
+            record.contact_loss |= view.contact.iter().any(|c| *c != Contact::Loaded);
             last_good.take(view);
             go_on
         });

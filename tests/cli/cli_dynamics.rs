@@ -71,13 +71,12 @@ fn simulate_contract_and_csv() {
 
 #[test]
 fn simulate_divergence_exits_3_with_time() {
-    // The growing root has Re λ ≈ 0.06|λ| at a low frequency: the run needs a few seconds.
-    let mut args = vec!["simulate", "--speed", "6000", "--duration", "4.0", "--json"];
-    args.extend(common::unstable_args());
+    let mut args = vec!["simulate", "--speed", "6000", "--duration", "1.0", "--json"];
+    args.extend(common::divergent_args());
     let (code, j, _) = edgt(&args);
     assert_eq!(code, 3, "{j}");
     let t = j["diverged_at"].as_f64().unwrap();
-    assert!(t > 0.0 && t < 4.0);
+    assert!(t > 0.0 && t < 1.0);
 }
 
 #[test]

@@ -28,6 +28,24 @@ pub const UNSTABLE_OVERRIDES: [&str; 4] = [
     "encased.planet_bearing.clearance_ratio=0.005",
 ];
 
+/// A set whose instability the time integration shows as a divergence: at ψ = 5 ‰ the growing
+/// whirl separates the meshes and settles into rattle inside the backlash, at ψ = 2 % (and
+/// ε = 0.01) it grows beyond the 10 mm deflection limit within 0.2 s at 6000 r/min.
+pub const DIVERGENT_OVERRIDES: [&str; 4] = [
+    "differential.planet_bearing.eccentricity=0.01",
+    "differential.planet_bearing.clearance_ratio=0.02",
+    "encased.planet_bearing.eccentricity=0.01",
+    "encased.planet_bearing.clearance_ratio=0.02",
+];
+
+/// The divergent set as `--set` arguments.
+pub fn divergent_args() -> Vec<&'static str> {
+    DIVERGENT_OVERRIDES
+        .iter()
+        .flat_map(|o| ["--set", o])
+        .collect()
+}
+
 /// The unstable set as `--set` arguments.
 pub fn unstable_args() -> Vec<&'static str> {
     UNSTABLE_OVERRIDES

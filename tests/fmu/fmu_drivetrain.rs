@@ -129,20 +129,46 @@ fn per_step_extremes_and_static_forces() {
     FmiInstance::terminate(&mut inst).unwrap();
 }
 
-/// At zero torque the transmission error shakes the unloaded teeth across zero (rattle, with
-/// backlash): contact_loss says so.
+/// At zero torque the transmission error shakes the unloaded teeth apart (rattle inside the
+/// backlash): contact_loss says so, the teeth fly free (contact_state 0) and strike again
+/// (impacts), and no flank pulls: the drive flank's force is never negative, and the coast
+/// flank, a backlash away, is not reached by the 1 µm error.
 #[test]
 fn rattle_at_zero_torque_is_contact_loss() {
     let mut inst = new_instance("rattle");
     set(&mut inst, "input_torque", 0.0).unwrap();
     set(&mut inst, "load_torque", 0.0).unwrap();
     init(&mut inst);
-    let mut loss = [0];
-    inst.do_step(0.0, 1e-3, true).unwrap();
-    inst.get_integer(&[vr("contact_loss")], &mut loss).unwrap();
+    let meshes: Vec<String> = output_names()
+        .into_iter()
+        .filter_map(|n| n.strip_prefix("mesh_force_rms_").map(str::to_string))
+        .collect();
+    assert_eq!(meshes.len(), 16);
+    let (mut loss, mut free, mut t) = ([0], 0, 0.0);
+    for _ in 0..10 {
+        inst.do_step(t, 1e-3, true).unwrap();
+        t += 1e-3;
+        let mut any = [0];
+        inst.get_integer(&[vr("contact_loss")], &mut any).unwrap();
+        loss[0] |= any[0];
+        for m in &meshes {
+            let mut state = [7];
+            inst.get_integer(&[vr(&format!("contact_state_{m}"))], &mut state)
+                .unwrap();
+            assert!((0..=1).contains(&state[0]), "{m}: {}", state[0]);
+            free += usize::from(state[0] == 0);
+            assert!(get(&mut inst, &format!("mesh_force_min_{m}")) >= 0.0, "{m}");
+        }
+    }
     assert_eq!(loss, [1]);
-    assert!(get(&mut inst, "mesh_force_min_differential_external_1") < 0.0);
-    assert!(get(&mut inst, "mesh_force_max_differential_external_1") > 0.0);
+    assert!(free > 0, "no mesh was free at a step end");
+    let mut impacts = [0, 0];
+    inst.get_integer(
+        &[vr("impacts_differential"), vr("impacts_encased")],
+        &mut impacts,
+    )
+    .unwrap();
+    assert!(impacts[0] > 0 && impacts[1] > 0, "{impacts:?}");
     FmiInstance::terminate(&mut inst).unwrap();
 }
 

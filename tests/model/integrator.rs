@@ -36,6 +36,8 @@ fn mesh(w: Vec<(usize, f64)>, k0: f64, c: f64, e: f64) -> MeshTerm {
         error_amplitude: e,
         error_phase: 0.0,
         output_scale: 1.0,
+        gap: 0.0,
+        other: None,
     }
 }
 
@@ -394,17 +396,17 @@ mod gearbox {
     }
 
     /// A deliberately unstable set (nearly centred, very loose planet bearings, ε = 0.01,
-    /// ψ = 5 ‰ at 6000 r/min: oil-whirl-like cross-coupling) diverges and says when.
+    /// ψ = 2 % at 6000 r/min: oil-whirl-like cross-coupling) diverges and says when.
     #[test]
     fn divergence_is_reported_with_its_time() {
-        let gb = common::gearbox_with(&common::UNSTABLE_OVERRIDES);
+        let gb = common::gearbox_with(&common::DIVERGENT_OVERRIDES);
         let op = OperatingPoint::from_power(&gb, 6000.0, 1.0e6);
         let mut sim =
             Simulator::new(&gb, &ModelConfig::default(), Settings::default(), &op).unwrap();
-        match sim.advance(2.0, |v| {
+        match sim.advance(1.0, |v| {
             assert!(v.mesh_forces.iter().all(|f| f.is_finite()))
         }) {
-            Err(SimError::Diverged { time }) => assert!(time > 0.0 && time < 2.0),
+            Err(SimError::Diverged { time }) => assert!(time > 0.0 && time < 1.0),
             other => panic!("expected divergence, got {other:?}"),
         }
     }

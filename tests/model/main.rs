@@ -7,6 +7,7 @@
 mod common;
 
 mod averaged;
+mod contact;
 mod design_outputs;
 mod drivetrain;
 mod harmonic_balance;

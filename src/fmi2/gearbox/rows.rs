@@ -12,8 +12,9 @@ use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_SPEED, MAX_TORQUE};
 use crate::fmi2::core::variable::{self, Bound, Variability, fill};
 use crate::model::assembly::AssemblyError;
 use crate::model::params::{
-    BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_DAMPING_RATIO, MAX_ERROR_AMPLITUDE,
-    MAX_PIN_ERROR, PlanetSupport, STIFFNESS, StageParams, StagePaths, VISCOSITY,
+    BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_BACKLASH, MAX_DAMPING_RATIO,
+    MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR, PlanetSupport, STIFFNESS, StageParams, StagePaths,
+    VISCOSITY,
 };
 use crate::model::{Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble};
 use crate::numbers::number;
@@ -539,10 +540,9 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 "contact_loss",
                 "1",
                 OutputId::ContactLoss,
-                "1 if during the last communication step some mesh force left the flank the input torque \
-                 loads (the drive flank at zero or positive torque, the coast flank at negative): with \
-                 backlash the teeth would separate (rattle, at zero torque too); this zero-backlash linear \
-                 model lets the other flank carry it. Else 0.",
+                "1 if during the last communication step some mesh left the flank the input torque \
+                 loads (the drive flank at zero or positive torque, the coast flank at negative): free \
+                 inside the backlash or on the other flank (rattle, a reversal). Else 0.",
             )
         }
         .discrete()],
@@ -579,8 +579,8 @@ static BLOCKS: &[(Over, &[Spec])] = &[
             "N",
             Makes::Output(OutputId::MeshForce),
             "Transverse line-of-action force of mesh {mesh}, both helices; positive on the drive \
-             flank of forward operation, negative on the coast flank (loaded when the input torque \
-             is negative; zero-backlash linear model).",
+             flank of forward operation, negative on the coast flank, zero while the teeth fly free \
+             inside the backlash (see contact_state_{mesh}).",
         )],
     ),
     (
@@ -737,6 +737,54 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 Some([tangential, radial][direction])
             },
         )],
+    ),
+    // Tooth contact with backlash: added last for the same reason.
+    (
+        Over::Stages,
+        &[control(
+            "backlash_{stage}",
+            Some("m"),
+            Makes::Computed(|_, at| Role::GearboxField(Design::stage_paths(at).backlash)),
+            "Normal backlash j_bn of every {stage}-stage mesh: the free play between the \
+             coast flanks when the drive flanks touch (gearbox file: {field}; left out there: \
+             ISO/TR 10064-2's recommended minimum 2/3*(0.06 + 0.0005*a + 0.03*m_n) mm for the \
+             centre distance a and the normal module m_n in mm). The teeth separate, fly \
+             through it and strike the other flank (documentation/model.md, the coast flank).",
+            (In(0.0), In(MAX_BACKLASH)),
+            |d, at| {
+                let k = Design::stage_index(at);
+                Some(d.stage(at).normal_backlash(d.sys.geometry[k].centre_distance))
+            },
+        )],
+    ),
+    (
+        Over::Meshes,
+        &[Spec {
+            unit: None,
+            ..indexed(
+                "contact_state_{mesh}",
+                "1",
+                Makes::Output(OutputId::ContactState),
+                "Flank of mesh {mesh} at the end of the last communication step: 1 the drive \
+                 flank, 0 free (inside the backlash), -1 the coast flank.",
+            )
+        }
+        .discrete()],
+    ),
+    (
+        Over::Stages,
+        &[Spec {
+            unit: None,
+            ..indexed(
+                "impacts_{stage}",
+                "1",
+                Makes::Output(OutputId::Impacts),
+                "Impacts in the {stage} stage since the start: entries of its meshes into \
+                 contact from free flight inside the backlash (a flank striking after a \
+                 separation).",
+            )
+        }
+        .discrete()],
     ),
 ];
 

@@ -110,6 +110,10 @@ pub enum OutputId {
     BearingMinFilm(usize),
     /// Friction power of all journal-supported planet bearings.
     BearingFrictionPowerTotal,
+    /// Flank of mesh j: 1 drive, 0 free, −1 coast.
+    ContactState(usize),
+    /// Entries into contact from free flight in stage k since the start.
+    Impacts(usize),
 }
 
 /// What a variable reads or writes: the getter/setter column of the table.

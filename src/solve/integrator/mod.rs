@@ -22,7 +22,7 @@
 mod exact;
 mod reassembly;
 
-use super::galpha::{GeneralizedAlpha, LinearModel, MeshTerm};
+use super::galpha::{Contact, GeneralizedAlpha, LinearModel, MeshTerm, OtherTerm};
 use crate::model::dofs::THETA;
 use crate::model::schema::number;
 use crate::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble, statics};
@@ -281,6 +281,10 @@ pub struct State {
     /// The shaft angles' (input, output) accumulated shifts by the quasi-static transfers of
     /// the re-assemblies [rad]: displacement the transfer sets, not motion the shafts make.
     pub transfer_angles: [f64; 2],
+    /// The flank every mesh is on: 1 drive, 0 free (inside the backlash), −1 coast.
+    pub contact: Vec<i8>,
+    /// Entries into contact from free flight so far, per mesh.
+    pub impacts: Vec<u64>,
 }
 
 /// What an observer sees after every step.
@@ -304,6 +308,8 @@ pub struct StepView<'a> {
     pub reassembled: bool,
     /// `Simulator::transfer_angles` after this step.
     pub transfer_angles: [f64; 2],
+    /// The contact state of every mesh, relative to `system`'s loaded flank.
+    pub contact: &'a [Contact],
 }
 
 /// The projected force vectors that the inputs scale: P F = base + ΔT_D·input + ΔT_L·load +
@@ -314,6 +320,8 @@ struct ForceBasis {
     input: DVector<f64>,
     load: DVector<f64>,
     centrifugal: DVector<f64>,
+    /// The part of `base` that holds the loaded flanks a gap away (`System::gap_force`).
+    gap: Option<DVector<f64>>,
     /// The deltas of the force last handed to the integrator core (None: not yet).
     applied: Option<[f64; 3]>,
     /// Work vector for the force.
@@ -341,17 +349,15 @@ pub fn linear_model(sys: &System) -> LinearModel {
         mass: sys.mass.diagonal(),
         damping: &sys.damping + &sys.gyroscopic,
         stiffness: sys.stiffness.clone(),
-        force: projected(sys, &sys.force),
+        force: match sys.gap_force() {
+            None => projected(sys, &sys.force),
+            Some(gap) => projected(sys, &sys.force) + projected(sys, &gap),
+        },
         meshes: sys
             .meshes
             .iter()
             .map(|m| MeshTerm {
-                w: m.w
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| **v != 0.0)
-                    .map(|(i, v)| (i, *v))
-                    .collect(),
+                w: sparse(&m.w),
                 k0: m.k0,
                 damping: m.damping,
                 a: m.series.a.clone(),
@@ -365,14 +371,31 @@ pub fn linear_model(sys: &System) -> LinearModel {
                 error_amplitude: m.error_amplitude,
                 error_phase: m.error_phase,
                 output_scale: m.report_scale(),
+                gap: m.gap,
+                other: Some(OtherTerm {
+                    w: sparse(&m.other.w),
+                    phase: m.other.phase,
+                    gap: m.other.gap,
+                    output_scale: -m.report_scale(),
+                }),
             })
             .collect(),
         cycles: sys.mesh_angle_per_carrier_angle,
     }
 }
 
+/// The non-zero entries of a vector.
+fn sparse(w: &DVector<f64>) -> Vec<(usize, f64)> {
+    w.iter()
+        .enumerate()
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(i, v)| (i, *v))
+        .collect()
+}
+
 /// The integrator's linear model for a mesh fidelity: the averaged model keeps the mean mesh
-/// stiffness and damping and drops the stiffness fluctuation and the transmission error.
+/// stiffness and damping of the loaded flanks and drops the stiffness fluctuation, the
+/// transmission error and the contact (it is linear time-invariant between re-assemblies).
 pub fn linear_model_for(sys: &System, mesh_model: MeshModel) -> LinearModel {
     let mut model = linear_model(sys);
     if mesh_model == MeshModel::Averaged {
@@ -380,6 +403,7 @@ pub fn linear_model_for(sys: &System, mesh_model: MeshModel) -> LinearModel {
             m.a.iter_mut().for_each(|x| *x = 0.0);
             m.b.iter_mut().for_each(|x| *x = 0.0);
             m.error_amplitude = 0.0;
+            m.other = None;
         }
     }
     model
@@ -400,8 +424,14 @@ impl ForceBasis {
             e[i] = sign;
             projected(sys, &e)
         };
+        let gap = sys.gap_force().map(|g| projected(sys, &g));
+        let mut base = projected(sys, &sys.force);
+        if let Some(g) = &gap {
+            base += g;
+        }
         ForceBasis {
-            base: projected(sys, &sys.force),
+            base,
+            gap,
             input: unit(sys.layout.sun1 + THETA, 1.0),
             load: unit(sys.layout.carrier + THETA, -1.0),
             centrifugal: projected(sys, &sys.centrifugal),
@@ -461,6 +491,8 @@ impl Simulator {
             steps: 0,
             reassemblies: 0,
             transfer_angles: [0.0; 2],
+            contact: Vec::new(),
+            impacts: Vec::new(),
         };
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
         sim.core
@@ -521,7 +553,20 @@ impl Simulator {
         {
             return Err(SimError::StateNotFinite);
         }
+        let m = sys.meshes.len();
+        if state.contact.len() != m
+            || state.impacts.len() != m
+            || state.contact.iter().any(|c| c.abs() > 1)
+        {
+            return Err(SimError::StateSize {
+                saved: state.contact.len(),
+                model: m,
+            });
+        }
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
+        let contact = sim.relative_contact(&sim.state.contact);
+        let impacts = sim.state.impacts.clone();
+        sim.core.set_contact_states(&contact, &impacts);
         let s = &sim.state;
         sim.core.restore(
             &s.d,
@@ -565,7 +610,41 @@ impl Simulator {
         s.v = self.core.velocity().iter().copied().collect();
         s.a = self.core.acceleration().iter().copied().collect();
         s.history = self.core.history().iter().copied().collect();
+        s.contact = self.contact_states();
+        s.impacts = self.core.impacts().to_vec();
         s
+    }
+
+    /// The flank every mesh is on: 1 drive, 0 free (inside the backlash), −1 coast.
+    pub fn contact_states(&self) -> Vec<i8> {
+        self.core
+            .contact_states()
+            .iter()
+            .zip(&self.sys.meshes)
+            .map(|(c, m)| crate::solve::cosim::flank_of(*c, m.flank))
+            .collect()
+    }
+
+    /// Entries into contact from free flight so far, per mesh (a flank striking after a
+    /// separation).
+    pub fn impacts(&self) -> &[u64] {
+        self.core.impacts()
+    }
+
+    /// Flanks (1 drive, 0 free, −1 coast) as contact states relative to the present assembly.
+    fn relative_contact(&self, flanks: &[i8]) -> Vec<Contact> {
+        flanks
+            .iter()
+            .zip(&self.sys.meshes)
+            .map(|(&c, m)| {
+                let loaded = if m.flank > 0.0 { 1 } else { -1 };
+                match c {
+                    0 => Contact::Free,
+                    c if c == loaded => Contact::Loaded,
+                    _ => Contact::Other,
+                }
+            })
+            .collect()
     }
 
     pub fn system(&self) -> &System {
@@ -870,6 +949,7 @@ impl Simulator {
                 load_torque: self.torques_at(t).1,
                 reassembled,
                 transfer_angles: self.state.transfer_angles,
+                contact: self.core.contact_states(),
             });
             if k == steps {
                 return Ok(());

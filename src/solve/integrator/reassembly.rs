@@ -17,10 +17,17 @@
 //!   is put into the motion: the deflection follows the stiffness change as it would when the
 //!   change is slow against the bearing dynamics. The velocity is kept; the acceleration follows
 //!   from the equation of motion.
+//! * **The loaded flank.** Its sign follows the torque (the mean stiffness in K̄ is the loaded
+//!   flank's, the bearings are oriented along their load). The coordinates are the drive
+//!   flank's in either assembly (the coast flank a backlash away, `System::gap_force`), so the
+//!   contact states carry over unchanged. With contact (the resolved model) the motion carries
+//!   over as it is when the flank changes: the teeth cross the backlash by themselves, and a
+//!   quasi-static transfer would move them across it. The averaged model, linear without
+//!   contact, transfers as for any other change.
 //! * The natural frequencies that set the step (an eigenvalue problem, the costly part) are
 //!   refreshed only when the speed has moved by `MODAL_REFRESH` since they were computed.
 
-use super::{ForceBasis, SimError, Simulator, linear_model_for};
+use super::{ForceBasis, MeshModel, SimError, Simulator, linear_model_for};
 use crate::model::assembly::{loaded_flank, planet_bearing_loads};
 use crate::model::params::BearingMode;
 use crate::model::{
@@ -141,10 +148,26 @@ impl Simulator {
             load_torque,
         };
         let sys = assemble(&self.gearbox, &self.config, &point)?;
-        let force = self.force_now(t, omega).clone();
-        let old_static = statics::elastic_deflection(&self.sys, &force)?;
-        let new_static = statics::elastic_deflection(&sys, &force)?;
-        let d = self.core.displacement() + (new_static - old_static);
+        let flank_changed =
+            loaded_flank(input_torque) != loaded_flank(self.state.assembled_input_torque);
+        let contact = self.contact_states();
+        let d = if flank_changed && self.settings.mesh_model == MeshModel::Resolved {
+            self.core.displacement().clone()
+        } else {
+            // Each system's static deflection under the same external force and its own gaps.
+            let force = self.force_now(t, omega).clone();
+            let mut new_force = force.clone();
+            if let Some(g) = &self.forces.gap {
+                new_force -= g;
+            }
+            let new_forces = ForceBasis::of(&sys);
+            if let Some(g) = &new_forces.gap {
+                new_force += g;
+            }
+            let old_static = statics::elastic_deflection(&self.sys, &force)?;
+            let new_static = statics::elastic_deflection(&sys, &new_force)?;
+            self.core.displacement() + (new_static - old_static)
+        };
         let v = self.core.velocity().clone();
         // Everything that can fail before anything changes.
         let floor = self.speed_floor();
@@ -175,6 +198,7 @@ impl Simulator {
             s.modal_speed = omega;
         }
         let phi = s.carrier_angle;
+        let impacts = self.core.impacts().to_vec();
         self.core = GeneralizedAlpha::new(
             linear_model_for(&sys, self.settings.mesh_model),
             self.settings.rho_inf,
@@ -183,6 +207,8 @@ impl Simulator {
         self.forces = ForceBasis::of(&sys);
         self.inertia = sys.rigid_body_inertia();
         self.sys = sys;
+        let relative = self.relative_contact(&contact);
+        self.core.set_contact_states(&relative, &impacts);
         self.apply_force(t, omega);
         self.core.set_state(&d, &v, phi, omega);
         Ok(())

@@ -79,6 +79,15 @@ impl Slave {
                 .map(|(_, f)| f)
             })
             .collect();
+        let contact = if from_last_good {
+            run.stepper.last_good.contact.clone()
+        } else {
+            run.stepper.sim().contact_states()
+        };
+        let mut impacts = [0u64; 2];
+        for (m, n) in sys.meshes.iter().zip(run.stepper.sim().impacts()) {
+            impacts[m.stage.index()] += n;
+        }
         for &(i, id) in &self.slots.outputs {
             self.values[i] = match id {
                 OutputId::InputSpeed => o.input_speed,
@@ -120,6 +129,8 @@ impl Slave {
                 OutputId::MeshForceRms(j) => self.stats.rms(j),
                 OutputId::MeshForceMax(j) => run.stepper.record.force_max[j],
                 OutputId::MeshForceMin(j) => run.stepper.record.force_min[j],
+                OutputId::ContactState(j) => f64::from(contact[j]),
+                OutputId::Impacts(k) => impacts[k] as f64,
                 OutputId::BearingMinFilm(b) => films[b].map_or(0.0, |f| f.min_film_thickness),
                 // + 0.0: an empty sum is −0.0.
                 OutputId::BearingFrictionPowerTotal => {

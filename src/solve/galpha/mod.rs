@@ -8,6 +8,14 @@
 //! Φ(t) is supplied by the caller (the rigid-body rotation). The constant part of the effective
 //! matrix S̄ = (1−α_m)M + (1−α_f)(γhC + βh²K̄) is inverted once per step size; the mesh
 //! fluctuation is a rank-m update solved with the Woodbury identity. No allocation per step.
+//!
+//! A mesh with another flank (`MeshTerm::other`) is a contact (`contact`): it pushes only while
+//! compressed, flies free through its backlash and strikes the other flank; the step locates
+//! each change inside itself and restarts there (docs/model.md §15.3).
+
+mod contact;
+
+pub use contact::Contact;
 
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -39,6 +47,22 @@ pub struct MeshTerm {
     pub error_amplitude: f64,
     pub error_phase: f64,
     /// Reported force = output_scale × (k_j δ_j + c_j δ_j') (cosβ_b: transverse force).
+    pub output_scale: f64,
+    /// Normal-plane gap of this flank at d = 0 [m]: δ_j = w_jᵀd + e_j − gap_j. The mean part
+    /// k0_j gap_j w_j belongs to the constant force F.
+    pub gap: f64,
+    /// The other flank across the backlash; `None`: a linear mesh that never separates.
+    pub other: Option<OtherTerm>,
+}
+
+/// The other flank of a contact mesh: its own line of action, phase, gap and sign; the
+/// stiffness harmonics, error amplitude and phase, k0 and damping are the mesh's, and its mesh
+/// angle runs the other way: φ_o = −cycles·Φ − 2πγ_o.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OtherTerm {
+    pub w: Vec<(usize, f64)>,
+    pub phase: f64,
+    pub gap: f64,
     pub output_scale: f64,
 }
 
@@ -107,14 +131,10 @@ pub struct GeneralizedAlpha {
     /// (sin, cos) of 2πγ_j and of φ0_j per mesh.
     phase_rotation: Vec<(f64, f64)>,
     error_rotation: Vec<(f64, f64)>,
-    h: f64,
-    /// S̄⁻¹ and Z = S̄⁻¹W, row-major: the hot products are dot products along rows.
-    s_inv: Vec<f64>,
-    z: Vec<f64>,
-    g_rows: Vec<f64>,
-    /// ‖G‖∞ (largest absolute row sum): with max|σ| it bounds ‖ΣG‖∞, which decides whether the
-    /// capacitance system is solved by the Neumann series or by elimination.
-    g_norm: f64,
+    /// The factorization of the regular step size, and one for the pieces of a step that a
+    /// contact change splits.
+    primary: Factorization,
+    scratch: Factorization,
     capacitance: CapacitanceSolver,
     /// No mesh has a stiffness fluctuation or a transmission error (the averaged model): the
     /// mesh terms are zero at every angle.
@@ -128,6 +148,38 @@ pub struct GeneralizedAlpha {
     f: DVector<f64>,
     forces: Vec<f64>,
     deflections: Vec<f64>,
+    /// Contact meshes: their states, the entries into contact so far and the step's work.
+    contact: contact::Contacts,
+}
+
+/// S̄⁻¹ and Z = S̄⁻¹W for one step size, row-major: the hot products are dot products along
+/// rows.
+struct Factorization {
+    h: f64,
+    s_inv: Vec<f64>,
+    z: Vec<f64>,
+    g_rows: Vec<f64>,
+    /// ‖G‖∞ (largest absolute row sum): with max|σ| it bounds ‖ΣG‖∞, which decides whether the
+    /// capacitance system is solved by the Neumann series or by elimination.
+    g_norm: f64,
+    /// Contact meshes: Z_o = S̄⁻¹W_o of the other flanks and the Gram matrix of [W W_o]
+    /// against S̄⁻¹ (2m × 2m), for the steps in which a mesh is off its loaded flank.
+    z_other: Vec<f64>,
+    g_all: Vec<f64>,
+}
+
+impl Factorization {
+    fn empty() -> Factorization {
+        Factorization {
+            h: 0.0,
+            s_inv: Vec::new(),
+            z: Vec::new(),
+            g_rows: Vec::new(),
+            g_norm: 0.0,
+            z_other: Vec::new(),
+            g_all: Vec::new(),
+        }
+    }
 }
 
 /// The largest mesh deflection exceeded the limit (or became NaN) in a step.
@@ -154,13 +206,11 @@ impl GeneralizedAlpha {
                 .iter()
                 .map(|m| m.error_phase.sin_cos())
                 .collect(),
+            contact: contact::Contacts::new(&model),
             model,
             alpha: Alpha::new(rho_inf),
-            h: 0.0,
-            s_inv: vec![0.0; n * n],
-            z: vec![0.0; n * m],
-            g_rows: vec![0.0; m * m],
-            g_norm: 0.0,
+            primary: Factorization::empty(),
+            scratch: Factorization::empty(),
             capacitance: CapacitanceSolver::Auto,
             constant_meshes,
             series_steps: 0,
@@ -240,6 +290,7 @@ impl GeneralizedAlpha {
     /// speed Ω.
     pub fn refresh_outputs(&mut self, phi: f64, omega: f64) {
         self.update_forces(phi, omega);
+        self.contact.anchor(phi, omega, &self.model.force);
     }
 
     /// Restores a full state saved from `displacement`, `velocity`, `acceleration`, `history`.
@@ -249,27 +300,33 @@ impl GeneralizedAlpha {
         self.a.copy_from_slice(a);
         self.f.copy_from_slice(f);
         self.update_forces(phi, omega);
+        self.contact.anchor(phi, omega, &self.model.force);
     }
 
-    /// a = M⁻¹(F(t) − C v − K(t) d), consistent with the current d, v.
+    /// a = M⁻¹(F(t) − C v − K(t) d), consistent with the current d, v and contact states.
     pub fn reinitialize(&mut self, phi: f64, omega: f64) {
         self.mesh_terms(phi, omega);
-        let model = &self.model;
-        let b = &mut self.buf;
-        self.f.gemv(1.0, &model.damping, &self.v, 0.0);
-        self.f.gemv(1.0, &model.stiffness, &self.d, 1.0);
-        self.f -= &model.force;
-        for (j, mesh) in model.meshes.iter().enumerate() {
-            let wd: f64 = mesh.w.iter().map(|&(i, v)| v * self.d[i]).sum();
-            b.gj[j] = mesh.k0 * b.stiff_rel[j] * wd
-                + mesh.k0 * (1.0 + b.stiff_rel[j]) * b.err[j]
-                + mesh.damping * b.err_rate[j];
+        self.f.gemv(1.0, &self.model.damping, &self.v, 0.0);
+        self.f.gemv(1.0, &self.model.stiffness, &self.d, 1.0);
+        self.f -= &self.model.force;
+        if self.contact.all_loaded() {
+            let model = &self.model;
+            let b = &mut self.buf;
+            for (j, mesh) in model.meshes.iter().enumerate() {
+                let wd: f64 = mesh.w.iter().map(|&(i, v)| v * self.d[i]).sum();
+                b.gj[j] = mesh.k0 * b.stiff_rel[j] * (wd - mesh.gap)
+                    + mesh.k0 * (1.0 + b.stiff_rel[j]) * b.err[j]
+                    + mesh.damping * b.err_rate[j];
+            }
+            expand_add(&model.meshes, &b.gj, &mut self.f);
+        } else {
+            self.contact_remainders_into_history(phi, omega);
         }
-        expand_add(&model.meshes, &b.gj, &mut self.f);
         for i in 0..self.a.len() {
-            self.a[i] = -self.f[i] / model.mass[i];
+            self.a[i] = -self.f[i] / self.model.mass[i];
         }
         self.update_forces(phi, omega);
+        self.contact.anchor(phi, omega, &self.model.force);
     }
 
     fn update_forces(&mut self, phi: f64, omega: f64) {
@@ -278,15 +335,21 @@ impl GeneralizedAlpha {
         project(&self.model.meshes, &self.d, &mut b.wd);
         project(&self.model.meshes, &self.v, &mut b.wv);
         for (j, mesh) in self.model.meshes.iter().enumerate() {
-            self.deflections[j] = b.wd[j] + b.err[j];
-            self.forces[j] = mesh.output_scale
-                * (mesh.k0 * (1.0 + b.stiff_rel[j]) * (b.wd[j] + b.err[j])
-                    + mesh.damping * (b.wv[j] + b.err_rate[j]));
+            let delta = b.wd[j] + b.err[j] - mesh.gap;
+            self.deflections[j] = delta;
+            let normal =
+                mesh.k0 * (1.0 + b.stiff_rel[j]) * delta + mesh.damping * (b.wv[j] + b.err_rate[j]);
+            self.forces[j] = mesh.output_scale * normal;
+            self.contact.loaded_force[j] = normal;
+        }
+        if self.contact.enabled() {
+            self.contact_end_values(phi, omega);
         }
     }
 
-    /// Inverts the constant part of the effective matrix for step h.
-    fn factorize(&mut self, h: f64) {
+    /// Inverts the constant part of the effective matrix for step h into the primary or the
+    /// scratch factorization.
+    fn factorize(&mut self, h: f64, scratch: bool) {
         let al = self.alpha;
         let model = &self.model;
         let n = model.mass.len();
@@ -300,32 +363,87 @@ impl GeneralizedAlpha {
             .lu()
             .try_inverse()
             .unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
-        let w = DMatrix::from_fn(n, m, |i, j| {
-            model.meshes[j]
-                .w
+        let dense = |entries: &[(usize, f64)], i: usize| {
+            entries
                 .iter()
                 .find(|(k, _)| *k == i)
                 .map(|(_, v)| *v)
                 .unwrap_or(0.0)
-        });
+        };
+        let w = DMatrix::from_fn(n, m, |i, j| dense(&model.meshes[j].w, i));
         let z = &s_inv * &w;
         let g = w.transpose() * &z;
-        self.s_inv = row_major(&s_inv);
-        self.z = row_major(&z);
-        self.g_rows = row_major(&g);
-        self.g_norm = self
+        let fac = if scratch {
+            &mut self.scratch
+        } else {
+            &mut self.primary
+        };
+        fac.s_inv = row_major(&s_inv);
+        fac.z = row_major(&z);
+        fac.g_rows = row_major(&g);
+        fac.g_norm = fac
             .g_rows
             .chunks_exact(m.max(1))
             .map(|row| row.iter().map(|x| x.abs()).sum::<f64>())
             .fold(0.0, f64::max);
-        self.h = h;
+        if self.contact.enabled() {
+            let w_other = DMatrix::from_fn(n, m, |i, j| {
+                model.meshes[j]
+                    .other
+                    .as_ref()
+                    .map_or(0.0, |o| dense(&o.w, i))
+            });
+            let z_other = &s_inv * &w_other;
+            let mut all = DMatrix::zeros(2 * m, 2 * m);
+            all.view_mut((0, 0), (m, m)).copy_from(&g);
+            all.view_mut((0, m), (m, m))
+                .copy_from(&(w.transpose() * &z_other));
+            all.view_mut((m, 0), (m, m))
+                .copy_from(&(w_other.transpose() * &z));
+            all.view_mut((m, m), (m, m))
+                .copy_from(&(w_other.transpose() * &z_other));
+            fac.z_other = row_major(&z_other);
+            fac.g_all = row_major(&all);
+        }
+        fac.h = h;
     }
 
     /// One step of size h to the driving angle Φ1 and speed Ω1 at the end of the step.
-    /// `limit` is the largest admissible mesh deflection [m].
+    /// `limit` is the largest admissible mesh deflection [m]. Contact meshes change state inside
+    /// the step where they must: the step is split there (`contact`).
     pub fn step(&mut self, h: f64, phi1: f64, omega1: f64, limit: f64) -> Result<(), Divergence> {
-        if self.h != h {
-            self.factorize(h);
+        if self.contact.enabled() {
+            self.save_start();
+            self.advance(h, phi1, omega1, false);
+            if self.contact.changes_pending(&self.model, &self.deflections) {
+                self.resolve_contact_changes(h, phi1, omega1);
+            }
+        } else {
+            self.advance(h, phi1, omega1, false);
+        }
+        self.contact.anchor(phi1, omega1, &self.model.force);
+        // Written so that a NaN deflection fails (f64::max would drop it).
+        if self.deflections.iter().all(|x| x.abs() < limit) {
+            Ok(())
+        } else {
+            Err(Divergence)
+        }
+    }
+
+    /// The generalized-α step with the present contact states, from the factorization of this
+    /// step size (the primary one, or the scratch one for the pieces of a split step).
+    fn advance(&mut self, h: f64, phi1: f64, omega1: f64, scratch: bool) {
+        let current = if scratch {
+            self.scratch.h
+        } else {
+            self.primary.h
+        };
+        if current != h {
+            self.factorize(h, scratch);
+        }
+        if !self.contact.all_loaded() {
+            self.advance_in_contact(h, phi1, omega1, scratch);
+            return;
         }
         let Alpha {
             am,
@@ -334,6 +452,11 @@ impl GeneralizedAlpha {
             beta,
         } = self.alpha;
         self.mesh_terms(phi1, omega1);
+        let fac = if scratch {
+            &self.scratch
+        } else {
+            &self.primary
+        };
         let model = &self.model;
         let b = &mut self.buf;
         // Predictors.
@@ -348,8 +471,9 @@ impl GeneralizedAlpha {
         project(&model.meshes, &b.dt, &mut b.wd);
         for (j, mesh) in model.meshes.iter().enumerate() {
             let k = mesh.k0 * (1.0 + b.stiff_rel[j]);
-            b.gj[j] =
-                -(mesh.k0 * b.stiff_rel[j] * b.wd[j] + k * b.err[j] + mesh.damping * b.err_rate[j]);
+            b.gj[j] = -(mesh.k0 * b.stiff_rel[j] * (b.wd[j] - mesh.gap)
+                + k * b.err[j]
+                + mesh.damping * b.err_rate[j]);
             b.sigma[j] = (1.0 - af) * beta * h * h * mesh.k0 * b.stiff_rel[j];
         }
         expand_add(&model.meshes, &b.gj, &mut b.b);
@@ -359,7 +483,7 @@ impl GeneralizedAlpha {
             b.b[i] -= am * model.mass[i] * self.a[i];
         }
         // Woodbury: (S̄ + W Σ Wᵀ)⁻¹ b = y − Z (I + Σ G)⁻¹ Σ Wᵀ y with y = S̄⁻¹ b.
-        mat_vec(&self.s_inv, b.b.as_slice(), b.y.as_mut_slice());
+        mat_vec(&fac.s_inv, b.b.as_slice(), b.y.as_mut_slice());
         project(&model.meshes, &b.y, &mut b.wv);
         let m = b.sigma.len();
         for r in 0..m {
@@ -367,15 +491,15 @@ impl GeneralizedAlpha {
         }
         let sigma_max = b.sigma.iter().fold(0.0f64, |acc, s| acc.max(s.abs()));
         let by_series = self.capacitance == CapacitanceSolver::Auto
-            && sigma_max * self.g_norm < NEUMANN_BOUND
-            && neumann(&self.g_rows, &b.sigma, &mut b.zsol, &mut b.wd, &mut b.gj);
+            && sigma_max * fac.g_norm < NEUMANN_BOUND
+            && neumann(&fac.g_rows, &b.sigma, &mut b.zsol, &mut b.wd, &mut b.gj);
         if by_series {
             self.series_steps += 1;
         } else {
             for r in 0..m {
                 let row = &mut b.cap[r * m..(r + 1) * m];
                 let sr = b.sigma[r];
-                for (x, g) in row.iter_mut().zip(&self.g_rows[r * m..(r + 1) * m]) {
+                for (x, g) in row.iter_mut().zip(&fac.g_rows[r * m..(r + 1) * m]) {
                     *x = sr * g;
                 }
                 row[r] += 1.0;
@@ -383,8 +507,36 @@ impl GeneralizedAlpha {
             }
             solve_capacitance(&mut b.cap, b.zsol.as_mut_slice(), m);
         }
-        mat_vec_sub(&self.z, b.zsol.as_slice(), b.y.as_mut_slice());
-        // b.y = a_{n+1}; history term from the step equation itself.
+        mat_vec_sub(&fac.z, b.zsol.as_slice(), b.y.as_mut_slice());
+        self.finish_step(h);
+        let model = &self.model;
+        let b = &mut self.buf;
+        project(&model.meshes, &self.d, &mut b.wd);
+        project(&model.meshes, &self.v, &mut b.wv);
+        for (j, mesh) in model.meshes.iter().enumerate() {
+            let delta = b.wd[j] + b.err[j] - mesh.gap;
+            self.deflections[j] = delta;
+            let normal =
+                mesh.k0 * (1.0 + b.stiff_rel[j]) * delta + mesh.damping * (b.wv[j] + b.err_rate[j]);
+            self.forces[j] = mesh.output_scale * normal;
+            self.contact.loaded_force[j] = normal;
+        }
+        if self.contact.enabled() {
+            self.contact_end_values(phi1, omega1);
+        }
+    }
+
+    /// The end of a step from its acceleration (in `buf.y`): history term from the step
+    /// equation itself, then a, d, v.
+    fn finish_step(&mut self, h: f64) {
+        let Alpha {
+            am,
+            af,
+            gamma,
+            beta,
+        } = self.alpha;
+        let model = &self.model;
+        let b = &mut self.buf;
         for i in 0..self.f.len() {
             let mi = model.mass[i];
             self.f[i] =
@@ -395,20 +547,6 @@ impl GeneralizedAlpha {
         self.d.axpy(beta * h * h, &self.a, 1.0);
         self.v.copy_from(&b.vt);
         self.v.axpy(gamma * h, &self.a, 1.0);
-
-        project(&model.meshes, &self.d, &mut b.wd);
-        project(&model.meshes, &self.v, &mut b.wv);
-        let mut within = true;
-        for (j, mesh) in model.meshes.iter().enumerate() {
-            let delta = b.wd[j] + b.err[j];
-            self.deflections[j] = delta;
-            // Written so that a NaN deflection fails (f64::max would drop it).
-            within &= delta.abs() < limit;
-            self.forces[j] = mesh.output_scale
-                * (mesh.k0 * (1.0 + b.stiff_rel[j]) * delta
-                    + mesh.damping * (b.wv[j] + b.err_rate[j]));
-        }
-        if within { Ok(()) } else { Err(Divergence) }
     }
 
     /// D_j, e_j, e_j' of every mesh at driving angle φ and speed Ω: one sin/cos per stage,

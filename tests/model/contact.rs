@@ -1,0 +1,351 @@
+//! Tooth contact with backlash (docs/model.md §15.3): separation, free flight through the
+//! backlash and impact on the other flank, located inside the time step. Closed forms first
+//! (`mod closed_form`: one mass between the two flanks of a mesh), then the gearbox through a
+//! torque reversal.
+
+use edgt::solve::galpha::{Contact, GeneralizedAlpha, LinearModel, MeshTerm, OtherTerm};
+use nalgebra::{DMatrix, DVector};
+
+/// One mass m on one mesh: the drive flank (w = +1) touches at x = 0, the coast flank (w = −1)
+/// a backlash b away, at x = −b; both with stiffness k and damping c while in contact.
+fn single_mass(m: f64, k: f64, c: f64, b: f64) -> LinearModel {
+    LinearModel {
+        mass: DVector::from_element(1, m),
+        damping: DMatrix::from_element(1, 1, c),
+        stiffness: DMatrix::from_element(1, 1, k),
+        force: DVector::zeros(1),
+        meshes: vec![MeshTerm {
+            w: vec![(0, 1.0)],
+            k0: k,
+            damping: c,
+            a: vec![0.0],
+            b: vec![0.0],
+            phase: 0.0,
+            stage: 0,
+            error_amplitude: 0.0,
+            error_phase: 0.0,
+            output_scale: 1.0,
+            gap: 0.0,
+            other: Some(OtherTerm {
+                w: vec![(0, -1.0)],
+                phase: 0.0,
+                gap: b,
+                output_scale: -1.0,
+            }),
+        }],
+        cycles: [1.0, 1.0],
+    }
+}
+
+/// What a run of the single mass leaving the drive flank at speed v0 shows.
+struct Flight {
+    /// Times and positions at the step ends.
+    history: Vec<(f64, f64, f64, Contact)>,
+}
+
+fn fly(model: LinearModel, v0: f64, h: f64, duration: f64, rho: f64) -> Flight {
+    let mut ga = GeneralizedAlpha::new(model, rho);
+    ga.set_state(&DVector::zeros(1), &DVector::from_element(1, -v0), 0.0, 0.0);
+    let steps = (duration / h).ceil() as usize;
+    let mut history = Vec::with_capacity(steps);
+    for k in 1..=steps {
+        ga.step(h, 0.0, 0.0, 1.0).unwrap();
+        history.push((
+            k as f64 * h,
+            ga.displacement()[0],
+            ga.mesh_forces()[0],
+            ga.contact_states()[0],
+        ));
+    }
+    Flight { history }
+}
+
+mod closed_form {
+    use super::*;
+
+    const M: f64 = 2.0;
+    const K: f64 = 2.0e8;
+    const B: f64 = 1.0e-4;
+    const V0: f64 = 0.05;
+
+    /// Damped single-degree-of-freedom impact on a Kelvin–Voigt contact (any vibration text,
+    /// e.g. Meirovitch, Fundamentals of Vibrations §2.5, the free response from x = 0, ẋ = v0):
+    /// penetration p(τ) = v0/ω_d e^{−ζωτ} sin ω_d τ, contact force F = k p + c ṗ, released when
+    /// F falls to zero. Returns (peak force, release time, release speed), by dense evaluation.
+    fn impact(k: f64, c: f64, m: f64, v0: f64) -> (f64, f64, f64) {
+        let omega = (k / m).sqrt();
+        let zeta = c / (2.0 * (k * m).sqrt());
+        let wd = omega * (1.0 - zeta * zeta).sqrt();
+        let p = |t: f64| v0 / wd * (-zeta * omega * t).exp() * (wd * t).sin();
+        let pd = |t: f64| {
+            v0 / wd
+                * (-zeta * omega * t).exp()
+                * (wd * (wd * t).cos() - zeta * omega * (wd * t).sin())
+        };
+        let (mut peak, mut t) = (0.0f64, 0.0);
+        let dt = 1e-4 / omega;
+        loop {
+            t += dt;
+            let f = k * p(t) + c * pd(t);
+            if f <= 0.0 {
+                // Bisect the release inside the last interval.
+                let (mut lo, mut hi) = (t - dt, t);
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if k * p(mid) + c * pd(mid) > 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                return (peak, lo, pd(lo));
+            }
+            peak = peak.max(f);
+        }
+    }
+
+    /// Free flight through the backlash is exact: no force, x = −v0 t, the coast flank struck
+    /// after b/v0 (the mass leaves the drive flank at once: its force c·ẋ is negative).
+    #[test]
+    fn free_flight_crosses_the_backlash_in_b_over_v() {
+        let f = fly(single_mass(M, K, 0.0, B), V0, 0.7e-5, 3e-3, 1.0);
+        let impact = B / V0;
+        for &(t, x, force, state) in &f.history {
+            if t < impact * (1.0 - 1e-9) {
+                assert_eq!(state, Contact::Free, "t = {t}");
+                assert_eq!(force, 0.0);
+                assert!((x + V0 * t).abs() < 1e-12 * B, "t = {t}: x = {x}");
+            }
+        }
+        let first = f
+            .history
+            .iter()
+            .find(|s| s.3 == Contact::Other)
+            .expect("an impact");
+        assert!(first.0 >= impact && first.0 < impact + 0.7e-5);
+    }
+
+    /// The impact on the coast flank against the closed form: peak force, contact duration and
+    /// rebound speed, with and without damping (elastic: the rebound speed is v0, energy is
+    /// kept), and the same within a stated tolerance for steps h and h/4 that place the impact
+    /// at other instants inside a step.
+    #[test]
+    fn an_impact_follows_the_single_degree_of_freedom_solution() {
+        let omega = (K / M).sqrt();
+        for zeta in [0.0, 0.05] {
+            let c = 2.0 * zeta * (K * M).sqrt();
+            let (peak, duration, release) = impact(K, c, M, V0);
+            let mut measured = Vec::new();
+            // Steps of about 1/60 and 1/240 of the contact time, not commensurate with it.
+            for h in [0.0523 / omega, 0.0523 / omega / 4.0] {
+                let f = fly(single_mass(M, K, c, B), V0, h, B / V0 + 3.0 * duration, 1.0);
+                let contact: Vec<_> = f.history.iter().filter(|s| s.3 == Contact::Other).collect();
+                let peak_h = contact.iter().map(|s| -s.2).fold(0.0, f64::max);
+                let duration_h = contact.len() as f64 * h;
+                // After the release the mass flies back freely: its speed is the rebound speed.
+                let after: Vec<_> = f
+                    .history
+                    .iter()
+                    .skip_while(|s| s.3 != Contact::Other)
+                    .skip_while(|s| s.3 == Contact::Other)
+                    .collect();
+                let rebound = (after[2].1 - after[1].1) / h;
+                eprintln!(
+                    "zeta {zeta}, h {h:e}: peak {peak_h:.6e} vs {peak:.6e}, duration {duration_h:.4e} vs \
+                     {duration:.4e}, rebound {rebound:.6e} vs {release:.6e}"
+                );
+                assert!(
+                    (peak_h - peak).abs() < 2e-3 * peak,
+                    "peak {peak_h} vs {peak}"
+                );
+                assert!(
+                    (duration_h - duration).abs() <= h * 1.0001,
+                    "duration {duration_h}"
+                );
+                assert!(
+                    (rebound + release).abs() < 2e-3 * V0,
+                    "rebound {rebound} vs {release}"
+                );
+                measured.push((peak_h, rebound));
+            }
+            // h and h/4 agree (the impact instant is located inside the step).
+            let (a, b) = (measured[0], measured[1]);
+            assert!((a.0 - b.0).abs() < 2e-3 * peak);
+            assert!((a.1 - b.1).abs() < 2e-3 * V0);
+            if zeta == 0.0 {
+                assert!((release.abs() - V0).abs() < 1e-9 * V0, "elastic: {release}");
+            }
+        }
+    }
+}
+
+mod gearbox {
+    use super::*;
+    use edgt::model::{Gearbox, ModelConfig, OperatingPoint, StageId};
+    use edgt::solve::integrator::{Settings, Simulator, SpeedMode, StepView};
+
+    fn rated(gb: &Gearbox) -> OperatingPoint {
+        OperatingPoint::from_power(gb, 3000.0, 1.0e6)
+    }
+
+    /// The flank mesh j is on in a step view: 1 drive, 0 free, −1 coast.
+    fn flank(v: &StepView, j: usize) -> f64 {
+        let loaded = v.system.meshes[j].flank;
+        match v.contact[j] {
+            Contact::Loaded => loaded,
+            Contact::Free => 0.0,
+            Contact::Other => -loaded,
+        }
+    }
+
+    /// While every mesh stays on the flank its assembly loads, the contact model is the linear
+    /// model: the kernel with the other flanks and the one without step bit for bit alike
+    /// (rated load, 3000 r/min, 2000 steps).
+    #[test]
+    fn in_contact_the_contact_model_is_the_linear_model() {
+        let gb = Gearbox::reference();
+        let op = rated(&gb);
+        let sim = Simulator::new(&gb, &ModelConfig::default(), Settings::default(), &op).unwrap();
+        let contact = edgt::solve::integrator::linear_model(sim.system());
+        let mut linear = contact.clone();
+        linear.meshes.iter_mut().for_each(|m| m.other = None);
+        let (h, omega) = (sim.nominal_step(), sim.carrier_speed());
+        let n = contact.mass.len();
+        let mut a = GeneralizedAlpha::new(contact, 0.9);
+        let mut b = GeneralizedAlpha::new(linear, 0.9);
+        for ga in [&mut a, &mut b] {
+            ga.set_state(sim.displacement(), &DVector::zeros(n), 0.0, omega);
+        }
+        for k in 1..=2000 {
+            let phi = omega * h * k as f64;
+            a.step(h, phi, omega, 1.0).unwrap();
+            b.step(h, phi, omega, 1.0).unwrap();
+            assert!(a.contact_states().iter().all(|c| *c == Contact::Loaded));
+            for (x, y) in a.mesh_forces().iter().zip(b.mesh_forces()) {
+                assert_eq!(x.to_bits(), y.to_bits(), "step {k}");
+            }
+        }
+    }
+
+    /// Rated torque stepped to −100 N·m at 3000 r/min (prescribed speed, both torques scaled):
+    /// the teeth leave the drive flank, fly through the backlash and strike the coast flank.
+    /// No flank pulls and none pushes while free: every mesh force is positive on the drive
+    /// flank, zero in free flight, negative on the coast flank; no coast force before a
+    /// separation; and the first impact of every mesh is a property of the motion, not of the
+    /// step: its peak within 1 % of the largest for 16 and 48 steps per period (the largest,
+    /// about 60 kN: the energy stored in the meshes at rated load comes back as an impact).
+    #[test]
+    fn a_torque_reversal_crosses_the_backlash_before_the_coast_flank_carries() {
+        let gb = Gearbox::reference();
+        let op = rated(&gb);
+        let m = 2 * (gb.differential.planets + gb.encased.planets) as usize;
+        let mut first_peaks = vec![];
+        for steps_per_period in [16, 48] {
+            let settings = Settings {
+                steps_per_period,
+                ..Settings::default()
+            };
+            let mut sim = Simulator::new(&gb, &ModelConfig::default(), settings, &op).unwrap();
+            sim.advance(0.005, |_| {}).unwrap();
+            let to = -100.0;
+            sim.set_torques(to, op.load_torque * to / op.input_torque)
+                .unwrap();
+            let (mut first_free, mut first_coast) = (None, None);
+            let mut peak = vec![0.0f64; m];
+            let mut done = vec![false; m];
+            sim.advance(0.005, |v| {
+                for (j, &f) in v.mesh_forces.iter().enumerate() {
+                    let side = flank(v, j);
+                    assert!(
+                        (side > 0.0 && f > 0.0)
+                            || (side == 0.0 && f == 0.0)
+                            || (side < 0.0 && f < 0.0),
+                        "t = {}: mesh {j} on flank {side} with force {f}",
+                        v.time
+                    );
+                    if side == 0.0 {
+                        first_free.get_or_insert(v.time);
+                    }
+                    if side < 0.0 {
+                        first_coast.get_or_insert(v.time);
+                        if !done[j] {
+                            peak[j] = peak[j].max(-f);
+                        }
+                    } else if peak[j] > 0.0 {
+                        done[j] = true;
+                    }
+                }
+            })
+            .unwrap();
+            let (free, coast) = (first_free.unwrap(), first_coast.expect("a coast impact"));
+            assert!(
+                free < coast,
+                "separation at {free} s, coast contact at {coast} s"
+            );
+            assert!(sim.impacts().iter().sum::<u64>() >= m as u64);
+            first_peaks.push(peak);
+        }
+        let largest = first_peaks[0].iter().fold(0.0f64, |x, y| x.max(*y));
+        eprintln!("reversal: largest first impact {largest:.0} N");
+        for (j, (a, b)) in first_peaks[0].iter().zip(&first_peaks[1]).enumerate() {
+            assert!(*a > 0.0, "mesh {j} struck the coast flank");
+            assert!((a - b).abs() < 0.01 * largest, "mesh {j}: {a} N vs {b} N");
+        }
+    }
+
+    /// A crash stop in the loop (engine rated → −rated torque at 10 ms, 20 / 400 kg·m² shaft
+    /// line, propeller law, coupling every 1 ms): the teeth cross the backlash and rattle (over
+    /// 200 impacts in 90 ms), and the peak mesh force of each stage and the number of impacts
+    /// converge under step refinement: 16 and 48 steps per period within 1 % (measured 0.03 %).
+    /// Without the shaft line's torque arriving at once, the reversal puts no more into the
+    /// encased meshes than the ahead running's own peak (about 16 kN; the linear model with a
+    /// flank remapped at the torque's sign reached 47 kN).
+    #[test]
+    fn a_crash_stop_converges_under_step_refinement() {
+        let gb = Gearbox::reference();
+        let op = rated(&gb);
+        let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+        let k = op.load_torque / (op.input_speed / ratio).powi(2);
+        let config = ModelConfig {
+            input_inertia: 20.0,
+            output_inertia: 400.0,
+            ..ModelConfig::default()
+        };
+        let mut runs = vec![];
+        for steps_per_period in [16, 48] {
+            let settings = Settings {
+                speed_mode: SpeedMode::Free,
+                steps_per_period,
+                ..Settings::default()
+            };
+            let mut sim = Simulator::new(&gb, &config, settings, &op).unwrap();
+            let mut omega = sim.carrier_speed();
+            let mut peak = [0.0f64; 2];
+            for _ in 0..100 {
+                let engine = if sim.time() < 0.01 {
+                    op.input_torque
+                } else {
+                    -op.input_torque
+                };
+                sim.set_torques(engine, k * omega * omega.abs()).unwrap();
+                let before = sim.shaft_angles()[1];
+                sim.advance(1e-3, |v| {
+                    for (j, f) in v.mesh_forces.iter().enumerate() {
+                        let s = v.system.meshes[j].stage.index();
+                        peak[s] = peak[s].max(f.abs());
+                    }
+                })
+                .unwrap();
+                omega = (sim.shaft_angles()[1] - before) / 1e-3;
+            }
+            runs.push((peak, sim.impacts().iter().sum::<u64>()));
+        }
+        let ((a, na), (b, nb)) = (runs[0], runs[1]);
+        eprintln!("crash stop: peaks {a:?} N / {b:?} N, impacts {na} / {nb}");
+        assert!(na > 200 && (na as f64 - nb as f64).abs() <= 0.01 * na as f64);
+        for s in [StageId::Differential, StageId::Encased] {
+            let (x, y) = (a[s.index()], b[s.index()]);
+            assert!((x - y).abs() < 0.01 * x, "{s:?}: {x} N vs {y} N");
+        }
+    }
+}
