@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{1bf669a6-d0de-8d9d-a668-d0f5f105fbd1}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{d9775d68-ca26-8df4-9392-620cb7932d7c}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -608,7 +608,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="mesh_model" valueReference="139" description="Mesh fidelity: 0 = resolved (time-varying mesh stiffness and transmission error, internal steps of a few microseconds), 1 = averaged (mean mesh stiffness without mesh-frequency excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the dynamic part of the harmonic-balance steady state at the current speed and torque (recomputed after 1 % speed or 2 % torque changes): mesh_force_max_/min_ are the mean force plus the steady state&apos;s whole excursion (not only that of the last step), load_sharing_instantaneous_* is that of the mean forces; where there is no steady state (standstill, astern, an unstable point) a warning says so and they carry no mesh dynamics. See documentation/model.md." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_model" valueReference="139" description="Mesh fidelity: 0 = resolved (time-varying mesh stiffness and transmission error, internal steps of a few microseconds), 1 = averaged (mean mesh stiffness without mesh-frequency excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the dynamic part of the harmonic-balance steady state at the current speed and torque (recomputed after 1 % speed or 2 % torque changes): mesh_force_max_/min_ are the mean force plus the steady state&apos;s whole excursion (not only that of the last step), load_sharing_instantaneous_* is that of the mean forces; where there is no steady state (standstill, astern, an unstable point) a warning says so and they carry no mesh dynamics. Where a mesh may leave its flank (a reversal, low load, rattle) the averaged model runs resolved, with tooth contact, until every mesh is back on its flank. See documentation/model.md." causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 141 -->
@@ -721,11 +721,11 @@
     </ScalarVariable>
     <!-- index 168 -->
     <ScalarVariable name="backlash_differential" valueReference="167" description="Normal backlash j_bn of every differential-stage mesh: the free play between the coast flanks when the drive flanks touch (gearbox file: differential.backlash; left out there: ISO/TR 10064-2&apos;s recommended minimum 2/3*(0.06 + 0.0005*a + 0.03*m_n) mm for the centre distance a and the normal module m_n in mm). The teeth separate, fly through it and strike the other flank (documentation/model.md, the coast flank)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.005" start="0.00016634187259642464"/>
+      <Real unit="m" min="1e-5" max="0.005" start="0.00016634187259642464"/>
     </ScalarVariable>
     <!-- index 169 -->
     <ScalarVariable name="backlash_encased" valueReference="168" description="Normal backlash j_bn of every encased-stage mesh: the free play between the coast flanks when the drive flanks touch (gearbox file: encased.backlash; left out there: ISO/TR 10064-2&apos;s recommended minimum 2/3*(0.06 + 0.0005*a + 0.03*m_n) mm for the centre distance a and the normal module m_n in mm). The teeth separate, fly through it and strike the other flank (documentation/model.md, the coast flank)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.005" start="0.00020896111993515577"/>
+      <Real unit="m" min="1e-5" max="0.005" start="0.00020896111993515577"/>
     </ScalarVariable>
     <!-- index 170 -->
     <ScalarVariable name="contact_state_differential_external_1" valueReference="169" description="Flank of mesh differential_external_1 at the end of the last communication step: 1 the drive flank, 0 free (inside the backlash), -1 the coast flank." causality="output" variability="discrete" initial="calculated">

@@ -139,6 +139,9 @@ pub const JOURNAL_SPEED: Range = Range {
 pub const MAX_DAMPING_RATIO: f64 = 0.5;
 /// Largest transmission-error amplitude [m].
 pub const MAX_ERROR_AMPLITUDE: f64 = 1e-3;
+/// Smallest normal backlash [m]: 10 µm. A mesh touches on one flank at a time; below several
+/// transmission-error amplitudes both could touch at once, which the model does not represent.
+pub const MIN_BACKLASH: f64 = 1e-5;
 /// Largest normal backlash [m]: 5 mm, a worn-out marine gear several times over.
 pub const MAX_BACKLASH: f64 = 5e-3;
 /// Largest planet pin-position error magnitude [m]: 1 mm, far beyond any tolerance class.
@@ -374,7 +377,7 @@ declare_table! {
         /// for the stage's centre distance and module, `derive::default_backlash`).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         backlash: Option<f64> => optional(Kind::Number {
-            lo: Bound::Inclusive(0.0),
+            lo: Bound::Inclusive(MIN_BACKLASH),
             hi: Bound::Inclusive(MAX_BACKLASH),
             unit: "m",
             words: "a normal backlash in metres",

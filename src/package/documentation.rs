@@ -160,8 +160,8 @@ pub fn gearbox_html(desc: &Description, gb: &Gearbox) -> String {
          {provenance}\
          <li>Lumped-parameter model with tooth contact: with the resolved mesh model (mesh_model = 0) the \
          teeth separate inside the backlash (backlash_differential, backlash_encased) and strike the other \
-         flank (contact_state_*, impacts_*); the averaged model (mesh_model = 1) is linear about the flank \
-         the torque loads and does not separate them. Short-bearing theory without finite-length \
+         flank (contact_state_*, impacts_*); the averaged model (mesh_model = 1) runs resolved wherever a \
+         mesh may leave its flank (a reversal, low load). Short-bearing theory without finite-length \
          corrections.</li>\n\
          <li>Paper-mode bearings (eccentricity given) are not self-consistent: at low speed and high torque the \
          film is far too soft for its load; below model.min_journal_speed the direct film terms are held and \

@@ -204,7 +204,10 @@ impl Stepper {
             let flank = loaded_flank(view.input_torque);
             for (j, &f) in view.mesh_forces.iter().enumerate() {
                 // The averaged model's mean force plus the steady state's excursions.
-                let (hi, lo) = envelopes.map_or((f, f), |env| (f + env[j].above, f + env[j].below));
+                // (Not in a resolved stretch of the averaged model: its forces carry the dynamics.)
+                let (hi, lo) = envelopes
+                    .filter(|_| !view.resolved)
+                    .map_or((f, f), |env| (f + env[j].above, f + env[j].below));
                 record.force_max[j] = record.force_max[j].max(hi);
                 record.force_min[j] = record.force_min[j].min(lo);
                 record.contact_loss |= hi * flank < 0.0 || lo * flank < 0.0;

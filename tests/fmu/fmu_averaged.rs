@@ -169,7 +169,9 @@ fn averaged_state_round_trip_continues_bit_identically() {
 }
 
 /// The warning comes again after a later loss: from rest (no steady state) it warns, once
-/// running ahead the envelope returns, and an astern torque warns again.
+/// running ahead the envelope returns, and an astern torque warns again — once the averaged
+/// model is back in its linear stretch (through the reversal it runs resolved and needs no
+/// envelope: the teeth cross the backlash and strike, §16.8).
 #[test]
 fn a_later_loss_of_the_steady_state_warns_again() {
     let rated =
@@ -184,21 +186,23 @@ fn a_later_loss_of_the_steady_state_warns_again() {
     inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
     init(&mut inst);
     let mut t = 0.0;
-    let mut warnings = 0;
-    for k in 0..40 {
-        if k == 20 {
-            set(&mut inst, "input_torque", -rated).unwrap();
+    let mut run = |inst: &mut fmi::fmi2::instance::InstanceCS, steps: usize| {
+        let mut warnings = 0;
+        for _ in 0..steps {
+            warnings += usize::from(warning(inst.do_step(t, 1e-3, true).unwrap()));
+            t += 1e-3;
         }
-        if k == 30 {
-            set(&mut inst, "input_torque", rated).unwrap();
-        }
-        warnings += usize::from(warning(inst.do_step(t, 1e-3, true).unwrap()));
-        t += 1e-3;
-    }
-    assert_eq!(warnings, 1, "one warning for the astern torque");
+        warnings
+    };
+    assert_eq!(run(&mut inst, 20), 0, "rated ahead");
     set(&mut inst, "input_torque", -rated).unwrap();
-    assert!(
-        warning(inst.do_step(t, 1e-3, true).unwrap()),
+    assert_eq!(run(&mut inst, 150), 1, "one warning for the astern torque");
+    set(&mut inst, "input_torque", rated).unwrap();
+    assert_eq!(run(&mut inst, 150), 0, "ahead again: the envelope returns");
+    set(&mut inst, "input_torque", -rated).unwrap();
+    assert_eq!(
+        run(&mut inst, 150),
+        1,
         "and again after the envelope returned"
     );
 }

@@ -349,3 +349,82 @@ mod gearbox {
         }
     }
 }
+
+mod continuity {
+    use edgt::model::{Gearbox, ModelConfig, OperatingPoint};
+    use edgt::solve::integrator::{Settings, Simulator};
+
+    fn largest_bearing_force(v: &edgt::solve::integrator::StepView) -> Vec<f64> {
+        (0..v.system.planet_bearings.len())
+            .map(|b| {
+                let f = v
+                    .system
+                    .bearing_force(b, v.displacement.as_slice(), v.velocity.as_slice());
+                f.norm()
+            })
+            .collect()
+    }
+
+    /// The flank change of a reversal re-orients the journal bearings; their films' change is
+    /// carried over quasi-statically under the present force, with the old flank's meshes (the
+    /// teeth stay where they are). A torque step is not quasi-static: right after the
+    /// re-assembly (one step of 1 ns) the bearing forces of rated → −100 N·m at 3000 r/min
+    /// have moved by 12 kN of 38 kN — the films are linearised along the new static load while
+    /// the planets still carry the old one (as before the contact model) — and by 27 kN
+    /// without the transfer. Regression bound: a third of the largest.
+    #[test]
+    fn bearing_forces_are_continuous_through_the_flank_change() {
+        let gb = Gearbox::reference();
+        let op = OperatingPoint::from_power(&gb, 3000.0, 1.0e6);
+        let mut sim =
+            Simulator::new(&gb, &ModelConfig::default(), Settings::default(), &op).unwrap();
+        let mut before: Vec<f64> = vec![];
+        sim.advance(0.005, |v| before = largest_bearing_force(v))
+            .unwrap();
+        sim.set_torques(-100.0, -100.0 * op.load_torque / op.input_torque)
+            .unwrap();
+        let mut after: Vec<f64> = vec![];
+        sim.advance(1e-9, |v| {
+            assert!(v.reassembled);
+            after = largest_bearing_force(v);
+        })
+        .unwrap();
+        let largest = before.iter().fold(0.0f64, |m, f| m.max(*f));
+        let jump = before
+            .iter()
+            .zip(&after)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        eprintln!("bearing forces across the flank change: {jump:.1} N of {largest:.0} N");
+        assert!(jump < 0.34 * largest, "{jump} N of {largest} N");
+    }
+
+    /// A state saved in rattle (torque −50 N·m, far from the assembled point, contact changes
+    /// in most steps) and restored steps on bit for bit like the run it was taken from.
+    #[test]
+    fn a_restored_state_steps_on_bit_for_bit_through_contact_changes() {
+        let gb = Gearbox::reference();
+        let op = OperatingPoint::from_power(&gb, 3000.0, 1.0e6);
+        let config = ModelConfig::default();
+        let mut sim = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
+        sim.set_torques(-100.0, -100.0 * op.load_torque / op.input_torque)
+            .unwrap();
+        sim.advance(0.003, |_| {}).unwrap();
+        sim.set_torques(-50.0, -50.0 * op.load_torque / op.input_torque)
+            .unwrap();
+        let mut changes = 0;
+        for _ in 0..40 {
+            let saved = sim.state();
+            let mut copy = Simulator::from_state(&gb, &config, Settings::default(), saved).unwrap();
+            let before = sim.impacts().iter().sum::<u64>();
+            sim.advance(5e-5, |_| {}).unwrap();
+            copy.advance(5e-5, |_| {}).unwrap();
+            changes += sim.impacts().iter().sum::<u64>() - before;
+            for (a, b) in sim.mesh_forces().iter().zip(copy.mesh_forces()) {
+                assert_eq!(a.to_bits(), b.to_bits());
+            }
+            assert_eq!(sim.displacement(), copy.displacement());
+        }
+        assert!(changes > 0, "no contact change in the window");
+    }
+}

@@ -13,8 +13,8 @@ use crate::fmi2::core::variable::{self, Bound, Variability, fill};
 use crate::model::assembly::AssemblyError;
 use crate::model::params::{
     BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_BACKLASH, MAX_DAMPING_RATIO,
-    MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR, PlanetSupport, STIFFNESS, StageParams, StagePaths,
-    VISCOSITY,
+    MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR, MIN_BACKLASH, PlanetSupport, STIFFNESS, StageParams,
+    StagePaths, VISCOSITY,
 };
 use crate::model::{Gearbox, MeshKind, ModelConfig, OperatingPoint, StageId, System, assemble};
 use crate::numbers::number;
@@ -655,8 +655,9 @@ static BLOCKS: &[(Over, &[Spec])] = &[
              (recomputed after 1 % speed or 2 % torque changes): mesh_force_max_/min_ are the mean \
              force plus the steady state's whole excursion (not only that of the last step), \
              load_sharing_instantaneous_* is that of the mean forces; where there is no steady state (standstill, \
-             astern, an unstable point) a warning says so and they carry no mesh dynamics. See \
-             documentation/model.md.",
+             astern, an unstable point) a warning says so and they carry no mesh dynamics. Where a mesh \
+             may leave its flank (a reversal, low load, rattle) the averaged model runs resolved, with \
+             tooth contact, until every mesh is back on its flank. See documentation/model.md.",
             (In(0.0), In(1.0)),
             |_, _| Some(0.0),
         )],
@@ -750,7 +751,7 @@ static BLOCKS: &[(Over, &[Spec])] = &[
              ISO/TR 10064-2's recommended minimum 2/3*(0.06 + 0.0005*a + 0.03*m_n) mm for the \
              centre distance a and the normal module m_n in mm). The teeth separate, fly \
              through it and strike the other flank (documentation/model.md, the coast flank).",
-            (In(0.0), In(MAX_BACKLASH)),
+            (In(MIN_BACKLASH), In(MAX_BACKLASH)),
             |d, at| {
                 let k = Design::stage_index(at);
                 Some(d.stage(at).normal_backlash(d.sys.geometry[k].centre_distance))

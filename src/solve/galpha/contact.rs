@@ -240,6 +240,9 @@ impl GeneralizedAlpha {
     /// Relative stiffness, error and error rate of the other flank of mesh j at driving angle φ
     /// and speed Ω: its mesh angle runs the other way, φ_o = −cycles·Φ − 2πγ_o.
     fn other_terms(&self, j: usize, phi: f64, omega: f64) -> (f64, f64, f64) {
+        if !self.excited() {
+            return (0.0, 0.0, 0.0);
+        }
         let mesh = &self.model.meshes[j];
         let cycles = self.model.cycles[mesh.stage];
         let (sp, cp) = self.contact.other_rotation[j];
@@ -543,12 +546,17 @@ impl GeneralizedAlpha {
                 self.update_forces(phi, omega);
             }
             // The meshes whose change comes first change now: to the state the instant asks
-            // for, or (interpolation having fallen just short) the one the trial's end asked for.
+            // for, or (interpolation having fallen just short) free after an exit and the state
+            // the trial's end asked for after an entry.
             for j in 0..m {
                 if changing[j] <= theta + 1e-9 {
                     let now = self.contact.wanted(j, self.deflections[j]);
                     let to = if now != self.contact.state[j] {
                         now
+                    } else if self.contact.state[j] != Contact::Free {
+                        // An exit the interpolation placed just short: the flank leaves, and
+                        // the other one is still a backlash away.
+                        Contact::Free
                     } else {
                         wanted[j]
                     };

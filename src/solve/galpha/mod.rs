@@ -139,6 +139,9 @@ pub struct GeneralizedAlpha {
     /// No mesh has a stiffness fluctuation or a transmission error (the averaged model): the
     /// mesh terms are zero at every angle.
     constant_meshes: bool,
+    /// The mesh-frequency excitation (stiffness fluctuation, transmission error) acts; off, the
+    /// meshes have their mean stiffness only (the averaged model between its resolved stretches).
+    excited: bool,
     /// Steps whose capacitance system the Neumann series solved.
     series_steps: u64,
     buf: Buffers,
@@ -213,6 +216,7 @@ impl GeneralizedAlpha {
             scratch: Factorization::empty(),
             capacitance: CapacitanceSolver::Auto,
             constant_meshes,
+            excited: true,
             series_steps: 0,
             buf: Buffers::new(n, m),
             d: DVector::zeros(n),
@@ -227,6 +231,24 @@ impl GeneralizedAlpha {
     /// Chooses the capacitance solver (the default is `Auto`).
     pub fn set_capacitance_solver(&mut self, solver: CapacitanceSolver) {
         self.capacitance = solver;
+    }
+
+    /// Switches the mesh-frequency excitation on or off (on from construction); off, every mesh
+    /// has its mean stiffness and no transmission error. The outputs follow at the next step
+    /// or refresh.
+    pub fn set_excitation(&mut self, on: bool) {
+        self.excited = on;
+        if !on {
+            let b = &mut self.buf;
+            b.stiff_rel.fill(0.0);
+            b.err.fill(0.0);
+            b.err_rate.fill(0.0);
+        }
+    }
+
+    /// Whether the mesh-frequency excitation acts.
+    pub fn excited(&self) -> bool {
+        self.excited && !self.constant_meshes
     }
 
     /// Steps so far whose capacitance system was solved by the Neumann series.
@@ -552,7 +574,7 @@ impl GeneralizedAlpha {
     /// D_j, e_j, e_j' of every mesh at driving angle φ and speed Ω: one sin/cos per stage,
     /// each mesh rotates it by its own phase.
     fn mesh_terms(&mut self, phi: f64, omega: f64) {
-        if self.constant_meshes {
+        if self.constant_meshes || !self.excited {
             return; // the buffers hold zeros from construction
         }
         let c = self.model.cycles;

@@ -20,6 +20,7 @@
 //!   with h = duration / ceil(duration / h_nominal), re-planned after a re-assembly.
 
 mod exact;
+mod fidelity;
 mod reassembly;
 
 use super::galpha::{Contact, GeneralizedAlpha, LinearModel, MeshTerm, OtherTerm};
@@ -285,6 +286,9 @@ pub struct State {
     pub contact: Vec<i8>,
     /// Entries into contact from free flight so far, per mesh.
     pub impacts: Vec<u64>,
+    /// The averaged model is in a resolved stretch (`fidelity.rs`), since `resolved_since`.
+    pub resolving: bool,
+    pub resolved_since: f64,
 }
 
 /// What an observer sees after every step.
@@ -310,6 +314,9 @@ pub struct StepView<'a> {
     pub transfer_angles: [f64; 2],
     /// The contact state of every mesh, relative to `system`'s loaded flank.
     pub contact: &'a [Contact],
+    /// The step carried the mesh dynamics and the contact (the resolved model, or a resolved
+    /// stretch of the averaged one); false: the averaged model's linear step.
+    pub resolved: bool,
 }
 
 /// The projected force vectors that the inputs scale: P F = base + ΔT_D·input + ΔT_L·load +
@@ -340,6 +347,8 @@ pub struct Simulator {
     state: State,
     /// The exact step of the averaged mesh model, for the current assembly and step size.
     propagator: Option<exact::Propagator>,
+    /// Per mesh, the force below which the averaged model runs resolved (`fidelity.rs`) [N].
+    margins: Vec<f64>,
 }
 
 /// The integrator's linear model of an assembled system: projected static force, meshes in
@@ -393,20 +402,11 @@ fn sparse(w: &DVector<f64>) -> Vec<(usize, f64)> {
         .collect()
 }
 
-/// The integrator's linear model for a mesh fidelity: the averaged model keeps the mean mesh
-/// stiffness and damping of the loaded flanks and drops the stiffness fluctuation, the
-/// transmission error and the contact (it is linear time-invariant between re-assemblies).
-pub fn linear_model_for(sys: &System, mesh_model: MeshModel) -> LinearModel {
-    let mut model = linear_model(sys);
-    if mesh_model == MeshModel::Averaged {
-        for m in &mut model.meshes {
-            m.a.iter_mut().for_each(|x| *x = 0.0);
-            m.b.iter_mut().for_each(|x| *x = 0.0);
-            m.error_amplitude = 0.0;
-            m.other = None;
-        }
-    }
-    model
+/// The integrator's linear model for a mesh fidelity: the same for both. The averaged model
+/// switches the mesh excitation off (`GeneralizedAlpha::set_excitation`) and steps the mean
+/// system exactly, except in its resolved stretches (`fidelity.rs`).
+pub fn linear_model_for(sys: &System, _mesh_model: MeshModel) -> LinearModel {
+    linear_model(sys)
 }
 
 /// P f = f − M r (rᵀf)/J: the part of a force that deforms the train.
@@ -493,6 +493,8 @@ impl Simulator {
             transfer_angles: [0.0; 2],
             contact: Vec::new(),
             impacts: Vec::new(),
+            resolving: false,
+            resolved_since: 0.0,
         };
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
         sim.core
@@ -538,6 +540,7 @@ impl Simulator {
             state.modal_speed,
             state.transfer_angles[0],
             state.transfer_angles[1],
+            state.resolved_since,
         ];
         let vectors = [
             &state.d,
@@ -567,6 +570,10 @@ impl Simulator {
         let contact = sim.relative_contact(&sim.state.contact);
         let impacts = sim.state.impacts.clone();
         sim.core.set_contact_states(&contact, &impacts);
+        // The force of the present time first: the core records it as the start of the next
+        // step (a step split by a contact change interpolates from it).
+        let (t, omega) = (sim.state.time, sim.state.carrier_speed);
+        sim.apply_force(t, omega);
         let s = &sim.state;
         sim.core.restore(
             &s.d,
@@ -576,8 +583,6 @@ impl Simulator {
             s.carrier_angle,
             s.carrier_speed,
         );
-        let (t, omega) = (sim.state.time, sim.state.carrier_speed);
-        sim.apply_force(t, omega);
         Ok(sim)
     }
 
@@ -590,12 +595,15 @@ impl Simulator {
     ) -> Simulator {
         let model = linear_model_for(&sys, settings.mesh_model);
         let inertia = sys.rigid_body_inertia();
+        let mut core = GeneralizedAlpha::new(model, settings.rho_inf);
+        core.set_excitation(settings.mesh_model == MeshModel::Resolved || state.resolving);
         Simulator {
             gearbox: gearbox.clone(),
             config: *config,
             settings,
-            core: GeneralizedAlpha::new(model, settings.rho_inf),
+            core,
             forces: ForceBasis::of(&sys),
+            margins: fidelity::margins(gearbox, &sys),
             sys,
             inertia,
             state,
@@ -825,6 +833,9 @@ impl Simulator {
             MeshModel::Resolved => {
                 1.0 / (self.resolved_frequency() * self.settings.steps_per_period as f64)
             }
+            MeshModel::Averaged if self.state.resolving => {
+                1.0 / (self.resolved_frequency() * self.settings.steps_per_period as f64)
+            }
             MeshModel::Averaged => AVERAGED_MAX_STEP,
         }
     }
@@ -914,6 +925,7 @@ impl Simulator {
         let t_end = self.state.time + duration;
         // Refused before anything changes if the interval needs too many steps.
         self.check_duration(duration)?;
+        self.update_fidelity();
         let mut reassembled = self.maybe_reassemble()?;
         // After a re-assembly the plan may need more steps: the state has changed, so that is
         // a step limit reached, not a refusal.
@@ -950,6 +962,7 @@ impl Simulator {
                 reassembled,
                 transfer_angles: self.state.transfer_angles,
                 contact: self.core.contact_states(),
+                resolved: self.resolved_now(),
             });
             if k == steps {
                 return Ok(());
@@ -958,10 +971,13 @@ impl Simulator {
                 return Err(SimError::Interrupted { time: t });
             }
             reassembled = false;
-            if (self.settings.speed_mode == SpeedMode::Free || self.ramping())
-                && self.maybe_reassemble()?
-            {
-                reassembled = true;
+            // The averaged model's resolved stretches start and end between steps (its step
+            // changes with them); the re-assembly checks follow the moving speed and torques.
+            let switched = self.update_fidelity();
+            if self.settings.speed_mode == SpeedMode::Free || self.ramping() {
+                reassembled = self.maybe_reassemble()?;
+            }
+            if switched || reassembled {
                 plan_start = t;
                 k = 0;
                 (steps, h) =
@@ -988,12 +1004,11 @@ impl Simulator {
             }
         };
         let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
-        let stepped = match self.settings.mesh_model {
-            MeshModel::Resolved => {
-                self.apply_force(t, omega1);
-                self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION)
-            }
-            MeshModel::Averaged => self.exact_step(t, h, [omega0, omega1], phi1),
+        let stepped = if self.resolved_now() {
+            self.apply_force(t, omega1);
+            self.core.step(h, phi1, omega1, DIVERGENCE_DEFLECTION)
+        } else {
+            self.exact_step(t, h, [omega0, omega1], phi1)
         };
         self.state.time = t;
         self.state.steps += 1;

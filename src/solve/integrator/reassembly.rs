@@ -20,14 +20,15 @@
 //! * **The loaded flank.** Its sign follows the torque (the mean stiffness in K̄ is the loaded
 //!   flank's, the bearings are oriented along their load). The coordinates are the drive
 //!   flank's in either assembly (the coast flank a backlash away, `System::gap_force`), so the
-//!   contact states carry over unchanged. With contact (the resolved model) the motion carries
-//!   over as it is when the flank changes: the teeth cross the backlash by themselves, and a
-//!   quasi-static transfer would move them across it. The averaged model, linear without
-//!   contact, transfers as for any other change.
+//!   contact states carry over unchanged. With contact (the resolved model, or the averaged
+//!   model's resolved stretch, `fidelity.rs`) the teeth stay where they are when the flank
+//!   changes — they cross the backlash by themselves; a transfer of the mesh deflection would
+//!   move them across it — and only the rest is carried over, with the old flank's meshes in
+//!   both static solutions.
 //! * The natural frequencies that set the step (an eigenvalue problem, the costly part) are
 //!   refreshed only when the speed has moved by `MODAL_REFRESH` since they were computed.
 
-use super::{ForceBasis, MeshModel, SimError, Simulator, linear_model_for};
+use super::{ForceBasis, SimError, Simulator, linear_model_for};
 use crate::model::assembly::{loaded_flank, planet_bearing_loads};
 use crate::model::params::BearingMode;
 use crate::model::{
@@ -65,6 +66,17 @@ fn turned(now: Vector2<f64>, then: Vector2<f64>) -> f64 {
     };
     let d = angle(now) - angle(then);
     (d - PI * (d / PI).round()).abs()
+}
+
+/// A system with the mean mesh stiffness of every mesh's other flank instead of its loaded one
+/// (for the static deflections of a flank change under the old flank's contact).
+fn with_other_flanks_loaded(sys: &System) -> System {
+    let mut other = sys.clone();
+    for m in &sys.meshes {
+        other.stiffness.ger(-m.k0, &m.w, &m.w, 1.0);
+        other.stiffness.ger(m.k0, &m.other.w, &m.other.w, 1.0);
+    }
+    other
 }
 
 impl Simulator {
@@ -151,8 +163,13 @@ impl Simulator {
         let flank_changed =
             loaded_flank(input_torque) != loaded_flank(self.state.assembled_input_torque);
         let contact = self.contact_states();
-        let d = if flank_changed && self.settings.mesh_model == MeshModel::Resolved {
-            self.core.displacement().clone()
+        let d = if flank_changed && self.resolved_now() {
+            // The teeth stay where they are; only the rest (the bearings' re-oriented films)
+            // is carried over quasi-statically, with the meshes of the old flank in both.
+            let force = self.force_now(t, omega).clone();
+            let old_static = statics::elastic_deflection(&self.sys, &force)?;
+            let new_static = statics::elastic_deflection(&with_other_flanks_loaded(&sys), &force)?;
+            self.core.displacement() + (new_static - old_static)
         } else {
             // Each system's static deflection under the same external force and its own gaps.
             let force = self.force_now(t, omega).clone();
@@ -205,10 +222,12 @@ impl Simulator {
         );
         self.propagator = None;
         self.forces = ForceBasis::of(&sys);
+        self.margins = super::fidelity::margins(&self.gearbox, &sys);
         self.inertia = sys.rigid_body_inertia();
         self.sys = sys;
         let relative = self.relative_contact(&contact);
         self.core.set_contact_states(&relative, &impacts);
+        self.core.set_excitation(self.resolved_now());
         self.apply_force(t, omega);
         self.core.set_state(&d, &v, phi, omega);
         Ok(())

@@ -433,7 +433,9 @@ impl Slave {
         let min_deviation_torque =
             DEVIATION_MIN_LOAD * rated_input_torque(run.stepper.sim().gearbox());
         let averaged = run.stepper.sim().settings().mesh_model == MeshModel::Averaged;
-        if averaged {
+        // A resolved stretch of the averaged model carries the mesh dynamics itself: no
+        // steady-state envelope then (and none is looked for where the linear state fails).
+        if averaged && !run.stepper.sim().resolving() {
             let op = OperatingPoint {
                 input_speed: run.stepper.sim().carrier_speed()
                     * run.stepper.sim().system().ratios.overall,
@@ -493,7 +495,7 @@ impl Slave {
                 mesh_stage,
                 deviation_fs,
             );
-            if let Some(env) = dynamic {
+            if let Some(env) = dynamic.filter(|_| !view.resolved) {
                 stats.add_dynamic(
                     offset + view.time,
                     view.time - previous,

@@ -1,0 +1,108 @@
+//! The averaged mesh model's resolved stretches (docs/model.md §16.8): its linear,
+//! time-invariant step holds while every mesh stays on the flank the torque loads with margin.
+//! Where that fails — the torque's flank about to change, a mesh off its loaded flank, or a mean
+//! mesh force below its margin (the larger of a tenth of the stage's rated static force and
+//! twice the force the transmission error alone drives, k0·E, which the resolved mesh dynamics
+//! adds and subtracts) — it runs the resolved model
+//! (mesh-frequency excitation and tooth contact, the resolved step rule) until every mesh is
+//! back on its flank with a larger margin and at least `MIN_RESOLVED` has passed. Nothing steps
+//! at either switch: the state is the same physics's, the acceleration is made consistent.
+
+use super::{MeshModel, Simulator};
+use crate::model::assembly::loaded_flank;
+use crate::model::kinematics;
+use crate::solve::galpha::Contact;
+
+/// A mesh force below its margin starts a resolved stretch: this share of its stage's rated
+/// static force, or this many times k0·E if that is more.
+const ENTER_SHARE: f64 = 0.1;
+const ENTER_ERRORS: f64 = 2.0;
+/// A resolved stretch ends once every mesh force is above twice its margin (hysteresis).
+const LEAVE_FACTOR: f64 = 2.0;
+/// The shortest resolved stretch [s]: impacts and their ringing settle in it.
+const MIN_RESOLVED: f64 = 0.02;
+
+impl Simulator {
+    /// Whether the averaged model is in a resolved stretch (always false for the resolved
+    /// model, which is resolved throughout).
+    pub fn resolving(&self) -> bool {
+        self.state.resolving
+    }
+
+    /// Whether this step's mesh forces carry the mesh dynamics and the contact (the resolved
+    /// model, or a resolved stretch of the averaged one).
+    pub fn resolved_now(&self) -> bool {
+        self.settings.mesh_model == MeshModel::Resolved || self.state.resolving
+    }
+
+    /// Starts or ends a resolved stretch of the averaged model where the criteria say so; true
+    /// if it did (the step plan changes with it).
+    pub(super) fn update_fidelity(&mut self) -> bool {
+        if self.settings.mesh_model != MeshModel::Averaged {
+            return false;
+        }
+        let want = self.linear_step_fails();
+        let now = self.state.time;
+        if want == self.state.resolving || (!want && now - self.state.resolved_since < MIN_RESOLVED)
+        {
+            return false;
+        }
+        self.state.resolving = want;
+        if want {
+            self.state.resolved_since = now;
+        }
+        self.core.set_excitation(want);
+        let (phi, omega) = (self.state.carrier_angle, self.state.carrier_speed);
+        let t = self.state.time;
+        self.apply_force(t, omega);
+        // The acceleration and the history term of the state as it is, with or without the
+        // mesh excitation (the exact step does not read them; the resolved one does).
+        self.core.reinitialize(phi, omega);
+        true
+    }
+
+    /// Whether the linear step would misrepresent the next interval.
+    fn linear_step_fails(&self) -> bool {
+        let (td, _) = self.torques_at(self.state.time);
+        if loaded_flank(td) != loaded_flank(self.state.assembled_input_torque)
+            || self
+                .core
+                .contact_states()
+                .iter()
+                .any(|c| *c != Contact::Loaded)
+        {
+            return true;
+        }
+        let factor = if self.state.resolving {
+            LEAVE_FACTOR
+        } else {
+            1.0
+        };
+        self.core
+            .mesh_forces()
+            .iter()
+            .zip(&self.sys.meshes)
+            .zip(&self.margins)
+            .any(|((f, m), margin)| !(f * m.flank >= factor * margin))
+    }
+}
+
+/// The margin of every mesh of a system: the larger of `ENTER_SHARE` of its stage's rated static
+/// force and `ENTER_ERRORS` times k0·E (transverse) [N].
+pub(super) fn margins(gb: &crate::model::Gearbox, sys: &crate::model::System) -> Vec<f64> {
+    let rating = gb.rating();
+    let rated = kinematics::input_torque(
+        rating.power,
+        kinematics::rpm_to_rad_s(rating.input_speed_rpm),
+    );
+    let g = &sys.geometry;
+    let (f1, f2) = kinematics::static_mesh_forces(gb, &g[0], &g[1], rated);
+    let rated_force = [f1.abs(), f2.abs()];
+    sys.meshes
+        .iter()
+        .map(|m| {
+            let by_error = ENTER_ERRORS * m.k0 * m.error_amplitude * m.cos_base_helix;
+            (ENTER_SHARE * rated_force[m.stage.index()]).max(by_error)
+        })
+        .collect()
+}
