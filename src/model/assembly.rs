@@ -644,11 +644,12 @@ fn add_stage(
         other_frame.sense > 0.0,
     );
     // Coordinates of the drive flank: it touches at δ = 0, the coast flank a backlash away.
-    let backlash = st.normal_backlash(geom.centre_distance);
-    let (gap, other_gap) = if flank > 0.0 {
-        (0.0, backlash)
-    } else {
-        (backlash, 0.0)
+    let gaps = |backlash: f64| {
+        if flank > 0.0 {
+            (0.0, backlash)
+        } else {
+            (backlash, 0.0)
+        }
     };
     let m_sun = st.sun.inertia / geom.sun_base_radius.powi(2);
     let m_planet = st.planet.inertia / geom.planet_base_radius.powi(2);
@@ -674,6 +675,8 @@ fn add_stage(
                 other_phases[i].1,
             ),
         ] {
+            let backlash = st.mesh_backlash(kind == MeshKind::Internal, i, geom.centre_distance);
+            let (gap, other_gap) = gaps(backlash);
             let other = OtherFlank {
                 w: other_frame.mesh_gradient(bld.n, kind, central, p, i),
                 phase: other_phase,

@@ -211,8 +211,27 @@ impl StageParams {
             ));
         }
         for (key, list) in [
+            (paths.sun_mesh_backlash, &self.sun_mesh_backlash),
+            (paths.ring_mesh_backlash, &self.ring_mesh_backlash),
+        ] {
+            if let Some(v) = list
+                && let Some(small) = v.iter().find(|b| **b < super::params::MIN_BACKLASH)
+            {
+                out.push(at.problem(
+                    &key.dotted(),
+                    format!(
+                        "{key} has {} m: each backlash is at least {} m (one flank touches at a time)",
+                        crate::numbers::number(*small),
+                        crate::numbers::number(super::params::MIN_BACKLASH)
+                    ),
+                ));
+            }
+        }
+        for (key, list) in [
             (paths.pin_tangential_errors, &self.pin_tangential_errors),
             (paths.pin_radial_errors, &self.pin_radial_errors),
+            (paths.sun_mesh_backlash, &self.sun_mesh_backlash),
+            (paths.ring_mesh_backlash, &self.ring_mesh_backlash),
         ] {
             if let Some(v) = list
                 && v.len() != self.planets as usize

@@ -178,6 +178,14 @@ const PIN_ERRORS: Kind = Kind::Numbers {
     words: "a list of pin-position errors in metres, one per planet",
     example: "[20e-6, 0.0, 0.0]",
 };
+/// Per-mesh normal backlashes, one per planet (each also at least `MIN_BACKLASH`, a condition
+/// of `checks`).
+const MESH_BACKLASH: Kind = Kind::Numbers {
+    max: MAX_BACKLASH,
+    unit: "m",
+    words: "a list of normal backlashes in metres, one per planet",
+    example: "[2.0e-4, 2.0e-4, 3.5e-4]",
+};
 /// A normal profile-shift coefficient (a fraction of the normal module).
 const PROFILE_SHIFT: Kind = Kind::Number {
     lo: Bound::Inclusive(-1.0),
@@ -383,6 +391,12 @@ declare_table! {
             words: "a normal backlash in metres",
             example: "2.0e-4",
         }),
+        /// Normal backlash of each sun–planet and ring–planet mesh [m], one per planet: a worn or
+        /// out-of-tolerance mesh (absent: the stage's `backlash` for every mesh).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        sun_mesh_backlash: Option<Vec<f64>> => optional(MESH_BACKLASH),
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        ring_mesh_backlash: Option<Vec<f64>> => optional(MESH_BACKLASH),
         sun: SunBody => table(SunPaths),
         planet: PlanetBody => table(PlanetPaths),
         ring: RingBody => table(RingPaths),
@@ -641,6 +655,19 @@ impl StageParams {
     pub fn normal_backlash(&self, centre_distance: f64) -> f64 {
         self.backlash
             .unwrap_or_else(|| super::derive::default_backlash(centre_distance, self.normal_module))
+    }
+
+    /// Normal backlash of the sun mesh (`ring` false) or the ring mesh of planet i [m]: its
+    /// per-mesh value, or the stage's.
+    pub fn mesh_backlash(&self, ring: bool, i: usize, centre_distance: f64) -> f64 {
+        let list = if ring {
+            &self.ring_mesh_backlash
+        } else {
+            &self.sun_mesh_backlash
+        };
+        list.as_ref()
+            .and_then(|v| v.get(i).copied())
+            .unwrap_or_else(|| self.normal_backlash(centre_distance))
     }
 
     /// Profile-shift coefficients [x_s, x_p, x_r] (0 where the file gives none).

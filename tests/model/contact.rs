@@ -428,3 +428,78 @@ mod continuity {
         assert!(changes > 0, "no contact change in the window");
     }
 }
+
+mod per_mesh {
+    use edgt::model::{ModelConfig, OperatingPoint, StageId, assemble, statics};
+
+    /// A mesh with more backlash than its neighbours (a worn tooth pair): ahead, where the drive
+    /// flanks touch, nothing changes; astern its coast flank is further away, so the other
+    /// planets' coast flanks take more of the load — the planet with 34 µm of extra play
+    /// carries the least (1.8 % below the uniform share), the sun meshes together still the
+    /// input torque (the static solution's gap force, docs/model.md §15.3).
+    #[test]
+    fn a_mesh_with_more_backlash_carries_less_astern() {
+        let base = crate::common::gearbox_with(&[]);
+        let worn = crate::common::gearbox_with(&[
+            "differential.sun_mesh_backlash=[2.0e-4, 1.6634e-4, 1.6634e-4]",
+        ]);
+        let ahead = OperatingPoint::from_power(&base, 3000.0, 1.0e6);
+        let astern = OperatingPoint {
+            input_speed: -ahead.input_speed,
+            input_torque: -ahead.input_torque,
+            load_torque: -ahead.load_torque,
+        };
+        let forces = |gb: &edgt::model::Gearbox, op: &OperatingPoint| {
+            let sys = assemble(gb, &ModelConfig::default(), op).unwrap();
+            let s = statics::solve(&sys).unwrap();
+            (
+                s.meshes.iter().map(|m| m.force).collect::<Vec<_>>(),
+                s.load_sharing[StageId::Differential.index()],
+            )
+        };
+        let (a, _) = forces(&base, &ahead);
+        let (b, _) = forces(&worn, &ahead);
+        assert_eq!(a, b, "ahead the coast flanks are free: nothing changes");
+        let (c, sharing_base) = forces(&base, &astern);
+        let (d, sharing_worn) = forces(&worn, &astern);
+        // Meshes in the order planet 1 sun, planet 1 ring, planet 2 sun, …; astern negative.
+        assert!((sharing_base - 1.0).abs() < 1e-6, "{sharing_base}");
+        assert!(sharing_worn > 1.0 + 1e-3, "{sharing_worn}");
+        // The worn mesh carries the least, the others (through the floating sun) the rest:
+        // the three sun meshes still carry the input torque.
+        let (worn_sun, others) = (-d[0], [-d[2], -d[4]]);
+        assert!(
+            worn_sun < -c[0] && others.iter().all(|f| *f > worn_sun),
+            "{d:?} vs {c:?}"
+        );
+        let sum = |f: &[f64]| f[0] + f[2] + f[4];
+        assert!((sum(&d) - sum(&c)).abs() < 1e-9 * sum(&c).abs());
+        eprintln!(
+            "astern differential sun meshes: {:?} N (uniform: {:?} N)",
+            [d[0], d[2], d[4]],
+            [c[0], c[2], c[4]]
+        );
+    }
+}
+
+/// A per-mesh backlash list is checked like any field: one value per planet, each at least
+/// 10 µm (one flank touches at a time); every problem reported at once.
+#[test]
+fn per_mesh_backlash_is_validated() {
+    use edgt::model::Gearbox;
+    use edgt::model::params::REFERENCE_TOML;
+    let e = Gearbox::from_toml_str(
+        REFERENCE_TOML,
+        &["differential.sun_mesh_backlash=[2e-4, 1e-6]".into()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("at least 1e-5 m") && e.contains("one per planet (3)"),
+        "{e}"
+    );
+    let e = Gearbox::from_toml_str(REFERENCE_TOML, &["encased.backlash=0".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("encased.backlash") && e.contains("1e-5"), "{e}");
+}
