@@ -85,23 +85,44 @@ pub fn summary_text(stats: &[MeshStats], def: Deviation) -> String {
     text
 }
 
-/// Whether a mesh force goes below zero (forward drive: the loaded flank is the positive one);
-/// if so a note says that the linear model is outside its validity (docs/model.md §0.1 decision 2).
+/// Whether a mesh force of a harmonic-balance steady state goes below zero (forward drive: the
+/// loaded flank is the positive one); if so a note says that the linear steady state is outside
+/// its validity (docs/model.md §0.1 decision 2, §15.3).
 pub fn contact_loss(stats: &[MeshStats], notes: &mut Vec<String>) -> bool {
     let loss = stats.iter().any(|s| s.min < 0.0);
-    contact_loss_note(loss, notes);
+    contact_loss_note(loss, Separation::SteadyState, notes);
     loss
 }
 
-/// The note for a mesh force on the other flank than the one the input torque loads.
-pub fn contact_loss_note(loss: bool, notes: &mut Vec<String>) {
-    if loss {
-        notes.push(
-            "contact loss: a mesh force left the flank the input torque loads (the loaded flank \
-             changed; with backlash the teeth would separate); the linear model is outside its validity"
-                .into(),
-        );
+/// Where a contact loss was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Separation {
+    /// In the time integration, which separates the teeth inside the backlash.
+    Simulated,
+    /// In a harmonic-balance steady state, which assumes contact.
+    SteadyState,
+}
+
+/// The note for a mesh leaving the flank the input torque loads.
+pub fn contact_loss_note(loss: bool, found: Separation, notes: &mut Vec<String>) {
+    if !loss {
+        return;
     }
+    notes.push(match found {
+        Separation::Simulated => {
+            "contact loss: a mesh left the flank the input torque loads — the \
+             teeth separated inside the backlash (rattle, a reversal) and struck again; the \
+             mesh-force statistics include the free flight and the impacts"
+                .into()
+        }
+        Separation::SteadyState => {
+            "contact loss: in the harmonic-balance steady state a mesh force \
+             leaves the flank the input torque loads; the teeth would separate inside the \
+             backlash, which the linear steady state does not model (the time integration, \
+             `simulate`, does)"
+                .into()
+        }
+    });
 }
 
 /// Averaged-system stability (damped roots at mean stiffness, decision 6).

@@ -2,7 +2,7 @@
 //! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
 
 use super::dynamics::{
-    MeshSummary, contact_loss_note, deviations, mesh_summaries, stability, summary_text,
+    MeshSummary, Separation, contact_loss_note, deviations, mesh_summaries, stability, summary_text,
 };
 use super::{
     Design, Failure, INTERRUPTED, ModelOptions, OperatingPointReport, Prepared, Progress, Report,
@@ -625,7 +625,7 @@ fn report(
             )),
         }
     }
-    contact_loss_note(loss, &mut notes);
+    contact_loss_note(loss, Separation::Simulated, &mut notes);
     let final_input_speed = ratio * sim.carrier_speed() + sim.velocity()[sys.layout.sun1 + THETA];
     let final_output_speed = sim.carrier_speed() + sim.velocity()[sys.layout.carrier + THETA];
     let mut text = summary_text(&stats, def);

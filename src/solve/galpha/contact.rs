@@ -76,6 +76,15 @@ pub(super) struct Contacts {
     force_end: DVector<f64>,
     /// σ of the other flanks in a step off the loaded flanks.
     sigma_other: Vec<f64>,
+    /// The other flanks' (relative stiffness, error, error rate), and the (Φ, Ω) they are of.
+    other_values: Vec<(f64, f64, f64)>,
+    other_at: Vec<Option<(f64, f64)>>,
+    /// Work of the steps off the loaded flanks: active columns, their σ, the capacitance
+    /// system.
+    active: Vec<usize>,
+    sigma_active: Vec<f64>,
+    rhs: Vec<f64>,
+    cap: Vec<f64>,
 }
 
 impl Contacts {
@@ -117,7 +126,18 @@ impl Contacts {
             force_start: model.force.clone(),
             force_end: model.force.clone(),
             sigma_other: vec![0.0; m],
+            other_values: vec![(0.0, 0.0, 0.0); m],
+            other_at: vec![None; m],
+            active: Vec::with_capacity(2 * m),
+            sigma_active: Vec::with_capacity(2 * m),
+            rhs: Vec::with_capacity(2 * m),
+            cap: Vec::with_capacity(4 * m * m),
         }
+    }
+
+    /// Forgets the other flanks' evaluated terms (the excitation changed).
+    pub(super) fn forget_other_terms(&mut self) {
+        self.other_at.fill(None);
     }
 
     pub(super) fn enabled(&self) -> bool {
@@ -238,8 +258,19 @@ impl GeneralizedAlpha {
     }
 
     /// Relative stiffness, error and error rate of the other flank of mesh j at driving angle φ
-    /// and speed Ω: its mesh angle runs the other way, φ_o = −cycles·Φ − 2πγ_o.
-    fn other_terms(&self, j: usize, phi: f64, omega: f64) -> (f64, f64, f64) {
+    /// and speed Ω (evaluated once per angle and mesh).
+    fn other_terms(&mut self, j: usize, phi: f64, omega: f64) -> (f64, f64, f64) {
+        let key = Some((phi, omega));
+        if self.contact.other_at[j] != key {
+            self.contact.other_values[j] = self.evaluate_other_terms(j, phi, omega);
+            self.contact.other_at[j] = key;
+        }
+        self.contact.other_values[j]
+    }
+
+    /// `other_terms` evaluated: the mesh angle of the other flank runs the other way,
+    /// φ_o = −cycles·Φ − 2πγ_o.
+    fn evaluate_other_terms(&self, j: usize, phi: f64, omega: f64) -> (f64, f64, f64) {
         if !self.excited() {
             return (0.0, 0.0, 0.0);
         }
@@ -341,15 +372,11 @@ impl GeneralizedAlpha {
         } = self.alpha;
         self.mesh_terms(phi1, omega1);
         let m = self.model.meshes.len();
-        let other: Vec<(f64, f64, f64)> = (0..m)
-            .map(|j| {
-                if self.contact.state[j] == Contact::Other {
-                    self.other_terms(j, phi1, omega1)
-                } else {
-                    (0.0, 0.0, 0.0)
-                }
-            })
-            .collect();
+        for j in 0..m {
+            if self.contact.state[j] == Contact::Other {
+                self.other_terms(j, phi1, omega1);
+            }
+        }
         let model = &self.model;
         let b = &mut self.buf;
         let c = &mut self.contact;
@@ -376,7 +403,7 @@ impl GeneralizedAlpha {
             c.sigma_other[j] = 0.0;
             if c.state[j] == Contact::Other {
                 let o = mesh.other.as_ref().expect("a contact mesh");
-                let (rel, error, rate) = other[j];
+                let (rel, error, rate) = c.other_values[j];
                 let k = mesh.k0 * (1.0 + rel);
                 let wd: f64 = o.w.iter().map(|&(i, x)| x * b.dt[i]).sum();
                 let wv: f64 = o.w.iter().map(|&(i, x)| x * b.vt[i]).sum();
@@ -400,24 +427,24 @@ impl GeneralizedAlpha {
         };
         mat_vec(&fac.s_inv, b.b.as_slice(), b.y.as_mut_slice());
         // The active columns: every loaded flank, and the other flanks in contact (m + j).
-        let active: Vec<usize> = (0..m)
-            .chain(
-                (0..m)
-                    .filter(|&j| c.state[j] == Contact::Other)
-                    .map(|j| m + j),
-            )
-            .collect();
+        let mut active = std::mem::take(&mut c.active);
+        active.clear();
+        active.extend(0..m);
+        active.extend(
+            (0..m)
+                .filter(|&j| c.state[j] == Contact::Other)
+                .map(|j| m + j),
+        );
         let size = active.len();
-        let sigma: Vec<f64> = active
-            .iter()
-            .map(|&col| {
-                if col < m {
-                    b.sigma[col]
-                } else {
-                    c.sigma_other[col - m]
-                }
-            })
-            .collect();
+        let mut sigma = std::mem::take(&mut c.sigma_active);
+        sigma.clear();
+        sigma.extend(active.iter().map(|&col| {
+            if col < m {
+                b.sigma[col]
+            } else {
+                c.sigma_other[col - m]
+            }
+        }));
         let column = |col: usize| -> &[(usize, f64)] {
             if col < m {
                 &model.meshes[col].w
@@ -429,8 +456,10 @@ impl GeneralizedAlpha {
                     .w
             }
         };
-        let mut rhs = Vec::with_capacity(size);
-        let mut cap = Vec::with_capacity(size * size);
+        let mut rhs = std::mem::take(&mut c.rhs);
+        let mut cap = std::mem::take(&mut c.cap);
+        rhs.clear();
+        cap.clear();
         for (r, &row) in active.iter().enumerate() {
             let p: f64 = column(row).iter().map(|&(i, x)| x * b.y[i]).sum();
             rhs.push(sigma[r] * p);
@@ -453,6 +482,7 @@ impl GeneralizedAlpha {
             }
             b.y[i] -= s;
         }
+        (c.active, c.sigma_active, c.rhs, c.cap) = (active, sigma, rhs, cap);
         self.finish_step(h);
         self.update_forces_after_step(phi1, omega1);
     }

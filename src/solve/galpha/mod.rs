@@ -238,6 +238,7 @@ impl GeneralizedAlpha {
     /// or refresh.
     pub fn set_excitation(&mut self, on: bool) {
         self.excited = on;
+        self.contact.forget_other_terms();
         if !on {
             let b = &mut self.buf;
             b.stiff_rel.fill(0.0);
