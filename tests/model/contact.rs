@@ -503,3 +503,93 @@ fn per_mesh_backlash_is_validated() {
         .to_string();
     assert!(e.contains("encased.backlash") && e.contains("1e-5"), "{e}");
 }
+
+/// The softening jump of a gear pair with backlash (Kahraman & Singh 1990, "Non-linear
+/// dynamics of a spur gear pair", J. Sound Vib. 142(1), 49–75; the qualitative result: under a
+/// mean load and harmonic excitation the clearance nonlinearity softens the resonance, the
+/// response has two stable branches below the linear natural frequency — one in contact, one
+/// that loses contact — and a slow sweep jumps between them at different frequencies up and
+/// down, both below ω_n). One mass on the mesh of `single_mass` (ζ = 0.05), a mean force that
+/// compresses the drive flank by δ_m = F_m/k, a harmonic force of amplitude 0.25 F_m, a
+/// backlash of 5 δ_m, swept from 0.6 ω_n to 1.2 ω_n and back in steps of 0.02 ω_n, 150 periods
+/// per frequency from the previous state. Measured: the up-sweep jumps onto the separating
+/// branch between 0.86 and 0.88 ω_n, the down-sweep leaves it between 0.78 and 0.76 ω_n (the
+/// harmonic balance with an alternating frequency–time evaluation, the other half of the
+/// literature check, is not yet there).
+#[test]
+fn a_gear_pair_with_backlash_softens_and_jumps() {
+    let (m, k, zeta): (f64, f64, f64) = (1.0, 1.0e8, 0.05);
+    let c = 2.0 * zeta * (k * m).sqrt();
+    let wn = (k / m).sqrt();
+    let mean = 100.0; // δ_m = 1 µm
+    let backlash = 5.0e-6;
+    let model = single_mass(m, k, c, backlash);
+    let frequencies: Vec<f64> = (0..=30).map(|i| (0.6 + 0.02 * i as f64) * wn).collect();
+    let mut ga = GeneralizedAlpha::new(model, 1.0);
+    ga.set_force(&DVector::from_element(1, mean));
+    ga.set_state(
+        &DVector::from_element(1, mean / k),
+        &DVector::zeros(1),
+        0.0,
+        0.0,
+    );
+    let mut t = 0.0;
+    // Steady amplitude (peak-to-peak/2) of the displacement over the last 50 periods, and
+    // whether the mesh left the drive flank there.
+    let mut sweep = |ga: &mut GeneralizedAlpha, order: &[f64]| -> Vec<(f64, f64, bool)> {
+        order
+            .iter()
+            .map(|&w| {
+                let period = 2.0 * std::f64::consts::PI / w;
+                let h = period / 64.0;
+                let (mut lo, mut hi, mut free) = (f64::INFINITY, f64::NEG_INFINITY, false);
+                for k in 0..150 * 64 {
+                    t += h;
+                    let f = mean * (1.0 + 0.25 * (w * t).cos());
+                    ga.set_force(&DVector::from_element(1, f));
+                    ga.step(h, 0.0, 0.0, 1.0).unwrap();
+                    if k >= 100 * 64 {
+                        let x = ga.displacement()[0];
+                        lo = lo.min(x);
+                        hi = hi.max(x);
+                        free |= ga.contact_states()[0] != Contact::Loaded;
+                    }
+                }
+                (w / wn, 0.5 * (hi - lo), free)
+            })
+            .collect()
+    };
+    let up = sweep(&mut ga, &frequencies);
+    let down: Vec<_> = {
+        let reversed: Vec<f64> = frequencies.iter().rev().copied().collect();
+        let mut d = sweep(&mut ga, &reversed);
+        d.reverse();
+        d
+    };
+    for (u, d) in up.iter().zip(&down) {
+        eprintln!(
+            "{:.2}: up {:.3e} {}  down {:.3e} {}",
+            u.0, u.1, u.2, d.1, d.2
+        );
+    }
+    // Two branches coexist somewhere below ω_n: one sweep is in contact, the other separates
+    // and has a much larger amplitude.
+    let split: Vec<_> = up
+        .iter()
+        .zip(&down)
+        .filter(|(u, d)| u.1 > 1.5 * d.1 || d.1 > 1.5 * u.1)
+        .map(|(u, _)| u.0)
+        .collect();
+    assert!(!split.is_empty(), "no hysteresis");
+    assert!(
+        split.iter().all(|r| *r < 1.0),
+        "the jumps lie below ω_n: {split:?}"
+    );
+    assert!(
+        up.iter().zip(&down).any(|(u, d)| u.2 != d.2),
+        "one branch separates"
+    );
+    // Far from resonance both sweeps agree and stay in contact (linear response).
+    let (u, d) = (up[0], down[0]);
+    assert!((u.1 - d.1).abs() < 1e-3 * u.1 && !u.2 && !d.2);
+}
