@@ -95,6 +95,9 @@ pub struct SimulateReport {
     pub dynamic_deviation: BTreeMap<String, f64>,
     pub deviation: &'static str,
     pub contact_loss: bool,
+    /// Entries of each stage's meshes into contact from free flight inside the backlash over
+    /// the run (`differential`, `encased`).
+    pub impacts: BTreeMap<String, u64>,
     /// The planned steps and their size [s], the steps taken and the re-assemblies.
     pub steps: u64,
     pub step_size: f64,
@@ -648,6 +651,13 @@ fn report(
         dynamic_deviation: deviations(&stats, def),
         deviation: def.as_str(),
         contact_loss: loss,
+        impacts: {
+            let mut by_stage = BTreeMap::new();
+            for (m, n) in sim.system().meshes.iter().zip(sim.impacts()) {
+                *by_stage.entry(m.stage.as_str().to_string()).or_insert(0) += n;
+            }
+            by_stage
+        },
         steps,
         step_size: h,
         steps_taken: sim.steps(),

@@ -500,3 +500,37 @@ fn a_free_speed_runaway_is_refused() {
     assert_eq!(code, 1, "{j}");
     assert!(j["error"].as_str().unwrap().contains("--max-speed"), "{j}");
 }
+
+/// At zero torque the transmission error shakes the teeth apart (rattle inside the backlash):
+/// `simulate` reports the contact loss and counts the impacts per stage; at rated load there
+/// are none.
+#[test]
+fn simulate_counts_the_impacts_of_rattle() {
+    let (code, j, _) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--input-torque",
+        "0",
+        "--duration",
+        "0.05",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{j}");
+    assert_eq!(j["contact_loss"], true);
+    for stage in ["differential", "encased"] {
+        assert!(j["impacts"][stage].as_u64().unwrap() > 0, "{j}");
+    }
+    let (code, j, _) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--duration",
+        "0.05",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{j}");
+    assert_eq!(j["contact_loss"], false);
+    assert_eq!(j["impacts"]["differential"], 0);
+    assert_eq!(j["impacts"]["encased"], 0);
+}
