@@ -293,6 +293,67 @@ mod gearbox {
         }
     }
 
+    /// Through a crash stop the averaged model runs resolved (the torque's flank changes, the
+    /// meshes separate), so its mesh-force peaks after the reversal are the resolved model's
+    /// within 10 % (same loop as below; measured: −8 % differential, +9 % encased — the
+    /// resolved stretch starts the mesh excitation from the averaged state, with its own start
+    /// transient and phase).
+    #[test]
+    fn the_averaged_model_resolves_a_crash_stop() {
+        use edgt::solve::integrator::MeshModel;
+        let gb = Gearbox::reference();
+        let op = rated(&gb);
+        let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+        let k = op.load_torque / (op.input_speed / ratio).powi(2);
+        let config = ModelConfig {
+            input_inertia: 20.0,
+            output_inertia: 400.0,
+            ..ModelConfig::default()
+        };
+        let run = |mesh_model: MeshModel| {
+            let settings = Settings {
+                speed_mode: SpeedMode::Free,
+                mesh_model,
+                ..Settings::default()
+            };
+            let mut sim = Simulator::new(&gb, &config, settings, &op).unwrap();
+            let mut omega = sim.carrier_speed();
+            let mut peak = [0.0f64; 2];
+            for _ in 0..100 {
+                let after = sim.time() >= 0.01;
+                let engine = if after {
+                    -op.input_torque
+                } else {
+                    op.input_torque
+                };
+                sim.set_torques(engine, k * omega * omega.abs()).unwrap();
+                let before = sim.shaft_angles()[1];
+                sim.advance(1e-3, |v| {
+                    for (j, f) in v.mesh_forces.iter().enumerate() {
+                        let s = v.system.meshes[j].stage.index();
+                        if after {
+                            peak[s] = peak[s].max(f.abs());
+                        }
+                    }
+                })
+                .unwrap();
+                omega = (sim.shaft_angles()[1] - before) / 1e-3;
+            }
+            peak
+        };
+        let (resolved, averaged) = (run(MeshModel::Resolved), run(MeshModel::Averaged));
+        eprintln!(
+            "crash stop peaks after the reversal: resolved {resolved:?} N, averaged {averaged:?} N"
+        );
+        for s in 0..2 {
+            let (r, a) = (resolved[s], averaged[s]);
+            assert!(
+                (a - r).abs() < 0.1 * r,
+                "stage {s}: averaged {a} N, resolved {r} N"
+            );
+        }
+    }
+
     /// A crash stop in the loop (engine rated → −rated torque at 10 ms, 20 / 400 kg·m² shaft
     /// line, propeller law, coupling every 1 ms): the teeth cross the backlash and rattle (over
     /// 200 impacts in 90 ms), and the peak mesh force of each stage and the number of impacts
