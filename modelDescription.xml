@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{d9775d68-ca26-8df4-9392-620cb7932d7c}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{3c751c42-2c07-88a7-a328-5b472879da68}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -196,7 +196,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="contact_loss" valueReference="36" description="1 if during the last communication step some mesh left the flank the input torque loads (the drive flank at zero or positive torque, the coast flank at negative): free inside the backlash or on the other flank (rattle, a reversal). Else 0." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contact_loss" valueReference="36" description="1 if during the last communication step the teeth of some mesh separated: free inside the backlash at an internal step (rattle, a reversal), or, averaged model in its linear step, a force with the steady state&apos;s excursion across zero. Else 0. Which flank carries: contact_state_*." causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 38 -->

@@ -210,10 +210,12 @@ impl Stepper {
                     .map_or((f, f), |env| (f + env[j].above, f + env[j].below));
                 record.force_max[j] = record.force_max[j].max(hi);
                 record.force_min[j] = record.force_min[j].min(lo);
-                record.contact_loss |= hi * flank < 0.0 || lo * flank < 0.0;
+                // The averaged model's linear step: a force (with the steady state's
+                // excursion) across zero is where the teeth would separate.
+                record.contact_loss |= !view.resolved && (hi * flank < 0.0 || lo * flank < 0.0);
             }
-            // A mesh off the flank its assembly loads (free in the backlash or on the other).
-            record.contact_loss |= view.contact.iter().any(|c| *c != Contact::Loaded);
+            // With contact: the teeth separated (a mesh free inside the backlash).
+            record.contact_loss |= view.contact.contains(&Contact::Free);
             last_good.take(view);
             go_on
         });

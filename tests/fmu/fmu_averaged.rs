@@ -201,8 +201,49 @@ fn a_later_loss_of_the_steady_state_warns_again() {
     assert_eq!(run(&mut inst, 150), 0, "ahead again: the envelope returns");
     set(&mut inst, "input_torque", -rated).unwrap();
     assert_eq!(
-        run(&mut inst, 150),
+        run(&mut inst, 400),
         1,
         "and again after the envelope returned"
     );
+}
+
+/// The averaged model never reports a contact-free envelope: through a torque ramp from rated
+/// to −100 N·m in 50 ms (prescribed speed, both torques ramped) every mesh's envelope keeps the
+/// sign of the flank its contact state names (drive: min ≥ 0, coast: max ≤ 0), also where the
+/// steady state's excursion reaches below the mean force — it runs resolved there.
+#[test]
+fn the_averaged_envelopes_never_cross_the_flank_they_report() {
+    let rated =
+        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
+    let mut inst = new_instance("averaged-envelope-flank");
+    inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
+    init(&mut inst);
+    let ratio = get(&mut inst, "ratio");
+    let meshes: Vec<String> = output_names()
+        .into_iter()
+        .filter_map(|n| n.strip_prefix("mesh_force_rms_").map(str::to_string))
+        .collect();
+    let mut t = 0.0;
+    for k in 0..150 {
+        let share = (k as f64 - 20.0).clamp(0.0, 50.0) / 50.0;
+        let torque = rated + share * (-100.0 - rated);
+        set(&mut inst, "input_torque", torque).unwrap();
+        set(&mut inst, "load_torque", ratio * torque).unwrap();
+        inst.do_step(t, 1e-3, true).unwrap();
+        t += 1e-3;
+        for m in &meshes {
+            let mut state = [7];
+            inst.get_integer(&[vr(&format!("contact_state_{m}"))], &mut state)
+                .unwrap();
+            let (lo, hi) = (
+                get(&mut inst, &format!("mesh_force_min_{m}")),
+                get(&mut inst, &format!("mesh_force_max_{m}")),
+            );
+            match state[0] {
+                1 => assert!(lo >= 0.0, "t = {t}: {m} on the drive flank, min {lo} N"),
+                -1 => assert!(hi <= 0.0, "t = {t}: {m} on the coast flank, max {hi} N"),
+                _ => {}
+            }
+        }
+    }
 }

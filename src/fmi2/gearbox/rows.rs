@@ -540,9 +540,10 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 "contact_loss",
                 "1",
                 OutputId::ContactLoss,
-                "1 if during the last communication step some mesh left the flank the input torque \
-                 loads (the drive flank at zero or positive torque, the coast flank at negative): free \
-                 inside the backlash or on the other flank (rattle, a reversal). Else 0.",
+                "1 if during the last communication step the teeth of some mesh separated: free \
+                 inside the backlash at an internal step (rattle, a reversal), or, averaged model in \
+                 its linear step, a force with the steady state's excursion across zero. Else 0. \
+                 Which flank carries: contact_state_*.",
             )
         }
         .discrete()],

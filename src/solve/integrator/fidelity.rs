@@ -1,9 +1,10 @@
 //! The averaged mesh model's resolved stretches (docs/model.md §16.8): its linear,
 //! time-invariant step holds while every mesh stays on the flank the torque loads with margin.
 //! Where that fails — the torque's flank about to change, a mesh off its loaded flank, or a mean
-//! mesh force below its margin (the larger of a tenth of the stage's rated static force and
-//! twice the force the transmission error alone drives, k0·E, which the resolved mesh dynamics
-//! adds and subtracts) — it runs the resolved model
+//! mesh force below its margin (the largest of a tenth of the stage's rated static force, twice
+//! the force the transmission error alone drives, k0·E, and 1.5 times the steady state's
+//! excursion below its mean where the caller knows it, `set_dynamic_excursions`) — it runs the
+//! resolved model
 //! (mesh-frequency excitation and tooth contact, the resolved step rule) until every mesh is
 //! back on its flank with a larger margin and at least `MIN_RESOLVED` has passed. Nothing steps
 //! at either switch: the state is the same physics's, the acceleration is made consistent.
@@ -17,6 +18,8 @@ use crate::solve::galpha::Contact;
 /// static force, or this many times k0·E if that is more.
 const ENTER_SHARE: f64 = 0.1;
 const ENTER_ERRORS: f64 = 2.0;
+/// The steady state's excursion below the mean counts with this factor in the margin.
+const EXCURSION_ROOM: f64 = 1.5;
 /// A resolved stretch ends once every mesh force is above twice its margin (hysteresis).
 const LEAVE_FACTOR: f64 = 2.0;
 /// The shortest resolved stretch [s]: impacts and their ringing settle in it.
@@ -27,6 +30,14 @@ impl Simulator {
     /// model, which is resolved throughout).
     pub fn resolving(&self) -> bool {
         self.state.resolving
+    }
+
+    /// The averaged model's knowledge of the mesh dynamics it does not simulate: per mesh, how
+    /// far the steady state's force dips below its mean [N] (the harmonic balance's excursion;
+    /// empty: none known). A mean force closer to zero than that starts a resolved stretch too.
+    pub fn set_dynamic_excursions(&mut self, below: &[f64]) {
+        self.excursions.clear();
+        self.excursions.extend(below.iter().map(|x| x.abs()));
     }
 
     /// Whether this step's mesh forces carry the mesh dynamics and the contact (the resolved
@@ -83,7 +94,13 @@ impl Simulator {
             .iter()
             .zip(&self.sys.meshes)
             .zip(&self.margins)
-            .any(|((f, m), margin)| !(f * m.flank >= factor * margin))
+            .enumerate()
+            .any(|(j, ((f, m), margin))| {
+                // With room for the mean force's change within a step and for an envelope of a
+                // nearby operating point.
+                let excursion = EXCURSION_ROOM * self.excursions.get(j).copied().unwrap_or(0.0);
+                !(f * m.flank >= factor * margin.max(excursion))
+            })
     }
 }
 

@@ -347,8 +347,10 @@ pub struct Simulator {
     state: State,
     /// The exact step of the averaged mesh model, for the current assembly and step size.
     propagator: Option<exact::Propagator>,
-    /// Per mesh, the force below which the averaged model runs resolved (`fidelity.rs`) [N].
+    /// Per mesh, the force below which the averaged model runs resolved (`fidelity.rs`) [N],
+    /// and the steady state's excursion below the mean the caller has given.
     margins: Vec<f64>,
+    excursions: Vec<f64>,
 }
 
 /// The integrator's linear model of an assembled system: projected static force, meshes in
@@ -604,6 +606,7 @@ impl Simulator {
             core,
             forces: ForceBasis::of(&sys),
             margins: fidelity::margins(gearbox, &sys),
+            excursions: Vec::new(),
             sys,
             inertia,
             state,

@@ -455,6 +455,7 @@ impl Slave {
             if run.envelope.current().is_some() {
                 run.envelope_missing_reported = false;
             }
+
             if let Some(e) = failed
                 && !run.envelope_missing_reported
             {
@@ -468,6 +469,18 @@ impl Slave {
                     number(input_torque)
                 ));
             }
+        }
+        if averaged {
+            // The steady state's dips below the mean: a mean force closer to zero than that
+            // makes the averaged model run resolved. Not in a resolved stretch (its envelope is
+            // of the point before it; the stretch's own dynamics decide when it ends).
+            let below: Vec<f64> = match run.envelope.current() {
+                Some(env) if !run.stepper.sim().resolving() => {
+                    env.meshes.iter().map(|m| m.below).collect()
+                }
+                _ => Vec::new(),
+            };
+            run.stepper.sim_mut().set_dynamic_excursions(&below);
         }
         let Run {
             time_offset,
