@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{3c751c42-2c07-88a7-a328-5b472879da68}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="EncasedDifferentialGearbox" guid="{a7645cef-c0c1-85e3-9d9f-38cb97ebcac2}" description="Marine encased differential gear train with journal-bearing planets: lumped-parameter dynamics (43 DOF, N = 3 differential planets, M = 5 encased planets, overall ratio i = 9.863636), generalized-alpha time integration." version="0.1.0" license="MIT OR Apache-2.0" generationTool="edgt 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="EncasedDifferentialGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -480,131 +480,131 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mesh_force_max_differential_external_1" valueReference="107" description="Largest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_1" valueReference="107" description="Largest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="mesh_force_min_differential_external_1" valueReference="108" description="Smallest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_1" valueReference="108" description="Smallest force of mesh differential_external_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_1" valueReference="109" description="Largest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_1" valueReference="109" description="Largest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_1" valueReference="110" description="Smallest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_1" valueReference="110" description="Smallest force of mesh differential_internal_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mesh_force_max_differential_external_2" valueReference="111" description="Largest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_2" valueReference="111" description="Largest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="mesh_force_min_differential_external_2" valueReference="112" description="Smallest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_2" valueReference="112" description="Smallest force of mesh differential_external_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_2" valueReference="113" description="Largest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_2" valueReference="113" description="Largest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_2" valueReference="114" description="Smallest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_2" valueReference="114" description="Smallest force of mesh differential_internal_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="mesh_force_max_differential_external_3" valueReference="115" description="Largest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_external_3" valueReference="115" description="Largest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="mesh_force_min_differential_external_3" valueReference="116" description="Smallest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_external_3" valueReference="116" description="Smallest force of mesh differential_external_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="mesh_force_max_differential_internal_3" valueReference="117" description="Largest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_differential_internal_3" valueReference="117" description="Largest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="mesh_force_min_differential_internal_3" valueReference="118" description="Smallest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_differential_internal_3" valueReference="118" description="Smallest force of mesh differential_internal_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="mesh_force_max_encased_external_1" valueReference="119" description="Largest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_1" valueReference="119" description="Largest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="mesh_force_min_encased_external_1" valueReference="120" description="Smallest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_1" valueReference="120" description="Smallest force of mesh encased_external_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_1" valueReference="121" description="Largest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_1" valueReference="121" description="Largest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_1" valueReference="122" description="Smallest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_1" valueReference="122" description="Smallest force of mesh encased_internal_1 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="mesh_force_max_encased_external_2" valueReference="123" description="Largest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_2" valueReference="123" description="Largest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="mesh_force_min_encased_external_2" valueReference="124" description="Smallest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_2" valueReference="124" description="Smallest force of mesh encased_external_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_2" valueReference="125" description="Largest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_2" valueReference="125" description="Largest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_2" valueReference="126" description="Smallest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_2" valueReference="126" description="Smallest force of mesh encased_internal_2 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="mesh_force_max_encased_external_3" valueReference="127" description="Largest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_3" valueReference="127" description="Largest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="mesh_force_min_encased_external_3" valueReference="128" description="Smallest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_3" valueReference="128" description="Smallest force of mesh encased_external_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_3" valueReference="129" description="Largest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_3" valueReference="129" description="Largest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_3" valueReference="130" description="Smallest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_3" valueReference="130" description="Smallest force of mesh encased_internal_3 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="mesh_force_max_encased_external_4" valueReference="131" description="Largest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_4" valueReference="131" description="Largest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="mesh_force_min_encased_external_4" valueReference="132" description="Smallest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_4" valueReference="132" description="Smallest force of mesh encased_external_4 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_4" valueReference="133" description="Largest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_4" valueReference="133" description="Largest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_4" valueReference="134" description="Smallest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_4" valueReference="134" description="Smallest force of mesh encased_internal_4 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="mesh_force_max_encased_external_5" valueReference="135" description="Largest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_external_5" valueReference="135" description="Largest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="mesh_force_min_encased_external_5" valueReference="136" description="Smallest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_external_5" valueReference="136" description="Smallest force of mesh encased_external_5 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="mesh_force_max_encased_internal_5" valueReference="137" description="Largest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_max_encased_internal_5" valueReference="137" description="Largest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="mesh_force_min_encased_internal_5" valueReference="138" description="Smallest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh_force_min_encased_internal_5" valueReference="138" description="Smallest force of mesh encased_internal_5 over the internal steps of the last communication step (before the first step: the current force; averaged mesh model in its linear stretch: the mean force plus the steady state&apos;s excursion, see mesh_model)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 140 -->

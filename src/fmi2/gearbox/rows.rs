@@ -630,14 +630,16 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 "N",
                 Makes::Output(OutputId::MeshForceMax),
                 "Largest force of mesh {mesh} over the internal steps of the last communication step \
-                 (before the first step: the current force).",
+                 (before the first step: the current force; averaged mesh model in its linear \
+                 stretch: the mean force plus the steady state's excursion, see mesh_model).",
             ),
             indexed(
                 "mesh_force_min_{mesh}",
                 "N",
                 Makes::Output(OutputId::MeshForceMin),
                 "Smallest force of mesh {mesh} over the internal steps of the last communication step \
-                 (before the first step: the current force).",
+                 (before the first step: the current force; averaged mesh model in its linear \
+                 stretch: the mean force plus the steady state's excursion, see mesh_model).",
             ),
         ],
     ),
