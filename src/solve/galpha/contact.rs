@@ -484,25 +484,7 @@ impl GeneralizedAlpha {
         }
         (c.active, c.sigma_active, c.rhs, c.cap) = (active, sigma, rhs, cap);
         self.finish_step(h);
-        self.update_forces_after_step(phi1, omega1);
-    }
-
-    /// Deflections and forces of the loaded flanks at the end of a step whose mesh terms are
-    /// already evaluated, then the contact values.
-    fn update_forces_after_step(&mut self, phi1: f64, omega1: f64) {
-        let model = &self.model;
-        let b = &mut self.buf;
-        project(&model.meshes, &self.d, &mut b.wd);
-        project(&model.meshes, &self.v, &mut b.wv);
-        for (j, mesh) in model.meshes.iter().enumerate() {
-            let delta = b.wd[j] + b.err[j] - mesh.gap;
-            self.deflections[j] = delta;
-            let normal =
-                mesh.k0 * (1.0 + b.stiff_rel[j]) * delta + mesh.damping * (b.wv[j] + b.err_rate[j]);
-            self.forces[j] = mesh.output_scale * normal;
-            self.contact.loaded_force[j] = normal;
-        }
-        self.contact_end_values(phi1, omega1);
+        self.end_values(phi1, omega1);
     }
 
     /// Splits the present step (h, ending at Φ1, Ω1; its trial taken, its start saved) at its

@@ -354,6 +354,12 @@ impl GeneralizedAlpha {
 
     fn update_forces(&mut self, phi: f64, omega: f64) {
         self.mesh_terms(phi, omega);
+        self.end_values(phi, omega);
+    }
+
+    /// Deflections and forces of the loaded flanks of the present motion, whose mesh terms at
+    /// (Φ, Ω) are evaluated, then the contact values.
+    fn end_values(&mut self, phi: f64, omega: f64) {
         let b = &mut self.buf;
         project(&self.model.meshes, &self.d, &mut b.wd);
         project(&self.model.meshes, &self.v, &mut b.wv);
@@ -532,21 +538,7 @@ impl GeneralizedAlpha {
         }
         mat_vec_sub(&fac.z, b.zsol.as_slice(), b.y.as_mut_slice());
         self.finish_step(h);
-        let model = &self.model;
-        let b = &mut self.buf;
-        project(&model.meshes, &self.d, &mut b.wd);
-        project(&model.meshes, &self.v, &mut b.wv);
-        for (j, mesh) in model.meshes.iter().enumerate() {
-            let delta = b.wd[j] + b.err[j] - mesh.gap;
-            self.deflections[j] = delta;
-            let normal =
-                mesh.k0 * (1.0 + b.stiff_rel[j]) * delta + mesh.damping * (b.wv[j] + b.err_rate[j]);
-            self.forces[j] = mesh.output_scale * normal;
-            self.contact.loaded_force[j] = normal;
-        }
-        if self.contact.enabled() {
-            self.contact_end_values(phi1, omega1);
-        }
+        self.end_values(phi1, omega1);
     }
 
     /// The end of a step from its acceleration (in `buf.y`): history term from the step
