@@ -353,8 +353,11 @@ pub struct Simulator {
     excursions: Vec<f64>,
 }
 
-/// The integrator's linear model of an assembled system: projected static force, meshes in
-/// sparse form, reported forces transverse.
+/// The integrator's linear model of an assembled system: projected static force (the gap force
+/// included), meshes in sparse form with their other flanks, reported forces transverse. The
+/// same for both mesh models: the averaged one switches the mesh excitation off
+/// (`GeneralizedAlpha::set_excitation`) and steps the mean system exactly, except in its
+/// resolved stretches (`fidelity.rs`).
 pub fn linear_model(sys: &System) -> LinearModel {
     LinearModel {
         mass: sys.mass.diagonal(),
@@ -402,13 +405,6 @@ fn sparse(w: &DVector<f64>) -> Vec<(usize, f64)> {
         .filter(|(_, v)| **v != 0.0)
         .map(|(i, v)| (i, *v))
         .collect()
-}
-
-/// The integrator's linear model for a mesh fidelity: the same for both. The averaged model
-/// switches the mesh excitation off (`GeneralizedAlpha::set_excitation`) and steps the mean
-/// system exactly, except in its resolved stretches (`fidelity.rs`).
-pub fn linear_model_for(sys: &System, _mesh_model: MeshModel) -> LinearModel {
-    linear_model(sys)
 }
 
 /// P f = f − M r (rᵀf)/J: the part of a force that deforms the train.
@@ -595,7 +591,7 @@ impl Simulator {
         sys: System,
         state: State,
     ) -> Simulator {
-        let model = linear_model_for(&sys, settings.mesh_model);
+        let model = linear_model(&sys);
         let inertia = sys.rigid_body_inertia();
         let mut core = GeneralizedAlpha::new(model, settings.rho_inf);
         core.set_excitation(settings.mesh_model == MeshModel::Resolved || state.resolving);

@@ -28,7 +28,7 @@
 //! * The natural frequencies that set the step (an eigenvalue problem, the costly part) are
 //!   refreshed only when the speed has moved by `MODAL_REFRESH` since they were computed.
 
-use super::{ForceBasis, SimError, Simulator, linear_model_for};
+use super::{ForceBasis, SimError, Simulator, linear_model};
 use crate::model::assembly::{loaded_flank, planet_bearing_loads};
 use crate::model::params::BearingMode;
 use crate::model::{
@@ -216,10 +216,7 @@ impl Simulator {
         }
         let phi = s.carrier_angle;
         let impacts = self.core.impacts().to_vec();
-        self.core = GeneralizedAlpha::new(
-            linear_model_for(&sys, self.settings.mesh_model),
-            self.settings.rho_inf,
-        );
+        self.core = GeneralizedAlpha::new(linear_model(&sys), self.settings.rho_inf);
         self.propagator = None;
         self.forces = ForceBasis::of(&sys);
         self.margins = super::fidelity::margins(&self.gearbox, &sys);
