@@ -159,9 +159,9 @@ mod resolved {
     /// and an engine reversal, with journal bearings and with spring supports. Averaged against
     /// resolved: the step-mean output-shaft speed within 0.2 % and the mean mesh forces over
     /// the last 100 ms within 0.5 % (the resolved forces carry the mesh-frequency ripple, which
-    /// the window averages out) in the torque step and the run-up, the speed within 0.5 % through the
-    /// reversal, forces 0.5 % (the averaged model runs resolved where the teeth cross the
-    /// backlash and strike); the step-mean output torque within 0.2 % of its peak in the torque step
+    /// the window averages out) everywhere (through the reversal the averaged model runs
+    /// resolved where the teeth cross the backlash and strike: speed 3.2e-4, forces 4.6e-4 with
+    /// journals); the step-mean output torque within 0.2 % of its peak in the torque step
     /// and, with springs, the run-up. Printed, not asserted: the journal run-up's torque, the
     /// reversals'. The torque difference follows the re-assemblies of the speed-dependent
     /// bearings: each quasi-static transfer kicks the torsion, and the two models re-assemble
@@ -293,13 +293,8 @@ mod resolved {
                 "{name}: speed {worst_speed:.2e}, output torque {worst_torque:.2e}, mean mesh forces {worst_force:.2e} (of the largest)"
             );
             // Through the reversal the teeth separate, cross the backlash and strike the
-            // other flank (docs/model.md §15.3): the averaged model runs resolved there and
-            // between its linear stretches (journals 1.8e-3 of the speed, 1e-3 of the forces).
-            let (speed_tol, force_tol) = if name.starts_with("reversal") {
-                (5e-3, 5e-3)
-            } else {
-                (2e-3, 5e-3)
-            };
+            // other flank (docs/model.md §15.3): the averaged model runs resolved there.
+            let (speed_tol, force_tol) = (2e-3, 5e-3);
             assert!(worst_speed < speed_tol, "{name}: speed {worst_speed}");
             assert!(
                 worst_force < force_tol,
