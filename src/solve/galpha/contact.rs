@@ -365,10 +365,7 @@ impl GeneralizedAlpha {
     /// Woodbury update, and the other flanks of the meshes on them.
     pub(super) fn advance_in_contact(&mut self, h: f64, phi1: f64, omega1: f64, scratch: bool) {
         let Alpha {
-            am,
-            af,
-            gamma,
-            beta,
+            af, gamma, beta, ..
         } = self.alpha;
         self.mesh_terms(phi1, omega1);
         let m = self.model.meshes.len();
@@ -380,13 +377,14 @@ impl GeneralizedAlpha {
         let model = &self.model;
         let b = &mut self.buf;
         let c = &mut self.contact;
-        b.dt.copy_from(&self.d);
-        b.dt.axpy(h, &self.v, 1.0);
-        b.dt.axpy(h * h * (0.5 - beta), &self.a, 1.0);
-        b.vt.copy_from(&self.v);
-        b.vt.axpy(h * (1.0 - gamma), &self.a, 1.0);
-        self.paired
-            .subtract_from(&model.force, &b.vt, &b.dt, &mut b.b);
+        predict(
+            b,
+            &self.paired,
+            model,
+            [&self.d, &self.v, &self.a],
+            h,
+            self.alpha,
+        );
         project(&model.meshes, &b.dt, &mut b.wd);
         project(&model.meshes, &b.vt, &mut b.wv);
         for (j, mesh) in model.meshes.iter().enumerate() {
@@ -415,11 +413,7 @@ impl GeneralizedAlpha {
             }
         }
         expand_add(&model.meshes, &b.gj, &mut b.b);
-        b.b *= 1.0 - af;
-        b.b.axpy(-af, &self.f, 1.0);
-        for i in 0..b.b.len() {
-            b.b[i] -= am * model.mass[i] * self.a[i];
-        }
+        weigh(&mut b.b, &self.f, &self.a, &model.mass, self.alpha);
         let fac = if scratch {
             &self.scratch
         } else {

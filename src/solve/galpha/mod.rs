@@ -474,12 +474,7 @@ impl GeneralizedAlpha {
             self.advance_in_contact(h, phi1, omega1, scratch);
             return;
         }
-        let Alpha {
-            am,
-            af,
-            gamma,
-            beta,
-        } = self.alpha;
+        let Alpha { af, beta, .. } = self.alpha;
         self.mesh_terms(phi1, omega1);
         let fac = if scratch {
             &self.scratch
@@ -488,15 +483,15 @@ impl GeneralizedAlpha {
         };
         let model = &self.model;
         let b = &mut self.buf;
-        // Predictors.
-        b.dt.copy_from(&self.d);
-        b.dt.axpy(h, &self.v, 1.0);
-        b.dt.axpy(h * h * (0.5 - beta), &self.a, 1.0);
-        b.vt.copy_from(&self.v);
-        b.vt.axpy(h * (1.0 - gamma), &self.a, 1.0);
         // b = (1−αf)[F − C ṽ − K̄ d̃ + Σ w_j g_j] − αf f − αm M a, g_j holding the mesh terms.
-        self.paired
-            .subtract_from(&model.force, &b.vt, &b.dt, &mut b.b);
+        predict(
+            b,
+            &self.paired,
+            model,
+            [&self.d, &self.v, &self.a],
+            h,
+            self.alpha,
+        );
         project(&model.meshes, &b.dt, &mut b.wd);
         for (j, mesh) in model.meshes.iter().enumerate() {
             let k = mesh.k0 * (1.0 + b.stiff_rel[j]);
@@ -506,11 +501,7 @@ impl GeneralizedAlpha {
             b.sigma[j] = (1.0 - af) * beta * h * h * mesh.k0 * b.stiff_rel[j];
         }
         expand_add(&model.meshes, &b.gj, &mut b.b);
-        b.b *= 1.0 - af;
-        b.b.axpy(-af, &self.f, 1.0);
-        for i in 0..b.b.len() {
-            b.b[i] -= am * model.mass[i] * self.a[i];
-        }
+        weigh(&mut b.b, &self.f, &self.a, &model.mass, self.alpha);
         // Woodbury: (S̄ + W Σ Wᵀ)⁻¹ b = y − Z (I + Σ G)⁻¹ Σ Wᵀ y with y = S̄⁻¹ b.
         mat_vec(&fac.s_inv, b.b.as_slice(), b.y.as_mut_slice());
         project(&model.meshes, &b.y, &mut b.wv);
@@ -594,6 +585,40 @@ impl GeneralizedAlpha {
             b.err[j] = mesh.error_amplitude * (s1 * ce0 + c1 * se0);
             b.err_rate[j] = mesh.error_amplitude * rate * (c1 * ce0 - s1 * se0);
         }
+    }
+}
+
+/// The predictors d̃ = d + h v + h²(½ − β) a, ṽ = v + h(1 − γ) a into `b.dt`, `b.vt`, and
+/// F − C ṽ − K̄ d̃ into `b.b` (the mesh terms are added by the caller).
+fn predict(
+    b: &mut Buffers,
+    paired: &PairedRows,
+    model: &LinearModel,
+    [d, v, a]: [&DVector<f64>; 3],
+    h: f64,
+    alpha: Alpha,
+) {
+    b.dt.copy_from(d);
+    b.dt.axpy(h, v, 1.0);
+    b.dt.axpy(h * h * (0.5 - alpha.beta), a, 1.0);
+    b.vt.copy_from(v);
+    b.vt.axpy(h * (1.0 - alpha.gamma), a, 1.0);
+    paired.subtract_from(&model.force, &b.vt, &b.dt, &mut b.b);
+}
+
+/// rhs ← (1−αf) rhs − αf f − αm M a: the step equation's weighting of the generalized-α
+/// method.
+fn weigh(
+    rhs: &mut DVector<f64>,
+    f: &DVector<f64>,
+    a: &DVector<f64>,
+    mass: &DVector<f64>,
+    alpha: Alpha,
+) {
+    *rhs *= 1.0 - alpha.af;
+    rhs.axpy(-alpha.af, f, 1.0);
+    for i in 0..rhs.len() {
+        rhs[i] -= alpha.am * mass[i] * a[i];
     }
 }
 
