@@ -98,6 +98,11 @@ fn hb_time(sys: &edgt::model::System, block_solver: BlockSolver) -> f64 {
 
 fn main() {
     let gb = Gearbox::reference();
+    // `cargo bench --bench solvers -- losses`: that section alone.
+    if std::env::args().any(|a| a == "losses") {
+        losses(&gb);
+        return;
+    }
     println!(
         "{} logical cores; every figure on one thread; reference gearbox, journal bearings, 1 MW",
         std::thread::available_parallelism()
@@ -148,6 +153,61 @@ fn main() {
     kernels(&gb);
     drivetrain(&gb);
     averaged(&gb);
+    losses(&gb);
+}
+
+/// The cost of the losses acting (docs/model.md §20): free speed at rated under the balancing
+/// load, 0.25 simulated s, both mesh models, lossless (baseline, same run) against lossy; the
+/// median of five runs each, the two interleaved.
+fn losses(gb: &Gearbox) {
+    println!("\nlosses acting, free speed at rated (0.25 simulated s, median of 5, interleaved):");
+    println!(
+        "{:<10} {:>18} {:>18} {:>9} {:>14}",
+        "mesh model", "lossless µs/step", "with losses µs/step", "ratio", "reassemblies"
+    );
+    for mesh_model in [MeshModel::Resolved, MeshModel::Averaged] {
+        let run = |losses: bool| {
+            let config = ModelConfig {
+                losses,
+                ..ModelConfig::default()
+            };
+            let op = OperatingPoint::balanced(gb, &config, 3000.0, 1.0e6);
+            let settings = Settings {
+                speed_mode: SpeedMode::Free,
+                mesh_model,
+                ..Settings::default()
+            };
+            let mut sim = Simulator::new(gb, &config, settings, &op).unwrap();
+            sim.advance(0.01, |_| {}).unwrap();
+            let (steps0, re0) = (sim.steps(), sim.reassemblies());
+            let t = Instant::now();
+            for _ in 0..250 {
+                sim.advance(1e-3, |_| {}).unwrap();
+            }
+            (
+                t.elapsed().as_secs_f64() / (sim.steps() - steps0) as f64,
+                sim.reassemblies() - re0,
+            )
+        };
+        let (mut without, mut with, mut re) = (Vec::new(), Vec::new(), [0; 2]);
+        for _ in 0..5 {
+            let (a, ra) = run(false);
+            let (b, rb) = run(true);
+            without.push(a);
+            with.push(b);
+            re = [ra, rb];
+        }
+        let (lossless, lossy) = (median(without), median(with));
+        println!(
+            "{:<10} {:>18.3} {:>18.3} {:>9.3} {:>7} {:>6}",
+            format!("{mesh_model:?}"),
+            lossless * 1e6,
+            lossy * 1e6,
+            lossy / lossless,
+            re[0],
+            re[1]
+        );
+    }
 }
 
 /// The averaged mesh model against the resolved one: 2 simulated s at rated 3000 r/min in free

@@ -118,6 +118,8 @@ SIGNALS = [
     ("gear", "engine", "gear"),
     ("engine_power", "engine", "power"),
     ("gearbox_output_torque", "gearbox", "output_torque"),
+    ("gearbox_power_loss", "gearbox", "power_loss_total"),
+    ("gearbox_efficiency", "gearbox", "efficiency"),
     ("propeller_torque", "propeller", "torque"),
     ("propeller_power", "propeller", "power"),
     ("thrust", "propeller", "thrust"),

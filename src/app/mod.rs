@@ -11,7 +11,9 @@
 mod bearing;
 mod campbell;
 mod dynamics;
+mod losses;
 mod modes;
+pub use losses::LossReport;
 mod rate;
 mod report;
 mod simulate;
@@ -222,6 +224,7 @@ fn prepare_with(
         gyroscopic: a.gyroscopic || gearbox.model.gyroscopic,
         input_inertia: a.input_inertia,
         output_inertia: a.output_inertia,
+        losses: gearbox.losses().enabled,
     };
     let op = match torques {
         Some((input_torque, load_torque)) => OperatingPoint {
@@ -238,7 +241,7 @@ fn prepare_with(
                         .to_string(),
                 ));
             }
-            OperatingPoint::from_power(&gearbox, speed_rpm, power_kw * 1e3)
+            OperatingPoint::balanced(&gearbox, &config, speed_rpm, power_kw * 1e3)
         }
     };
     let mut system = model::assemble(&gearbox, &config, &op)?;

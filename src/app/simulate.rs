@@ -1,6 +1,7 @@
 //! `simulate`: time integration from the static state, at a held speed or driven by torques
 //! (constant, a schedule, a propeller law), with a Hann-window summary and CSV histories.
 
+use super::LossReport;
 use super::dynamics::{
     MeshSummary, Separation, contact_loss_note, deviations, mesh_summaries, stability, summary_text,
 };
@@ -12,7 +13,7 @@ use crate::model::System;
 use crate::model::assembly::loaded_flank;
 use crate::model::dofs::THETA;
 use crate::model::kinematics;
-use crate::solve::cosim::Stepper;
+use crate::solve::cosim::{PowerMeans, PowerSums, Stepper};
 use crate::solve::drive::{Drive, Schedule};
 use crate::solve::driven::{self, Measured};
 use crate::solve::integrator::{MeshModel, Settings, SimError, Simulator, SpeedMode, StepView};
@@ -98,6 +99,9 @@ pub struct SimulateReport {
     /// Entries of each stage's meshes into contact from free flight inside the backlash over
     /// the run (`differential`, `encased`).
     pub impacts: BTreeMap<String, u64>,
+    /// Mean loss powers and efficiency over the summary window.
+    #[serde(flatten)]
+    pub losses: LossReport,
     /// The planned steps and their size [s], the steps taken and the re-assemblies.
     pub steps: u64,
     pub step_size: f64,
@@ -220,7 +224,13 @@ impl HistoryWriter {
 
 /// What drives the run: the schedule, or constant torques (input: --input-torque or --power at
 /// --speed; load: --load-torque, or balanced, i × input, without a propeller law and 0 with one).
-fn drive(a: &SimulateRequest, power_torque: Option<f64>, ratio: f64) -> Result<Drive, Failure> {
+/// The drive of a run: the schedule, the constant torques (the load by default the one that
+/// holds the start speed, `balancing` of the input torque) and the propeller.
+fn drive(
+    a: &SimulateRequest,
+    power_torque: Option<f64>,
+    balancing: impl Fn(f64) -> f64,
+) -> Result<Drive, Failure> {
     let schedule = a.schedule.as_deref().map(Schedule::load).transpose()?;
     if !(a.propeller.is_finite() && a.propeller >= 0.0) {
         return Err(fail(format!(
@@ -257,10 +267,11 @@ fn drive(a: &SimulateRequest, power_torque: Option<f64>, ratio: f64) -> Result<D
             ));
         }
     };
+    // Without a propeller: the load that holds the start speed (the losses included).
     let balanced = if a.propeller != 0.0 {
         0.0
     } else {
-        ratio * input
+        balancing(input)
     };
     Ok(Drive {
         schedule,
@@ -361,7 +372,10 @@ fn set_up(a: &SimulateRequest) -> Result<SetUp, Failure> {
     let power_torque = (input_speed != 0.0)
         .then(|| kinematics::input_torque(p0.power_kw * 1e3, input_speed))
         .filter(|t| t.is_finite());
-    let drive = drive(a, power_torque, ratio)?;
+    let balancing = |input: f64| {
+        crate::model::OperatingPoint::balancing_load(&p0.gearbox, &p0.config, input_speed, input)
+    };
+    let drive = drive(a, power_torque, balancing)?;
     let ([td0, tl0], _) = drive.base(0.0);
     let p = prepare_at(
         &a.design,
@@ -441,6 +455,8 @@ struct Run {
     steps: u64,
     h: f64,
     history: Option<History>,
+    /// Mean powers over the summary window.
+    powers: Option<PowerMeans>,
 }
 
 fn run(
@@ -480,7 +496,11 @@ fn run(
     let start = std::time::Instant::now();
     let mut stepper = Stepper::new(sim);
     let mut progress = progress.map(|report| Reporter::new(report, a.duration));
+    let mut powers = PowerSums::from(set_up.settle);
     let result = driven::run_while(&mut stepper, &set_up.drive, a.duration, window, |v| {
+        if v.time > set_up.settle {
+            powers.add(v);
+        }
         if let Some(c) = history.as_mut()
             && let Err(e) = c.row(v)
         {
@@ -528,6 +548,7 @@ fn run(
         steps,
         h,
         history,
+        powers: powers.mean(),
     })
 }
 
@@ -563,6 +584,7 @@ fn report(
         steps,
         h,
         history,
+        powers,
     } = run;
     let def = a.deviation;
     if let Err(SimError::Diverged { time }) = result {
@@ -645,6 +667,8 @@ fn report(
         a.duration / seconds
     )
     .unwrap();
+    let losses = LossReport::of_means(&powers.unwrap_or_default());
+    writeln!(text, "{} (means over the summary window)", losses.line()).unwrap();
     let summary = SimulateReport {
         stable: true,
         meshes: mesh_summaries(&stats),
@@ -658,6 +682,7 @@ fn report(
             }
             by_stage
         },
+        losses,
         steps,
         step_size: h,
         steps_taken: sim.steps(),

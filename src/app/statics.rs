@@ -40,8 +40,11 @@ pub struct StaticsReport {
     /// Values the model derived instead of reading them.
     pub derived: Vec<DerivedValue>,
     pub geometry: Vec<StageGeometry>,
-    /// Planet and carrier bearings [W] (post-processed, not in the lossless power flow).
+    /// Planet and carrier bearings' films at their static loads [W] (the films carrying them).
     pub bearing_friction_power_total: f64,
+    /// The losses acting on the power flow at the operating point.
+    #[serde(flatten)]
+    pub losses: super::LossReport,
     pub operating_point: OperatingPointReport,
     pub notes: Vec<String>,
 }
@@ -389,11 +392,13 @@ pub fn statics_report(args: &StaticsRequest) -> Result<(StaticsReport, String), 
     if !carried.is_empty() || carrier.is_some() {
         writeln!(
             text,
-            "bearing friction power, total (planet and carrier bearings; post-processed, not in the lossless power flow): {} W",
+            "bearing friction power, total (planet and carrier bearings, at the films that carry the static loads): {} W",
             fixed(friction_total, 1)
         )
         .unwrap();
     }
+    let losses = super::LossReport::at(s);
+    writeln!(text, "{}", losses.line()).unwrap();
     let derived: Vec<DerivedValue> = p
         .gearbox
         .derived
@@ -448,6 +453,7 @@ pub fn statics_report(args: &StaticsRequest) -> Result<(StaticsReport, String), 
             })
             .collect(),
         bearing_friction_power_total: friction_total,
+        losses,
         operating_point: operating_point(&p),
         notes,
     };

@@ -48,6 +48,9 @@ pub struct SteadyReport {
     /// The retained orders (P, Q).
     pub harmonics: [usize; 2],
     pub contact_loss: bool,
+    /// The losses acting on the power flow at the operating point.
+    #[serde(flatten)]
+    pub losses: super::LossReport,
     /// K_γ: max/mean of the time-mean planet mesh forces.
     pub load_sharing_factor: PerStage<f64>,
     pub stress_edition: String,
@@ -250,6 +253,8 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
     }
     let mut text = summary_text(&stats, def);
     text.push_str(&stress_text(&meshes));
+    let losses = super::LossReport::at(sys);
+    writeln!(text, "{}", losses.line()).unwrap();
     writeln!(
         text,
         "load-sharing factor K_gamma (max/mean of the time-mean planet mesh forces): differential {:.6}, encased {:.6}",
@@ -273,6 +278,7 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         deviation: def.as_str(),
         harmonics: [orders.p, orders.q],
         contact_loss: loss,
+        losses,
         load_sharing_factor: PerStage::of(k_gamma),
         stress_edition: stress_edition(),
         bearings,

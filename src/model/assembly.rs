@@ -415,13 +415,30 @@ pub fn assemble(
     parts.force[layout.carrier + THETA] -= op.load_torque;
 
     let rigid_body = rigid_body_vector(gb, &layout, &g1);
+    let geometry = [g1, g2];
+    let losses = config.losses.then(|| {
+        super::losses::loss_model(
+            gb,
+            &super::losses::LossInputs {
+                layout: &layout,
+                geometry: &geometry,
+                speeds: &speeds,
+                rigid_body: &rigid_body,
+                planet_bearings: &parts.planet_bearings,
+                input_torque: op.input_torque,
+            },
+        )
+    });
+    if let Some(l) = &losses {
+        parts.force += l.force(n, omega, op.input_torque);
+    }
     Ok(System {
         layout,
         config: *config,
         operating_point: *op,
         speeds,
         ratios,
-        geometry: [g1, g2],
+        geometry,
         mass: bld.mass,
         damping: bld.damping,
         gyroscopic: bld.gyroscopic,
@@ -440,6 +457,7 @@ pub fn assemble(
         rigid_body,
         static_mesh_force: [fs1, fs2],
         notes: parts.notes,
+        losses,
     })
 }
 

@@ -246,11 +246,16 @@ pub struct StaticFilms {
 /// The films of every planet bearing of `sys` at its static load (the assembly's static
 /// bearing load), for the commands that report notes.
 pub fn static_films(gb: &super::Gearbox, sys: &super::System) -> StaticFilms {
-    let loads: Vec<f64> = sys
-        .planet_bearings
-        .iter()
-        .map(|b| b.static_load.norm())
-        .collect();
+    // The static solution's bearing forces (those of `edgt static`: with the losses, the planets'
+    // two meshes differ by their loss torque); the assembly's nominal loads if it fails.
+    let loads: Vec<f64> = match super::statics::solve(sys) {
+        Ok(sol) => sol.bearings.iter().map(|b| b.force.norm()).collect(),
+        Err(_) => sys
+            .planet_bearings
+            .iter()
+            .map(|b| b.static_load.norm())
+            .collect(),
+    };
     let mut out = StaticFilms {
         min_film_thickness: None,
         warnings: vec![],

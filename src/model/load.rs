@@ -381,8 +381,8 @@ mod tests {
         for path in settable() {
             assert!(dotted.contains(&path.dotted()), "{path}");
         }
-        // name, rating 2, material 2, model 9, two stages of 22 + 4 (sun) + 3 (planet) + 4
-        // (ring) + 6 (bearing), carrier 2 + 6, couplings 6 + 4 × 2.
-        assert_eq!(dotted.len(), 1 + 2 + 2 + 9 + 2 * 39 + 8 + 14);
+        // name, rating 2, material 2, losses 5, model 9, two stages of 22 + 4 (sun) + 3
+        // (planet) + 4 (ring) + 6 (bearing), carrier 2 + 6, couplings 6 + 4 × 2.
+        assert_eq!(dotted.len(), 1 + 2 + 2 + 5 + 9 + 2 * 39 + 8 + 14);
     }
 }

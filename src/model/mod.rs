@@ -12,6 +12,7 @@ pub mod dofs;
 pub mod film;
 pub mod kinematics;
 pub mod load;
+pub mod losses;
 pub mod mesh_stiffness;
 pub mod modes;
 pub mod params;

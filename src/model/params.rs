@@ -544,6 +544,50 @@ declare_table! {
 }
 
 declare_table! {
+    /// The gearbox's losses (docs/model.md §20): mesh friction (ISO/TR 14179-2: Ohlendorf's
+    /// tooth loss factor, Schlenk's mean coefficient of friction), the planet- and carrier-bearing
+    /// film friction, and an optional no-load loss, all acting on the dynamics.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Losses, paths LossesPaths {
+        /// Losses act on the power flow (false: the lossless linear model of the paper).
+        #[serde(default = "default_losses_enabled")]
+        enabled: bool => defaulted(Kind::Flag),
+        /// Dynamic viscosity of the oil at the tooth contacts [Pa·s] (default: the differential
+        /// planet bearings' viscosity).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        oil_viscosity: Option<f64> => optional(closed(VISCOSITY, "a dynamic viscosity in Pa·s", "0.04")),
+        /// Arithmetic mean roughness of the flanks Ra = (Ra1 + Ra2)/2 [m] (0.5 µm: ground teeth).
+        #[serde(default = "default_flank_roughness")]
+        flank_roughness: f64 => defaulted(Kind::Number {
+            lo: Bound::Exclusive(0.0),
+            hi: Bound::Inclusive(1.0e-5),
+            unit: "m",
+            words: "a mean flank roughness Ra in metres",
+            example: "5.0e-7",
+        }),
+        /// Lubricant factor X_L of Schlenk's coefficient of friction [-] (1.0: mineral oil).
+        #[serde(default = "default_lubricant_factor")]
+        lubricant_factor: f64 => defaulted(Kind::Number {
+            lo: Bound::Exclusive(0.0),
+            hi: Bound::Inclusive(2.0),
+            unit: "",
+            words: "a lubricant factor X_L (1.0 mineral oil, about 0.8 polyalphaolefin)",
+            example: "1.0",
+        }),
+        /// No-load (churning, windage) loss at the rated input speed [W], growing with the
+        /// square of the speed (0: none).
+        #[serde(default)]
+        no_load_power: f64 => defaulted(Kind::Number {
+            lo: Bound::Inclusive(0.0),
+            hi: Bound::Inclusive(MAX_RATED_POWER),
+            unit: "W",
+            words: "a no-load power loss at the rated speed in watts",
+            example: "2.0e3",
+        }),
+    }
+}
+
+declare_table! {
     /// The whole gearbox parameter set.
     #[derive(Debug, Clone, PartialEq)]
     pub struct Gearbox, paths GearboxPaths {
@@ -558,6 +602,9 @@ declare_table! {
         /// Allowable stresses of the gear material: with them `steady` reports safety factors.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         material: Option<Material> => optional_table(Material, MaterialPaths),
+        /// Losses acting on the power flow; absent: every loss with its default.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        losses: Option<Losses> => optional_table(Losses, LossesPaths),
         model: ModelOptions => table(ModelPaths),
         differential: StageParams => table(StagePaths),
         encased: StageParams => table(StagePaths),
@@ -600,12 +647,49 @@ impl Gearbox {
     pub fn rating(&self) -> Rating {
         self.rating.unwrap_or_default()
     }
+
+    /// The loss data (every default when the file has no `[losses]`).
+    pub fn losses(&self) -> Losses {
+        self.losses.unwrap_or_default()
+    }
+
+    /// Dynamic viscosity of the oil at the tooth contacts [Pa·s].
+    pub fn mesh_oil_viscosity(&self) -> f64 {
+        self.losses()
+            .oil_viscosity
+            .unwrap_or(self.differential.planet_bearing.viscosity)
+    }
 }
 
 impl ToothCoupling {
     /// Torsional stiffness κ = k_t·R² [N·m/rad].
     pub fn torsional_stiffness(&self) -> f64 {
         self.tangential_stiffness * self.radius * self.radius
+    }
+}
+
+fn default_losses_enabled() -> bool {
+    true
+}
+
+fn default_flank_roughness() -> f64 {
+    Losses::default().flank_roughness
+}
+
+fn default_lubricant_factor() -> f64 {
+    Losses::default().lubricant_factor
+}
+
+impl Default for Losses {
+    /// Every loss on, ground teeth in mineral oil, no no-load loss.
+    fn default() -> Losses {
+        Losses {
+            enabled: true,
+            oil_viscosity: None,
+            flank_roughness: 5.0e-7,
+            lubricant_factor: 1.0,
+            no_load_power: 0.0,
+        }
     }
 }
 

@@ -140,7 +140,7 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
         q,
         meshes,
         bearings,
-        output_torque: pin_torque + sleeve_torque,
+        output_torque: pin_torque + sleeve_torque + sys.loss_torque_on_carrier(),
         pin_torque,
         sleeve_torque,
         constraint_torque,

@@ -7,6 +7,7 @@
 
 use super::dofs::{Layout, THETA};
 use super::kinematics::{self, Ratios, Speeds, StageGeometry};
+use super::losses::LossModel;
 use super::mesh_stiffness::StiffnessSeries;
 use super::params::Gearbox;
 use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
@@ -35,6 +36,9 @@ pub struct ModelConfig {
     /// Shaft-line inertia on the output shaft (propeller with entrained water, shafting)
     /// [kg·m²], attached rigidly to the torsion of the carrier H.
     pub output_inertia: f64,
+    /// The gearbox's losses act on the dynamics (`model::losses`; the applications take
+    /// `[losses] enabled` of the file). Off by default: the lossless linear model of the paper.
+    pub losses: bool,
 }
 
 impl Default for ModelConfig {
@@ -45,6 +49,20 @@ impl Default for ModelConfig {
             gyroscopic: false,
             input_inertia: 0.0,
             output_inertia: 0.0,
+            losses: false,
+        }
+    }
+}
+
+impl ModelConfig {
+    /// The configuration the applications start from: the file's planet support, gyroscopic
+    /// switch and losses, journal-bearing carrier, no shaft-line inertias.
+    pub fn of(gb: &Gearbox) -> ModelConfig {
+        ModelConfig {
+            planet_support: gb.model.planet_support,
+            gyroscopic: gb.model.gyroscopic,
+            losses: gb.losses().enabled,
+            ..ModelConfig::default()
         }
     }
 }
@@ -71,6 +89,43 @@ impl OperatingPoint {
             input_torque,
             load_torque: Ratios::new(gb).overall * input_torque,
         }
+    }
+
+    /// Constant power P [W] at input speed n [r/min], the load torque balancing the input
+    /// torque less the losses where `config` has them (T_L = i·T_D − T_loss, referred to the
+    /// carrier): the operating point of steady running.
+    pub fn balanced(
+        gb: &Gearbox,
+        config: &ModelConfig,
+        speed_rpm: f64,
+        power: f64,
+    ) -> OperatingPoint {
+        let mut op = OperatingPoint::from_power(gb, speed_rpm, power);
+        op.load_torque =
+            OperatingPoint::balancing_load(gb, config, op.input_speed, op.input_torque);
+        op
+    }
+
+    /// The load torque that holds the speed at input speed ω and input torque T_D: i·T_D less
+    /// the losses referred to the carrier where `config` has them.
+    pub fn balancing_load(
+        gb: &Gearbox,
+        config: &ModelConfig,
+        input_speed: f64,
+        input_torque: f64,
+    ) -> f64 {
+        let mut op = OperatingPoint {
+            input_speed,
+            input_torque,
+            load_torque: Ratios::new(gb).overall * input_torque,
+        };
+        if config.losses
+            && let Ok(sys) = super::assemble(gb, config, &op)
+            && let Some(losses) = &sys.losses
+        {
+            op.load_torque -= losses.carrier_torque(sys.speeds.carrier, input_torque);
+        }
+        op.load_torque
     }
 }
 
@@ -308,6 +363,9 @@ pub struct System {
     pub static_mesh_force: [f64; 2],
     /// Messages about model limits met at this operating point (e.g. the low-speed hold).
     pub notes: Vec<String>,
+    /// The loss torques (None: the lossless model); their force at the operating point is in
+    /// `force`.
+    pub losses: Option<LossModel>,
 }
 
 /// The loaded flank for an input torque: +1 drive (forward), −1 coast (negative torque).
@@ -357,8 +415,23 @@ impl System {
         pb.k * (delta - pb.pin_error) + pb.d * delta_rate
     }
 
-    /// Torque delivered into the carrier H [N·m]: the differential planet pins, r_c·Σ F_η, plus
-    /// the f2–H sleeve, κ(θ_f2 − θ_H) + c(θ̇_f2 − θ̇_H) (statics: `StaticSolution::output_torque`).
+    /// The losses' torque on the carrier H at the assembled point [N·m]: the differential
+    /// planets' friction reacted on it, less the carrier bearing's drag (0 without losses).
+    pub fn loss_torque_on_carrier(&self) -> f64 {
+        self.losses.as_ref().map_or(0.0, |l| {
+            let op = &self.operating_point;
+            l.force_on(
+                self.layout.carrier + THETA,
+                self.speeds.carrier,
+                op.input_torque,
+            )
+        })
+    }
+
+    /// Torque the train delivers to the output shaft through the carrier H [N·m]: the
+    /// differential planet pins, r_c·Σ F_η, plus the f2–H sleeve, κ(θ_f2 − θ_H) + c(θ̇_f2 −
+    /// θ̇_H), plus the losses' torque on H (`loss_torque_on_carrier`, at the assembled point;
+    /// statics: `StaticSolution::output_torque`). In steady running, the load torque.
     pub fn output_torque(&self, q: &[f64], rate: &[f64]) -> f64 {
         let r_c = self.geometry[0].centre_distance;
         let pins: f64 = (0..self.planet_bearings.len())
@@ -368,6 +441,7 @@ impl System {
         let sleeve = self.coupling("f2-H");
         pins + sleeve.stiffness * (q[sleeve.a] - q[sleeve.b])
             + sleeve.damping * (rate[sleeve.a] - rate[sleeve.b])
+            + self.loss_torque_on_carrier()
     }
 
     /// Input (sun s1) and output (carrier H) speeds [rad/s]: the rigid rotation at carrier speed
@@ -397,22 +471,27 @@ impl System {
         normal_deflection * m.flank / m.cos_base_helix
     }
 
-    /// Load sharing of a stage: max |F| over its meshes / |mean F|, 0 without load.
+    /// Load sharing of a stage: max |F| over the planets / |mean F|, for its sun and its ring
+    /// meshes apart, the larger of the two; 0 without load. (Apart: with the losses a planet's
+    /// two meshes differ by its loss torque, which is not unequal sharing.)
     pub fn load_sharing(&self, forces: &[f64], stage: StageId) -> f64 {
-        let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
-        for (m, f) in self.meshes.iter().zip(forces) {
-            if m.stage == stage {
-                sum += f;
-                max = max.max(f.abs());
-                n += 1.0;
+        let mut worst = 0.0_f64;
+        for kind in [MeshKind::External, MeshKind::Internal] {
+            let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
+            for (m, f) in self.meshes.iter().zip(forces) {
+                if m.stage == stage && m.kind == kind {
+                    sum += f;
+                    max = max.max(f.abs());
+                    n += 1.0;
+                }
             }
+            let mean = sum / n;
+            if !(mean != 0.0 && mean.is_finite()) {
+                return 0.0;
+            }
+            worst = worst.max(max / mean.abs());
         }
-        let mean = sum / n;
-        if mean != 0.0 && mean.is_finite() {
-            max / mean.abs()
-        } else {
-            0.0
-        }
+        worst
     }
 
     /// Total rotational inertia of the rigid-body rotation referred to the carrier, J = rᵀMr
@@ -445,5 +524,6 @@ Normal mesh force F_n,j = k_j(t) delta_j + damping_j delta_j', k_j(t) = k0_j (1 
 mesh force F_j = flank_j * cos_base_helix_j * F_n,j (flank = +1, the drive flank loaded, for the positive input torque of \
 this export; -1 marks the coast flank of a negative torque, whose w and phases are those of the mirrored sense). Generalized force of the meshes on q: -sum_j F_n,j w_j, so the error excitation is \
 F_e(t) = -sum_j w_j (k_j(t) e_j(t) + damping_j e_j'(t)). F = static generalized forces (input torque on s1.theta, minus load \
-torque on H.theta, centrifugal force on each differential planet zeta). The rigid-body vector r (K r = 0) is exported; \
+torque on H.theta, centrifugal force on each differential planet zeta, and the loss torques: on each planet theta \
+against its carrier, on H.theta and, with a no-load loss, on s1.theta; zero with losses.enabled = false). The rigid-body vector r (K r = 0) is exported; \
 remove it (e.g. project onto the M-orthogonal complement of r) for statics, modes and steady states.";

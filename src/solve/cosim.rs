@@ -13,6 +13,7 @@
 
 use super::envelope::MeshEnvelope;
 use super::integrator::{SimError, Simulator, StepView};
+use crate::model::StageId;
 use crate::model::assembly::loaded_flank;
 use crate::solve::galpha::Contact;
 use nalgebra::DVector;
@@ -27,6 +28,87 @@ pub struct StepRecord {
     pub force_max: Vec<f64>,
     pub force_min: Vec<f64>,
     pub contact_loss: bool,
+    /// The time means of the powers over the step's internal steps; None before the first.
+    pub powers: Option<PowerMeans>,
+}
+
+/// Time-mean powers over a communication step [W]: the shafts' (input torque × input speed,
+/// load torque × output speed) and the losses.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, postcard_schema::Schema,
+)]
+pub struct PowerMeans {
+    pub input: f64,
+    pub output: f64,
+    /// Loss of the differential stage, the encased stage, and every loss.
+    pub loss_stages: [f64; 2],
+    pub loss_total: f64,
+}
+
+/// Time-weighted sums of the powers over internal steps (rectangles ending at each step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PowerSums {
+    energy: PowerMeans,
+    span: f64,
+    previous: f64,
+}
+
+impl PowerSums {
+    /// Sums from time `start` on.
+    pub fn from(start: f64) -> PowerSums {
+        PowerSums {
+            energy: PowerMeans::default(),
+            span: 0.0,
+            previous: start,
+        }
+    }
+
+    /// Adds the internal step that ends at `view.time` (steps ending before the start only move
+    /// the start).
+    pub fn add(&mut self, view: &StepView) {
+        let w = view.time - self.previous;
+        if w <= 0.0 {
+            return;
+        }
+        self.previous = view.time;
+        let [input_speed, output_speed] = view
+            .system
+            .shaft_speeds(view.carrier_speed, view.velocity.as_slice());
+        let e = &mut self.energy;
+        e.input += w * view.input_torque * input_speed;
+        e.output += w * view.load_torque * output_speed;
+        for (x, s) in e.loss_stages.iter_mut().zip(StageId::ALL) {
+            *x += w * view.losses.stage(s);
+        }
+        e.loss_total += w * view.losses.total();
+        self.span += w;
+    }
+
+    /// The means; None before any step.
+    pub fn mean(&self) -> Option<PowerMeans> {
+        (self.span > 0.0).then(|| {
+            let e = &self.energy;
+            PowerMeans {
+                input: e.input / self.span,
+                output: e.output / self.span,
+                loss_stages: e.loss_stages.map(|x| x / self.span),
+                loss_total: e.loss_total / self.span,
+            }
+        })
+    }
+}
+
+impl PowerMeans {
+    /// Output over input power where the power flows in, input over output where it flows
+    /// back: 1 − P_loss / max(|P_in|, |P_out|) in [0, 1]; 0 with no power through.
+    pub fn efficiency(&self) -> f64 {
+        let through = self.input.abs().max(self.output.abs());
+        if through > 0.0 {
+            (1.0 - self.loss_total / through).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
 }
 
 impl StepRecord {
@@ -37,6 +119,7 @@ impl StepRecord {
             force_max: forces.to_vec(),
             force_min: forces.to_vec(),
             contact_loss: false,
+            powers: None,
         }
     }
 }
@@ -199,8 +282,10 @@ impl Stepper {
         record.force_max.resize(meshes, f64::NEG_INFINITY);
         record.force_min.resize(meshes, f64::INFINITY);
         record.contact_loss = false;
+        let mut powers = PowerSums::from(sim_start);
         let result = sim.advance_while(h, |view| {
             let go_on = observe(view);
+            powers.add(view);
             let flank = loaded_flank(view.input_torque);
             for (j, &f) in view.mesh_forces.iter().enumerate() {
                 // The averaged model's mean force plus the steady state's excursions.
@@ -239,6 +324,7 @@ impl Stepper {
                 self.angle_increments[1] / elapsed,
             ]);
         }
+        self.record.powers = powers.mean();
         if self.record.force_max.iter().any(|f| !f.is_finite()) {
             self.record.force_max.copy_from_slice(end_forces);
             self.record.force_min.copy_from_slice(end_forces);

@@ -341,9 +341,10 @@ fn solve_inner(
     let config = ModelConfig {
         planet_support: c.bearing.support(),
         gyroscopic: gb.model.gyroscopic,
+        losses: gb.losses().enabled,
         ..ModelConfig::default()
     };
-    let op = OperatingPoint::from_power(gb, speed_rpm, c.power.unwrap_or(study.power));
+    let op = OperatingPoint::balanced(gb, &config, speed_rpm, c.power.unwrap_or(study.power));
     let sys = assemble(gb, &config, &op).map_err(failed)?;
     result.notes = sys.notes.clone();
     // The planet bearings' film warnings at the static loads (thin film, high ε, high specific load).

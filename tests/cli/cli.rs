@@ -58,13 +58,39 @@ fn bearing_dimensional_is_consistent() {
     assert!((f(&j["K"][1][0]) - scale * f(&jd["K"][1][0])).abs() < 1e-9 * scale * 10.0);
 }
 
-/// Every static mesh force equals T/(N r_b) of its stage; output torque = i × input torque.
+/// Lossless: every static mesh force equals T/(N r_b) of its stage; output torque = i × input
+/// torque. With the losses (the default): the output torque is the load torque that balances
+/// the input torque less the losses, (i·T_D − T_out)·Ω = P_loss, and the efficiency is the
+/// output over the input power.
 #[test]
 fn static_contract() {
     let (code, j, _) = edgt(&["static", "--speed", "3000", "--power", "1000", "--json"]);
     assert_eq!(code, 0, "{j}");
     let ratio = f(&j["ratio"]);
     let tin = f(&j["input_torque"]);
+    let omega_in = 3000.0 * std::f64::consts::PI / 30.0;
+    let loss = f(&j["power_loss_total"]);
+    let tout = f(&j["output_torque"]);
+    assert!((tout - f(&j["load_torque"])).abs() < 1e-6 * tout);
+    assert!(((ratio * tin - tout) * omega_in / ratio - loss).abs() < 1e-6 * loss);
+    assert!((f(&j["efficiency"]) - (1.0 - loss / 1.0e6)).abs() < 1e-12);
+    assert!(
+        (f(&j["power_loss_differential"]) + f(&j["power_loss_encased"]) - loss).abs() < 0.05 * loss,
+        "the carrier bearing is the rest"
+    );
+    let (code, j, _) = edgt(&[
+        "static",
+        "--speed",
+        "3000",
+        "--power",
+        "1000",
+        "--set",
+        "losses.enabled=false",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{j}");
+    assert_eq!(f(&j["power_loss_total"]), 0.0);
+    assert_eq!(f(&j["efficiency"]), 1.0);
     assert!((tin - 1.0e6 / (3000.0 * std::f64::consts::PI / 30.0)).abs() < 1e-6);
     assert!((f(&j["output_torque"]) - ratio * tin).abs() < 1e-9 * ratio * tin);
     let meshes = j["meshes"].as_array().unwrap();
@@ -112,7 +138,16 @@ fn modes_contract() {
 /// cos_base_helix) gives back T/(N r_b) on every mesh: the export is complete.
 #[test]
 fn matrices_are_self_contained() {
-    let (code, j, _) = edgt(&["matrices", "--speed", "2000", "--json"]);
+    // Lossless: with the losses the planets' two meshes differ by their loss torque (a test of
+    // its own in tests/model/losses.rs) and the static force is not T/(N r_b).
+    let (code, j, _) = edgt(&[
+        "matrices",
+        "--speed",
+        "2000",
+        "--set",
+        "losses.enabled=false",
+        "--json",
+    ]);
     assert_eq!(code, 0);
     let n = j["dof"].as_u64().unwrap() as usize;
     let m = |key: &str| nalgebra::DMatrix::from_fn(n, n, |r, c| f(&j[key][r][c]));

@@ -163,6 +163,9 @@ fn simulate_runs_up_from_rest_and_coasts_down() {
         &k,
         "--duration",
         "0.6",
+        // The closed form K·ω² = i·T_D is the lossless equilibrium.
+        "--set",
+        "losses.enabled=false",
         "--json",
     ]);
     assert_eq!(code, 0, "{stderr}");
@@ -200,6 +203,30 @@ fn simulate_runs_up_from_rest_and_coasts_down() {
     let omega0 = 3000.0 * std::f64::consts::PI / 30.0 / (1.0 + 2.6 * (1.0 + 106.0 / 44.0));
     let k: f64 = k.parse().unwrap();
     let expected = 3000.0 / (1.0 + k * omega0 * 0.5 / j_train);
+    // With the losses (the default) the train coasts down faster than the closed form;
+    // without them it follows it.
+    let lossy = j["final_input_speed_rpm"].as_f64().unwrap();
+    assert!(
+        lossy < 0.99 * expected,
+        "{lossy} r/min, lossless {expected}"
+    );
+    let (code, j, stderr) = edgt(&[
+        "simulate",
+        "--speed",
+        "3000",
+        "--speed-mode",
+        "free",
+        "--input-torque",
+        "0",
+        "--propeller",
+        &k.to_string(),
+        "--duration",
+        "0.5",
+        "--set",
+        "losses.enabled=false",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
     let end = j["final_input_speed_rpm"].as_f64().unwrap();
     assert!(
         (end / expected - 1.0).abs() < 5e-3,

@@ -25,10 +25,13 @@ fn free_start(inst: &mut InstanceCS, input_torque: f64) {
 
 /// From rest (initial_speed = 0) the train runs up; with the torque reversed it stops and runs
 /// astern — every step fmi2OK. The step-mean speeds are the angle increments over the step,
-/// and the mean speeds keep the ratio once the wind-up has settled.
+/// and the mean speeds keep the ratio once the wind-up has settled. Lossless (`losses` = 0), so
+/// that J Ω' = i T_D is the closed form (the losses' energy balance through the same manoeuvre
+/// is tests/model/losses.rs).
 #[test]
 fn from_rest_through_a_stop_to_astern() {
     let mut inst = new_instance("reversal");
+    inst.set_integer(&[vr("losses")], &[0]).unwrap();
     let rated =
         edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
     free_start(&mut inst, rated);
@@ -136,6 +139,9 @@ fn per_step_extremes_and_static_forces() {
 #[test]
 fn rattle_at_zero_torque_is_contact_loss() {
     let mut inst = new_instance("rattle");
+    // Lossless: the rattle of the error alone (with the losses the films' drag needs a driving
+    // torque at zero torque and leans the teeth on the flank that gives it).
+    inst.set_integer(&[vr("losses")], &[0]).unwrap();
     set(&mut inst, "input_torque", 0.0).unwrap();
     set(&mut inst, "load_torque", 0.0).unwrap();
     init(&mut inst);

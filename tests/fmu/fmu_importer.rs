@@ -39,6 +39,8 @@ struct Reference {
     /// Σ w and Σ w F_j since the statistics start: the time-mean forces behind K_γ.
     weight: f64,
     sums: Vec<f64>,
+    /// Step means of the powers: input, output, the two stages' losses, every loss [W].
+    powers: Option<[f64; 5]>,
 }
 
 impl Reference {
@@ -69,6 +71,7 @@ impl Reference {
             origin: [0.0; 2],
             weight: 0.0,
             sums: vec![0.0; meshes],
+            powers: None,
         };
         reference.origin = reference.angles();
         reference
@@ -92,8 +95,24 @@ impl Reference {
         let (weight, sums) = (&mut self.weight, &mut self.sums);
         let m = self.max.len();
         let (mut max, mut min) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
+        let (mut energy, mut last) = ([0.0; 5], self.sim.time());
         self.sim
             .advance(h, |v| {
+                let w = v.time - last;
+                last = v.time;
+                let [wi, wo] = v
+                    .system
+                    .shaft_speeds(v.carrier_speed, v.velocity.as_slice());
+                let p = &v.losses;
+                for (e, x) in energy.iter_mut().zip([
+                    v.input_torque * wi,
+                    v.load_torque * wo,
+                    p.meshes[0] + p.planet_bearings[0],
+                    p.meshes[1] + p.planet_bearings[1],
+                    p.total(),
+                ]) {
+                    *e += w * x;
+                }
                 if v.time >= start {
                     let w = v.time - *previous;
                     acc.add(v.mesh_forces, w);
@@ -111,6 +130,7 @@ impl Reference {
             .unwrap();
         let after = self.angles();
         self.mean_speeds = Some([(after[0] - before[0]) / h, (after[1] - before[1]) / h]);
+        self.powers = Some(energy.map(|e| e / h));
         (self.max, self.min) = (max, min);
     }
 
@@ -134,6 +154,29 @@ impl Reference {
             &sys.geometry[0],
             &sys.geometry[1],
             input_torque,
+        );
+        // The losses, step means (before a step: the present state's).
+        let [p_in, p_out, stage1, stage2, total] = self.powers.unwrap_or_else(|| {
+            let p = sim.loss_powers();
+            [
+                input_torque * input_speed,
+                sim.load_torque() * output_speed,
+                p.meshes[0] + p.planet_bearings[0],
+                p.meshes[1] + p.planet_bearings[1],
+                p.total(),
+            ]
+        });
+        o.insert("power_loss_differential".into(), stage1);
+        o.insert("power_loss_encased".into(), stage2);
+        o.insert("power_loss_total".into(), total);
+        let through = p_in.abs().max(p_out.abs());
+        o.insert(
+            "efficiency".into(),
+            if through > 0.0 {
+                (1.0 - total / through).clamp(0.0, 1.0)
+            } else {
+                0.0
+            },
         );
         o.insert("static_mesh_force_differential".into(), fs1);
         o.insert("static_mesh_force_encased".into(), fs2);
@@ -183,7 +226,12 @@ impl Reference {
             }
         }
         let c = sys.coupling("f2-H");
-        let torque = pins + c.stiffness * (d[c.a] - d[c.b]) + c.damping * (v[c.a] - v[c.b]);
+        // Plus the losses' torque on H: the differential planets' friction reacted on it, less
+        // the carrier bearing's drag (docs/model.md §20).
+        let torque = pins
+            + c.stiffness * (d[c.a] - d[c.b])
+            + c.damping * (v[c.a] - v[c.b])
+            + sys.loss_torque_on_carrier();
         o.insert("output_torque".into(), torque);
         // The carrier bearing's film at its instantaneous force K Δ + D Δ̇ (housing-fixed bush,
         // journal at the carrier speed; unloaded: the concentric film's Petroff friction).
@@ -219,31 +267,47 @@ impl Reference {
                 sim.mesh_deflections()[j] * m.flank / m.cos_base_helix,
             );
         }
+        // max |x| / |mean x| over the planets, sun and ring meshes apart, the larger (with the
+        // losses a planet's two meshes differ by its loss torque).
+        let ratio_of = |values: &[(edgt::model::MeshKind, f64)]| {
+            let mut worst = 0.0_f64;
+            for kind in [
+                edgt::model::MeshKind::External,
+                edgt::model::MeshKind::Internal,
+            ] {
+                let x: Vec<f64> = values
+                    .iter()
+                    .filter(|(k, _)| *k == kind)
+                    .map(|(_, x)| *x)
+                    .collect();
+                let mean = x.iter().sum::<f64>() / x.len() as f64;
+                let max = x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+                worst = worst.max(max / mean.abs());
+            }
+            worst
+        };
         for stage in [StageId::Differential, StageId::Encased] {
-            let f: Vec<f64> = sys
+            let f: Vec<_> = sys
                 .meshes
                 .iter()
                 .zip(sim.mesh_forces())
                 .filter(|(m, _)| m.stage == stage)
-                .map(|(_, f)| *f)
+                .map(|(m, f)| (m.kind, *f))
                 .collect();
-            let mean = f.iter().sum::<f64>() / f.len() as f64;
-            let max = f.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
             o.insert(
                 format!("load_sharing_instantaneous_{}", stage.as_str()),
-                max / mean.abs(),
+                ratio_of(&f),
             );
             // K_γ: the largest time-mean force over the mean of the stage's time-mean forces.
-            let means: Vec<f64> = sys
+            let means: Vec<_> = sys
                 .meshes
                 .iter()
                 .zip(&self.sums)
                 .filter(|(m, _)| m.stage == stage)
-                .map(|(_, s)| s / self.weight)
+                .map(|(m, s)| (m.kind, s / self.weight))
                 .collect();
             let factor = if self.weight > 0.0 {
-                let mean = means.iter().sum::<f64>() / means.len() as f64;
-                means.iter().fold(0.0_f64, |a, b| a.max(b.abs())) / mean.abs()
+                ratio_of(&means)
             } else {
                 0.0
             };
@@ -348,7 +412,11 @@ fn start_values_and_static_start() {
     let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
     let omega = 3000.0 * std::f64::consts::PI / 30.0;
     assert!((t_d - 1e6 / omega).abs() < 1e-9 * t_d);
-    assert!((t_l - ratio * t_d).abs() < 1e-9 * t_l);
+    // Balanced: the input torque less the losses referred to the carrier.
+    let balanced =
+        edgt::model::OperatingPoint::balancing_load(&gb, &ModelConfig::of(&gb), omega, t_d);
+    assert!((t_l - balanced).abs() < 1e-9 * t_l);
+    assert!(t_l < 0.99 * ratio * t_d && t_l > 0.95 * ratio * t_d);
     assert!((get(&mut inst, "initial_speed") - omega).abs() < 1e-12 * omega);
     let out_torque = get(&mut inst, "output_torque");
     assert!(
@@ -522,7 +590,7 @@ fn outputs_equal_the_library_simulator() {
     let speed = get(&mut inst, "initial_speed");
     let mut lib = Reference::new(
         &gb,
-        ModelConfig::default(),
+        ModelConfig::of(&gb),
         Settings::default(),
         speed,
         stats_start,
@@ -586,7 +654,7 @@ fn pin_errors_as_parameters_give_the_running_load_sharing_factor() {
     )
     .unwrap();
     let op = edgt::fmi2::gearbox::variables::default_operating_point(&gb);
-    let sys = assemble(&gb, &ModelConfig::default(), &op).unwrap();
+    let sys = assemble(&gb, &ModelConfig::of(&gb), &op).unwrap();
     let expected = statics::solve(&sys).unwrap().load_sharing[1];
     assert!(expected > 1.05, "{expected}");
     let (k_encased, k_differential, instantaneous) = run(2e-5);
@@ -639,7 +707,7 @@ fn spring_bearings_and_free_speed_equal_the_library() {
     let t_d = get(&mut inst, "input_torque");
     let config = ModelConfig {
         planet_support: PlanetSupport::Spring,
-        ..ModelConfig::default()
+        ..ModelConfig::of(&gb)
     };
     let settings = Settings {
         speed_mode: SpeedMode::Free,

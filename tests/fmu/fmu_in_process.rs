@@ -382,7 +382,7 @@ fn input_derivatives_ramp_the_torques_inside_one_step() {
         assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
     }
     // The library: start as the FMU does (static start, restarted through from_state), ramp.
-    let config = ModelConfig::default();
+    let config = ModelConfig::of(&gb);
     let first =
         Simulator::new(&gb, &config, Settings::default(), &OperatingPoint { ..op }).unwrap();
     let mut sim = Simulator::from_state(&gb, &config, Settings::default(), first.state()).unwrap();
@@ -438,7 +438,7 @@ fn input_derivatives_set_before_the_start_apply_to_the_first_step() {
         assert_eq!(fmi2GetReal(c.0, &force, 1, &mut value), fmi2Status::fmi2OK);
     }
     let op = edgt::fmi2::gearbox::variables::default_operating_point(&gb);
-    let config = ModelConfig::default();
+    let config = ModelConfig::of(&gb);
     let first = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
     let mut sim = Simulator::from_state(&gb, &config, Settings::default(), first.state()).unwrap();
     sim.set_torque_ramps(op.input_torque, op.load_torque, rate, 0.0)

@@ -68,13 +68,14 @@ fn static_reports_the_load_carrying_film_of_every_planet_bearing() {
     let reported = s["bearing_friction_power_total"].as_f64().unwrap();
     assert!((reported / total - 1.0).abs() < 1e-12);
     // Rated reference: no film warning; one note, that the encased stage's paper-mode films
-    // carry their loads at ε 0.48, not at the file's 0.37 (the differential's 0.34 is near it).
+    // carry their loads at ε 0.47 (0.48 without the losses, which lighten the encased stage),
+    // not at the file's 0.37 (the differential's 0.34 is near it).
     let notes = s["notes"].as_array().unwrap();
     assert_eq!(notes.len(), 1, "{}", s["notes"]);
     let note = notes[0].as_str().unwrap();
     assert!(
         note.starts_with("encased planet bearings (mode = \"paper\")")
-            && note.contains("eps = 0.48"),
+            && note.contains("eps = 0.47"),
         "{note}"
     );
 }
@@ -452,11 +453,13 @@ fn pin_position_errors_and_the_load_sharing_factor() {
         k_floating < k_stiff,
         "floating {k_floating}, stiff {k_stiff}"
     );
-    // The steady state reports K_γ of its time-mean forces.
+    // The steady state reports K_γ of its time-mean forces (lossless, as k_one).
     let (s, _) = edgt_json(&[
         "steady",
         "--set",
         "encased.pin_tangential_errors=[2e-5, 0, 0, 0, 0]",
+        "--set",
+        "losses.enabled=false",
         "--json",
     ]);
     let steady = s["load_sharing_factor"]["encased"].as_f64().unwrap();
@@ -474,10 +477,12 @@ fn pin_position_errors_and_the_load_sharing_factor() {
 /// `steady` reports per mesh the ISO 6336-2 contact stress at the cycle's peak force, at the
 /// static force, and the model's dynamic factor K_v = peak / static force: σ_H ∝ √F, so
 /// σ_H,peak / σ_H,static = √K_v exactly; K_v ≥ 1; the ring–planet (concave–convex) contact is
-/// less stressed than the sun–planet one.
+/// less stressed than the sun–planet one. Lossless: K_v is over the nominal T/(N r_b), and the
+/// losses move a mesh's mean by its share of them (the encased stage's by −0.6 % at rated, more
+/// than its dynamic excursion).
 #[test]
 fn steady_reports_contact_stresses_and_the_dynamic_factor() {
-    let (s, _) = edgt_json(&["steady", "--json"]);
+    let (s, _) = edgt_json(&["steady", "--set", "losses.enabled=false", "--json"]);
     let meshes = s["meshes"].as_array().unwrap();
     for m in meshes {
         let (peak, stat, kv) = (

@@ -15,6 +15,7 @@ mod integrator;
 mod literature_bearing;
 mod literature_mesh;
 mod literature_rating;
+mod losses;
 mod model_core;
 mod propulsion;
 mod solver_crosscheck;

@@ -79,7 +79,10 @@ def test_fmpy_simulates_with_an_input_file(fmu, tmp_path):
         assert np.all(np.isfinite(res[name])), name
     # Prescribed speed: the rigid-body speed is held; the elastic part rides on it.
     assert np.allclose(res["input_speed"], OMEGA_3000, rtol=1e-3)
-    ratio = t_l / t_d
+    # The reference ratio 1 + u1(1 + u2); the start load balances the input torque less the
+    # gearbox's losses (2.3 % at rated).
+    ratio = 1 + 2.6 * (1 + 106 / 44)
+    assert 0.95 * ratio * t_d < t_l < 0.99 * ratio * t_d
     assert np.allclose(res["output_speed"], OMEGA_3000 / ratio, rtol=1e-2)
     assert abs(res["output_torque"][0] - t_l) < 1e-6 * t_l
     assert res["mesh_force_rms_encased_internal_5"][-1] > 0

@@ -2,10 +2,11 @@
 FMUs, run by the example's own masters: fmpy and libcosim (OspSystemStructure.xml with the OSP-IS
 port connections). The FMUs come from the ``fmu_dir`` fixture (conftest.py).
 
-Each check says where its expected value comes from: the gearbox is lossless (its mesh damping
-only takes vibration energy), so power in = power out and work = kinetic energy; the gear ratio
-ties the two speeds; the hull is in equilibrium when T(1 - t) = R; the mean mesh force is the
-static force T/(N r_b) of the stage.
+Each check says where its expected value comes from: the gearbox loses what it reports
+(`power_loss_total`; its mesh damping only takes vibration energy), so power in = power out +
+losses and work = kinetic energy + the energy lost; the gear ratio ties the two speeds; the hull
+is in equilibrium when T(1 - t) = R; the mean mesh force is the static force T/(N r_b) of the
+stage less the losses' share (docs/model.md §20).
 """
 
 import math
@@ -78,17 +79,23 @@ def test_steady_state_closes_the_balances(steady):
         assert last["engine_speed"] == pytest.approx(0.9 * RATED, rel=1e-4), master
         # Kinematics: engine speed = ratio x propeller speed.
         assert last["engine_speed"] == pytest.approx(ratio * last["propeller_speed"], rel=1e-4), master
-        # Lossless gearbox: engine power = propeller power (1 s means smooth the mesh vibration).
+        # Engine power = propeller power + the gearbox's losses (1 s means smooth the mesh
+        # vibration), and the efficiency is their ratio.
         p_in, p_out = mean(r, "engine_power", 1.0), mean(r, "propeller_power", 1.0)
-        assert p_in == pytest.approx(p_out, rel=1e-4), master
+        loss = mean(r, "gearbox_power_loss", 1.0)
+        assert 0.005 * p_in < loss < 0.05 * p_in, master
+        assert p_in == pytest.approx(p_out + loss, rel=1e-4), master
+        assert mean(r, "gearbox_efficiency", 1.0) == pytest.approx(p_out / p_in, rel=1e-4), master
         # Hull equilibrium: T(1 - t) = R at the ship speed reached.
         assert last["hull_thrust"] == pytest.approx(last["resistance"], rel=1e-3), master
         assert p_in < 0.9 * 1e6, "less than rated power at 90 % speed"
-        # Mean mesh force = static force T/(N r_b) of each stage.
+        # Mean mesh force = static force T/(N r_b) of each stage less the losses' share: the
+        # planets' loss torques lighten their ring meshes, the differential stage's losses the
+        # encased stage (about 1 % and 2 % at rated, docs/model.md §20).
         for stage in chain.STAGES:
             got = mean(r, f"mesh_force_mean_{stage}", 1.0)
             want = mean(r, f"static_mesh_force_{stage}", 1.0)
-            assert got == pytest.approx(want, rel=5e-3), (master, stage)
+            assert 0.97 * want < got < want, (master, stage, got, want)
             assert mean(r, f"mesh_force_min_{stage}", 1.0) > 0, "the drive flank carries the load"
 
 
@@ -113,8 +120,14 @@ def test_run_up_from_rest(run_up):
         h = chain.STEP
         # Work done on the gearbox over each step: the torque it got at the step's start (the
         # partners' outputs of the step before) times the step's angle increment (mean speed x h).
+        # Less the gearbox's losses over the step (its step-mean loss power).
         work = sum(
-            (prev["engine_torque"] * cur["engine_speed"] - prev["propeller_torque"] * cur["propeller_speed"]) * h
+            (
+                prev["engine_torque"] * cur["engine_speed"]
+                - prev["propeller_torque"] * cur["propeller_speed"]
+                - cur["gearbox_power_loss"]
+            )
+            * h
             for prev, cur in zip(r.rows, r.rows[1:])
         )
         w0, w1 = r.rows[0]["engine_speed"], r.rows[-1]["engine_speed"]

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"EDGTFMUS";
-pub const FORMAT_VERSION: u32 = 6;
+pub const FORMAT_VERSION: u32 = 7;
 
 /// The instance's times, alike for every model: fmi2SetupExperiment's start and stop, and the
 /// end of the last successful step (fmi2LastSuccessfulTime).

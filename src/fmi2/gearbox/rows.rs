@@ -232,7 +232,8 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 Some("N.m"),
                 Makes::Fixed(Role::Input(InputId::LoadTorque)),
                 "Load torque on the output carrier H, resisting its rotation. Start: balanced, \
-                 T_L = i*T_D with the overall ratio i = {ratio}.",
+                 T_L = i*T_D less the losses referred to the carrier (the overall ratio i = \
+                 {ratio}).",
                 (In(-MAX_TORQUE), In(MAX_TORQUE)),
                 |d, _| Some(d.op.load_torque),
             ),
@@ -554,9 +555,10 @@ static BLOCKS: &[(Over, &[Spec])] = &[
             "load_sharing_instantaneous_{stage}",
             "1",
             Makes::Output(OutputId::LoadSharing),
-            "Instantaneous force ratio of the {stage} stage ({planets} planets): max |F| over the stage's \
-             sun and ring meshes at this instant divided by |mean F| (it carries the mesh dynamics, so it \
-             exceeds 1 without any error; 0 when the stage carries no load). Not the load-sharing factor \
+            "Instantaneous force ratio of the {stage} stage ({planets} planets): max |F| over the \
+             planets at this instant divided by |mean F|, for the sun and the ring meshes apart, the \
+             larger of the two (it carries the mesh dynamics, so it exceeds 1 without any error; 0 \
+             when the stage carries no load). Not the load-sharing factor \
              K_gamma: see load_sharing_factor_{stage}.",
         )],
     ),
@@ -686,8 +688,8 @@ static BLOCKS: &[(Over, &[Spec])] = &[
             OutputId::BearingFrictionPowerTotal,
             "Friction power of every journal bearing, the planets' and the carrier bearing's, at their \
              instantaneous film forces (short-bearing film, documentation/model.md 7.7; 0 for spring \
-             supports). A post-processed figure: the losses do not act on the dynamics, the shaft path \
-             is lossless (input power = output power + the change of stored energy).",
+             supports): the films' reading of the dynamic forces. The bearing friction that acts on \
+             the power flow, at the static loads, is in power_loss_differential, power_loss_encased and power_loss_total.",
         )],
     ),
     // Added with the load-sharing factor: last, for the same reason.
@@ -698,8 +700,9 @@ static BLOCKS: &[(Over, &[Spec])] = &[
             "1",
             Makes::Output(OutputId::LoadSharingFactor),
             "Load-sharing factor K_gamma of the {stage} stage ({planets} planets) in the sense of \
-             ISO 6336-1 / AGMA 6123: the largest time-mean mesh force over the stage's sun and ring \
-             meshes divided by the mean of all, the means time-weighted over the internal steps \
+             ISO 6336-1 / AGMA 6123: the largest time-mean mesh force over the planets divided by the \
+             mean of all, for the sun and the ring meshes apart (with the losses a planet's two meshes \
+             differ by its loss torque), the larger of the two; the means time-weighted over the internal steps \
              since statistics_start_time whose input torque is at least 1e-3 of the rated (the \
              forces signed by the loaded flank; 0 before any such step). 1 without pin-position \
              errors. Once a mesh loses contact (contact_loss) it is no longer a load-sharing \
@@ -789,6 +792,65 @@ static BLOCKS: &[(Over, &[Spec])] = &[
             )
         }
         .discrete()],
+    ),
+    // Losses acting on the dynamics: added last for the same reason.
+    (
+        Over::Once,
+        &[control(
+            "losses",
+            None,
+            Makes::Fixed(Role::Control(Control::Losses)),
+            "1 = the gearbox's losses act on the power flow (mesh friction, the planet- and \
+             carrier-bearing films, the no-load loss: documentation/model.md, losses), 0 = the \
+             lossless model of the paper; the start value is the gearbox file's losses.enabled.",
+            (In(0.0), In(1.0)),
+            |d, _| Some(if d.gb.losses().enabled { 1.0 } else { 0.0 }),
+        )],
+    ),
+    (
+        Over::Stages,
+        &[Spec {
+            range: (In(0.0), Un),
+            ..indexed(
+                "power_loss_{stage}",
+                "W",
+                Makes::Output(OutputId::PowerLoss),
+                "Power loss of the {stage} stage, mean over the last communication step: the \
+                 friction of its meshes (ISO/TR 14179-2: Ohlendorf's tooth loss factor, Schlenk's \
+                 coefficient of friction) and of its planet bearings' films. The losses act as \
+                 torques on the members that carry them (gearbox file: [losses]; \
+                 documentation/model.md, losses).",
+            )
+        }],
+    ),
+    (
+        Over::Once,
+        &[
+            Spec {
+                range: (In(0.0), Un),
+                ..output(
+                    "power_loss_total",
+                    "W",
+                    OutputId::PowerLossTotal,
+                    "Every power loss, mean over the last communication step: both stages, the \
+                     carrier bearing's film and the no-load loss. In steady running the input \
+                     power less the output power (input torque x input speed, load torque x \
+                     output speed).",
+                )
+            },
+            Spec {
+                range: (In(0.0), In(1.0)),
+                ..output(
+                    "efficiency",
+                    "1",
+                    OutputId::Efficiency,
+                    "Efficiency over the last communication step: 1 - power_loss_total / the \
+                     larger of the mean input and output powers (output over input power when \
+                     the power flows in, input over output when it flows back); 0 with no power \
+                     through.",
+                )
+            },
+        ],
     ),
 ];
 

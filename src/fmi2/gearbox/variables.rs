@@ -51,6 +51,8 @@ pub enum Control {
     PlanetBearingModel,
     /// 0 = resolved meshes, 1 = averaged meshes.
     MeshModel,
+    /// 1 = the losses act on the power flow, 0 = the lossless model.
+    Losses,
     StepsPerPeriod,
     RhoInf,
     /// Input speed at the start [rad/s].
@@ -114,6 +116,10 @@ pub enum OutputId {
     ContactState(usize),
     /// Entries into contact from free flight in stage k since the start.
     Impacts(usize),
+    /// Step-mean loss power of stage k, of every loss, and the step's efficiency.
+    PowerLoss(usize),
+    PowerLossTotal,
+    Efficiency,
 }
 
 /// What a variable reads or writes: the getter/setter column of the table.
@@ -182,10 +188,15 @@ impl Table {
 }
 
 /// Operating point of the start values: the design's rating (`initial_speed` at the rated
-/// speed, T_D = P / ω_in, T_L = i·T_D, balanced).
+/// speed, T_D = P / ω_in, T_L = i·T_D less the losses of the file's configuration, balanced).
 pub fn default_operating_point(gb: &Gearbox) -> OperatingPoint {
     let rating = gb.rating();
-    OperatingPoint::from_power(gb, rating.input_speed_rpm, rating.power)
+    OperatingPoint::balanced(
+        gb,
+        &crate::model::ModelConfig::of(gb),
+        rating.input_speed_rpm,
+        rating.power,
+    )
 }
 
 pub use super::rows::table;

@@ -25,6 +25,7 @@ mod reassembly;
 
 use super::galpha::{Contact, GeneralizedAlpha, LinearModel, MeshTerm, OtherTerm};
 use crate::model::dofs::THETA;
+use crate::model::losses::LossPowers;
 use crate::model::schema::number;
 use crate::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble, statics};
 use nalgebra::DVector;
@@ -317,20 +318,28 @@ pub struct StepView<'a> {
     /// The step carried the mesh dynamics and the contact (the resolved model, or a resolved
     /// stretch of the averaged one); false: the averaged model's linear step.
     pub resolved: bool,
+    /// The loss powers at the end of the step [W] (zero without losses).
+    pub losses: LossPowers,
 }
 
 /// The projected force vectors that the inputs scale: P F = base + ΔT_D·input + ΔT_L·load +
-/// Δ(Ω²)·centrifugal, deltas against the assembled point.
+/// Δ(Ω²)·centrifugal + ΔT_loss·loss, deltas against the assembled point.
 #[derive(Debug, Clone)]
 struct ForceBasis {
     base: DVector<f64>,
     input: DVector<f64>,
     load: DVector<f64>,
     centrifugal: DVector<f64>,
+    /// The losses' force per unit loss torque referred to the carrier (zero without losses):
+    /// the mix of the assembly, scaled by the loss torque of the moment.
+    loss: DVector<f64>,
+    /// The loss torque referred to the carrier at the assembled point [N·m].
+    assembled_loss: f64,
     /// The part of `base` that holds the loaded flanks a gap away (`System::gap_force`).
     gap: Option<DVector<f64>>,
-    /// The deltas of the force last handed to the integrator core (None: not yet).
-    applied: Option<[f64; 3]>,
+    /// The deltas of the force last handed to the integrator core (NaN: none yet; a plain array,
+    /// not an `Option`, whose absent payload memory checkers flag in the comparison).
+    applied: [f64; 4],
     /// Work vector for the force.
     work: DVector<f64>,
 }
@@ -427,23 +436,34 @@ impl ForceBasis {
         if let Some(g) = &gap {
             base += g;
         }
+        let op = &sys.operating_point;
+        let (loss, assembled_loss) = match &sys.losses {
+            None => (DVector::zeros(n), 0.0),
+            Some(l) => (
+                projected(sys, &l.unit_force(n, sys.speeds.carrier, op.input_torque)),
+                l.carrier_torque(sys.speeds.carrier, op.input_torque),
+            ),
+        };
         ForceBasis {
             base,
             gap,
             input: unit(sys.layout.sun1 + THETA, 1.0),
             load: unit(sys.layout.carrier + THETA, -1.0),
             centrifugal: projected(sys, &sys.centrifugal),
-            applied: None,
+            loss,
+            assembled_loss,
+            applied: [f64::NAN; 4],
             work: DVector::zeros(n),
         }
     }
 
     /// base + Σ delta_k·basis_k into the work vector.
-    fn compose(&mut self, deltas: [f64; 3]) -> &DVector<f64> {
+    fn compose(&mut self, deltas: [f64; 4]) -> &DVector<f64> {
         self.work.copy_from(&self.base);
-        for (delta, basis) in deltas
-            .iter()
-            .zip([&self.input, &self.load, &self.centrifugal])
+        for (delta, basis) in
+            deltas
+                .iter()
+                .zip([&self.input, &self.load, &self.centrifugal, &self.loss])
         {
             if *delta != 0.0 {
                 self.work.axpy(*delta, basis, 1.0);
@@ -791,15 +811,84 @@ impl Simulator {
         self.state.input_torque_rate != 0.0 || self.state.load_torque_rate != 0.0
     }
 
-    /// Deltas of the torques and of Ω² at time t against the assembled point.
-    fn force_deltas(&self, t: f64, omega: f64) -> [f64; 3] {
+    /// Deltas of the torques, of Ω² and of the loss torque at time t against the assembled
+    /// point.
+    fn force_deltas(&self, t: f64, omega: f64) -> [f64; 4] {
         let (td, tl) = self.torques_at(t);
         let s = &self.state;
         [
             td - s.assembled_input_torque,
             tl - s.assembled_load_torque,
             omega * omega - s.assembled_speed * s.assembled_speed,
+            self.loss_torque(omega, td) - self.forces.assembled_loss,
         ]
+    }
+
+    /// The loss torque referred to the carrier at carrier speed Ω and input torque T_D [N·m]
+    /// (zero without losses).
+    fn loss_torque(&self, omega: f64, input_torque: f64) -> f64 {
+        self.sys
+            .losses
+            .as_ref()
+            .map_or(0.0, |l| l.carrier_torque(omega, input_torque))
+    }
+
+    /// The loss powers at the current state [W] (zero without losses).
+    pub fn loss_powers(&self) -> LossPowers {
+        let (td, _) = self.torques_at(self.state.time);
+        self.loss_powers_at(self.state.carrier_speed, td)
+    }
+
+    fn loss_powers_at(&self, omega: f64, input_torque: f64) -> LossPowers {
+        self.sys
+            .losses
+            .as_ref()
+            .map_or(LossPowers::default(), |l| l.powers(omega, input_torque))
+    }
+
+    /// The carrier speed at the end of a free step of size h from Ω0 under the net torque
+    /// `drive` = i·T_D − T_L referred to the carrier, the losses taken at the end of the step
+    /// (backward Euler: a stiff regularized friction stays stable at any step):
+    /// J (Ω1 − Ω0) = h (drive − T_loss(Ω1)). T_loss is increasing in Ω with the sign of Ω, so
+    /// Ω1 lies between 0 and the lossless Ω0 + h·drive/J; safeguarded Newton in that bracket.
+    fn free_speed(&self, omega0: f64, h: f64, drive: f64, input_torque: f64) -> f64 {
+        let lossless = omega0 + h * drive / self.inertia;
+        let Some(losses) = &self.sys.losses else {
+            return lossless;
+        };
+        let residual =
+            |w: f64| w - lossless + h * losses.carrier_torque(w, input_torque) / self.inertia;
+        let (mut lo, mut hi) = if lossless >= 0.0 {
+            (0.0, lossless)
+        } else {
+            (lossless, 0.0)
+        };
+        // From the present speed: in steady running it is the root to round-off, and keeping
+        // it bit for bit keeps the step's speed-dependent terms cached, as without losses.
+        let mut w = omega0.clamp(lo, hi);
+        let tolerance = 4.0 * f64::EPSILON * lossless.abs().max(omega0.abs());
+        for _ in 0..100 {
+            let r = residual(w);
+            if r.abs() <= tolerance {
+                return w;
+            }
+            if r > 0.0 {
+                hi = w;
+            } else {
+                lo = w;
+            }
+            let slope = 1.0 + h * losses.carrier_torque_slope(w, input_torque) / self.inertia;
+            let newton = w - r / slope;
+            w = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= tolerance {
+                return w;
+            }
+        }
+        w
     }
 
     /// Projected force at time t and carrier speed Ω.
@@ -811,10 +900,11 @@ impl Simulator {
     /// Hands the force at (t, Ω) to the integrator core (nothing to do if it is unchanged).
     fn apply_force(&mut self, t: f64, omega: f64) {
         let deltas = self.force_deltas(t, omega);
-        if self.forces.applied != Some(deltas) {
+        // NaN compares unequal: the first force is always handed over.
+        if self.forces.applied != deltas {
             self.forces.compose(deltas);
             self.core.set_force(&self.forces.work);
-            self.forces.applied = Some(deltas);
+            self.forces.applied = deltas;
         }
     }
 
@@ -962,6 +1052,7 @@ impl Simulator {
                 transfer_angles: self.state.transfer_angles,
                 contact: self.core.contact_states(),
                 resolved: self.resolved_now(),
+                losses: self.loss_powers_at(self.state.carrier_speed, self.torques_at(t).0),
             });
             if k == steps {
                 return Ok(());
@@ -999,7 +1090,7 @@ impl Simulator {
             SpeedMode::Free => {
                 // The torque at the mid-step: exact for constant and linearly ramped torques.
                 let (td, tl) = self.torques_at(t - 0.5 * h);
-                omega0 + h * (self.sys.ratios.overall * td - tl) / self.inertia
+                self.free_speed(omega0, h, self.sys.ratios.overall * td - tl, td)
             }
         };
         let phi1 = self.state.carrier_angle + 0.5 * h * (omega0 + omega1);
@@ -1047,12 +1138,12 @@ impl Simulator {
                 let f = &self.forces;
                 exact::Propagator::new(
                     self.core.model(),
-                    &[&f.base, &f.input, &f.load, &f.centrifugal],
+                    &[&f.base, &f.input, &f.load, &f.centrifugal, &f.loss],
                     h,
                 )
             }
         };
-        let coefficients = |deltas: [f64; 3]| [1.0, deltas[0], deltas[1], deltas[2]];
+        let coefficients = |deltas: [f64; 4]| [1.0, deltas[0], deltas[1], deltas[2], deltas[3]];
         let u0 = coefficients(self.force_deltas(self.state.time, omega[0]));
         let u1 = coefficients(self.force_deltas(t, omega[1]));
         let (d, v) = self.core.motion_mut();

@@ -59,6 +59,7 @@ struct Slots {
     input_torque: usize,
     load_torque: usize,
     planet_bearing_model: usize,
+    losses: usize,
     mesh_model: usize,
     steps_per_period: usize,
     rho_inf: usize,
@@ -109,6 +110,7 @@ impl Slave {
             input_torque: find(Role::Input(InputId::InputTorque)),
             load_torque: find(Role::Input(InputId::LoadTorque)),
             planet_bearing_model: find(Role::Control(Control::PlanetBearingModel)),
+            losses: find(Role::Control(Control::Losses)),
             mesh_model: find(Role::Control(Control::MeshModel)),
             steps_per_period: find(Role::Control(Control::StepsPerPeriod)),
             rho_inf: find(Role::Control(Control::RhoInf)),
@@ -291,6 +293,7 @@ impl Slave {
             gyroscopic: gearbox.model.gyroscopic,
             input_inertia: values[self.slots.input_inertia],
             output_inertia: values[self.slots.output_inertia],
+            losses: values[self.slots.losses] != 0.0,
         };
         let speed_mode = if values[self.slots.speed_mode] == 0.0 {
             SpeedMode::Prescribed

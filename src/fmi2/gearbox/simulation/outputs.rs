@@ -88,6 +88,19 @@ impl Slave {
         for (m, n) in sys.meshes.iter().zip(run.stepper.sim().impacts()) {
             impacts[m.stage.index()] += n;
         }
+        // Before the first step: the powers of the present state.
+        let powers = run.stepper.record.powers.unwrap_or_else(|| {
+            let sim = run.stepper.sim();
+            let losses = sim.loss_powers();
+            let [input_speed, output_speed] =
+                sys.shaft_speeds(sim.carrier_speed(), sim.velocity().as_slice());
+            crate::solve::cosim::PowerMeans {
+                input: sim.input_torque() * input_speed,
+                output: sim.load_torque() * output_speed,
+                loss_stages: StageId::ALL.map(|s| losses.stage(s)),
+                loss_total: losses.total(),
+            }
+        });
         for &(i, id) in &self.slots.outputs {
             self.values[i] = match id {
                 OutputId::InputSpeed => o.input_speed,
@@ -131,6 +144,9 @@ impl Slave {
                 OutputId::MeshForceMin(j) => run.stepper.record.force_min[j],
                 OutputId::ContactState(j) => f64::from(contact[j]),
                 OutputId::Impacts(k) => impacts[k] as f64,
+                OutputId::PowerLoss(k) => powers.loss_stages[k],
+                OutputId::PowerLossTotal => powers.loss_total,
+                OutputId::Efficiency => powers.efficiency(),
                 OutputId::BearingMinFilm(b) => films[b].map_or(0.0, |f| f.min_film_thickness),
                 // + 0.0: an empty sum is −0.0.
                 OutputId::BearingFrictionPowerTotal => {
