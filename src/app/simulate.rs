@@ -199,7 +199,11 @@ impl HistoryWriter {
             let f = sys.bearing_force(b, q, rate);
             x.extend([f.x, f.y]);
         }
-        x.extend([v.input_torque, v.load_torque, sys.output_torque(q, rate)]);
+        x.extend([
+            v.input_torque,
+            v.load_torque,
+            sys.output_torque_at(q, rate, v.carrier_speed, v.input_torque),
+        ]);
         match &mut self.rows {
             Rows::Columns(columns) => {
                 columns.resize_with(x.len(), Vec::new);
@@ -762,6 +766,10 @@ fn final_point_statistics(
 }
 
 fn sys_output_torque(sim: &Simulator) -> f64 {
-    sim.system()
-        .output_torque(sim.displacement().as_slice(), sim.velocity().as_slice())
+    sim.system().output_torque_at(
+        sim.displacement().as_slice(),
+        sim.velocity().as_slice(),
+        sim.carrier_speed(),
+        sim.input_torque(),
+    )
 }

@@ -19,7 +19,9 @@
 //! torque balance carries it: in steady running P_in − P_out = Σ P_loss. A loss torque is a
 //! viscous part (∝ the relative speed) plus a Coulomb part whose direction follows the speed,
 //! regularized below `SPEED_SCALE` of the rated carrier speed so that a start from rest and a
-//! reversal stay smooth; the mesh part scales with |T_D|.
+//! reversal stay smooth; the mesh friction and the films' Poiseuille part scale with the input
+//! torque |T_D| between assemblies (the friction coefficient and the film's eccentricity are
+//! those of the assembly).
 
 use super::bearing::{JournalBearing, attitude_angle};
 use super::dofs::{Layout, THETA};
@@ -303,12 +305,20 @@ pub fn loss_model(gb: &Gearbox, at: &LossInputs) -> LossModel {
             .filter(|b| b.stage == stage)
             .zip(planets.iter())
         {
-            let (viscous, constant) = film_torques(
+            let (viscous, poiseuille) = film_torques(
                 &params.planet_bearing,
                 b.static_load.norm(),
                 b.relative_speed,
                 gb.model.max_eccentricity,
             );
+            // The Poiseuille part follows the load: with |T_D| (the mesh forces carry it) from a
+            // loaded assembly, held at an unloaded one (the centrifugal load only).
+            let loaded = at.input_torque.abs() >= MIN_LOAD_FRACTION * rated_torque;
+            let (constant, per_input_torque) = if loaded {
+                (0.0, poiseuille / at.input_torque.abs())
+            } else {
+                (poiseuille, 0.0)
+            };
             let member = p + THETA;
             elements.push(LossElement {
                 source: LossSource::PlanetBearings(stage),
@@ -317,7 +327,7 @@ pub fn loss_model(gb: &Gearbox, at: &LossInputs) -> LossModel {
                 ratio: r[member] - if carrier == CASING { 0.0 } else { r[carrier] },
                 viscous,
                 constant,
-                per_input_torque: 0.0,
+                per_input_torque,
             });
         }
     }

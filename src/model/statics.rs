@@ -140,7 +140,9 @@ pub fn solve(sys: &System) -> Result<StaticSolution, StaticError> {
         q,
         meshes,
         bearings,
-        output_torque: pin_torque + sleeve_torque + sys.loss_torque_on_carrier(),
+        output_torque: pin_torque
+            + sleeve_torque
+            + sys.loss_torque_on_carrier(sys.speeds.carrier, sys.operating_point.input_torque),
         pin_torque,
         sleeve_torque,
         constraint_torque,

@@ -107,7 +107,8 @@ impl OperatingPoint {
     }
 
     /// The load torque that holds the speed at input speed ω and input torque T_D: i·T_D less
-    /// the losses referred to the carrier where `config` has them.
+    /// the losses referred to the carrier where `config` has them (i·T_D if the point does not
+    /// assemble: the caller's own assembly then reports why).
     pub fn balancing_load(
         gb: &Gearbox,
         config: &ModelConfig,
@@ -415,24 +416,32 @@ impl System {
         pb.k * (delta - pb.pin_error) + pb.d * delta_rate
     }
 
-    /// The losses' torque on the carrier H at the assembled point [N·m]: the differential
-    /// planets' friction reacted on it, less the carrier bearing's drag (0 without losses).
-    pub fn loss_torque_on_carrier(&self) -> f64 {
+    /// The losses' torque on the carrier H at carrier speed Ω and input torque T_D [N·m]: the
+    /// differential planets' friction reacted on it, less the carrier bearing's drag (0 without
+    /// losses).
+    pub fn loss_torque_on_carrier(&self, carrier_speed: f64, input_torque: f64) -> f64 {
         self.losses.as_ref().map_or(0.0, |l| {
-            let op = &self.operating_point;
-            l.force_on(
-                self.layout.carrier + THETA,
-                self.speeds.carrier,
-                op.input_torque,
-            )
+            l.force_on(self.layout.carrier + THETA, carrier_speed, input_torque)
         })
     }
 
-    /// Torque the train delivers to the output shaft through the carrier H [N·m]: the
-    /// differential planet pins, r_c·Σ F_η, plus the f2–H sleeve, κ(θ_f2 − θ_H) + c(θ̇_f2 −
-    /// θ̇_H), plus the losses' torque on H (`loss_torque_on_carrier`, at the assembled point;
-    /// statics: `StaticSolution::output_torque`). In steady running, the load torque.
+    /// `output_torque_at` the assembled operating point (statics: `StaticSolution::output_torque`).
     pub fn output_torque(&self, q: &[f64], rate: &[f64]) -> f64 {
+        let op = &self.operating_point;
+        self.output_torque_at(q, rate, self.speeds.carrier, op.input_torque)
+    }
+
+    /// Torque the train delivers to the output shaft through the carrier H [N·m] at carrier
+    /// speed Ω and input torque T_D: the differential planet pins, r_c·Σ F_η, plus the f2–H
+    /// sleeve, κ(θ_f2 − θ_H) + c(θ̇_f2 − θ̇_H), plus the losses' torque on H
+    /// (`loss_torque_on_carrier`). In steady running, the load torque.
+    pub fn output_torque_at(
+        &self,
+        q: &[f64],
+        rate: &[f64],
+        carrier_speed: f64,
+        input_torque: f64,
+    ) -> f64 {
         let r_c = self.geometry[0].centre_distance;
         let pins: f64 = (0..self.planet_bearings.len())
             .filter(|&b| self.planet_bearings[b].stage == StageId::Differential)
@@ -441,7 +450,7 @@ impl System {
         let sleeve = self.coupling("f2-H");
         pins + sleeve.stiffness * (q[sleeve.a] - q[sleeve.b])
             + sleeve.damping * (rate[sleeve.a] - rate[sleeve.b])
-            + self.loss_torque_on_carrier()
+            + self.loss_torque_on_carrier(carrier_speed, input_torque)
     }
 
     /// Input (sun s1) and output (carrier H) speeds [rad/s]: the rigid rotation at carrier speed

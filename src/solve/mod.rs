@@ -4,6 +4,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod contact_balance;
 pub mod cosim;
 pub mod drive;
 pub mod driven;

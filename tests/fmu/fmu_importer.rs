@@ -231,7 +231,7 @@ impl Reference {
         let torque = pins
             + c.stiffness * (d[c.a] - d[c.b])
             + c.damping * (v[c.a] - v[c.b])
-            + sys.loss_torque_on_carrier();
+            + sys.loss_torque_on_carrier(sim.carrier_speed(), input_torque);
         o.insert("output_torque".into(), torque);
         // The carrier bearing's film at its instantaneous force K Δ + D Δ̇ (housing-fixed bush,
         // journal at the carrier speed; unloaded: the concentric film's Petroff friction).

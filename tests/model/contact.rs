@@ -575,8 +575,9 @@ fn per_mesh_backlash_is_validated() {
 /// backlash of 5 δ_m, swept from 0.6 ω_n to 1.2 ω_n and back in steps of 0.02 ω_n, 150 periods
 /// per frequency from the previous state. Measured: the up-sweep jumps onto the separating
 /// branch between 0.86 and 0.88 ω_n, the down-sweep leaves it between 0.78 and 0.76 ω_n (the
-/// harmonic balance with an alternating frequency–time evaluation, the other half of the
-/// literature check, is not yet there).
+/// forcing's phase restarts with each frequency here; the harmonic balance with contact, the
+/// other half of the literature check, is `contact_balance::it_finds_the_jumps_of_the_time_integration`
+/// below, with Kahraman & Singh's damping law and a phase-continuous sweep).
 #[test]
 fn a_gear_pair_with_backlash_softens_and_jumps() {
     let (m, k, zeta): (f64, f64, f64) = (1.0, 1.0e8, 0.05);
@@ -653,4 +654,221 @@ fn a_gear_pair_with_backlash_softens_and_jumps() {
     // Far from resonance both sweeps agree and stay in contact (linear response).
     let (u, d) = (up[0], down[0]);
     assert!((u.1 - d.1).abs() < 1e-3 * u.1 && !u.2 && !d.2);
+}
+
+/// The harmonic balance with tooth contact (`solve::contact_balance`, AFT) on the gear pair of
+/// the test above.
+mod contact_balance {
+    use edgt::solve::contact_balance::{
+        BalanceOptions, ContactMesh, ContactSystem, Excitation, PeriodicState,
+    };
+    use nalgebra::{DMatrix, DVector};
+
+    fn pair(m: f64, k: f64, c: f64, b: f64) -> ContactSystem {
+        ContactSystem {
+            mass: DMatrix::from_element(1, 1, m),
+            damping: DMatrix::zeros(1, 1),
+            stiffness: DMatrix::zeros(1, 1),
+            meshes: vec![ContactMesh {
+                w: DVector::from_element(1, 1.0),
+                stiffness: k,
+                damping: c,
+                backlash: b,
+            }],
+        }
+    }
+
+    fn force(mean: f64, amplitude: f64) -> Excitation {
+        Excitation {
+            mean: DVector::from_element(1, mean),
+            cos: DVector::from_element(1, amplitude),
+            sin: DVector::zeros(1),
+        }
+    }
+
+    /// Closed form: while the flank never leaves contact the law is linear, and the response is
+    /// the single-degree-of-freedom one, x = F_m/k + F_1 cos(ωt − φ)/|k − mω² + icω|.
+    #[test]
+    fn in_contact_it_is_the_linear_response() {
+        let (m, k, c) = (1.0, 1.0e8, 1.0e3);
+        let sys = pair(m, k, c, 5e-6);
+        let w = 0.5 * (k / m).sqrt();
+        let s = sys
+            .solve(&force(100.0, 10.0), w, &BalanceOptions::default(), None)
+            .unwrap();
+        assert!(!s.separates);
+        let x = &s.coefficients;
+        assert!((x[0][0] - 1e-6).abs() < 1e-15);
+        let amplitude = x[1][0].hypot(x[2][0]);
+        let exact = 10.0 / ((k - m * w * w).powi(2) + (c * w).powi(2)).sqrt();
+        assert!(
+            (amplitude / exact - 1.0).abs() < 1e-9,
+            "{amplitude} vs {exact}"
+        );
+        for (h, c) in x.iter().enumerate().skip(3) {
+            assert!(c[0].abs() < 1e-12 * amplitude, "coefficient {h}");
+        }
+    }
+
+    /// A sweep of the pair by an independent time integration of the same law (classical
+    /// Runge–Kutta, 256 steps per period, 150 periods per frequency from the previous state, the
+    /// forcing's phase continuous across the frequency changes as in a slow sweep; the amplitude
+    /// (max − min)/2 over the last 50 periods): (ratio, amplitude, separates).
+    fn integrate_sweep(
+        m: f64,
+        k: f64,
+        c: f64,
+        b: f64,
+        mean: f64,
+        amplitude: f64,
+        ratios: &[f64],
+    ) -> Vec<(f64, f64, bool)> {
+        let wn = (k / m).sqrt();
+        let g = |x: f64| {
+            if x > 0.0 {
+                x
+            } else if x < -b {
+                x + b
+            } else {
+                0.0
+            }
+        };
+        // t counts from the start of each frequency; `phase` carries the forcing's phase over.
+        let (mut x, mut v, mut phase) = (mean / k, 0.0, 0.0);
+        ratios
+            .iter()
+            .map(|&r| {
+                let w = r * wn;
+                let h = 2.0 * std::f64::consts::PI / w / 256.0;
+                let start = phase;
+                let accel = |t: f64, x: f64, v: f64| {
+                    (mean + amplitude * (start + w * t).cos() - c * v - k * g(x)) / m
+                };
+                let mut t = 0.0;
+                let (mut lo, mut hi, mut free) = (f64::INFINITY, f64::NEG_INFINITY, false);
+                for step in 0..150 * 256 {
+                    let k1 = (v, accel(t, x, v));
+                    let k2 = (
+                        v + 0.5 * h * k1.1,
+                        accel(t + 0.5 * h, x + 0.5 * h * k1.0, v + 0.5 * h * k1.1),
+                    );
+                    let k3 = (
+                        v + 0.5 * h * k2.1,
+                        accel(t + 0.5 * h, x + 0.5 * h * k2.0, v + 0.5 * h * k2.1),
+                    );
+                    let k4 = (v + h * k3.1, accel(t + h, x + h * k3.0, v + h * k3.1));
+                    x += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                    v += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+                    t += h;
+                    if step >= 100 * 256 {
+                        lo = lo.min(x);
+                        hi = hi.max(x);
+                        free |= x <= 0.0 && x >= -b;
+                    }
+                }
+                phase = start + w * t;
+                (r, 0.5 * (hi - lo), free)
+            })
+            .collect()
+    }
+
+    /// Kahraman & Singh's softening jump (1990; see `a_gear_pair_with_backlash_softens_and_jumps`
+    /// for the finding), the same pair, load and sweep, by the harmonic balance with continuation
+    /// up and down against an independent time integration of the same clearance law
+    /// (Runge–Kutta, phase-continuous sweep): on the same branch every point of both sweeps
+    /// within 1 % in amplitude, stable by its Floquet multipliers; the down-sweep leaves the
+    /// separating branch at the same frequency, the up-sweep jumps onto it at most one step
+    /// (0.02 ω_n) later (measured: HB 0.90, RK 0.88 up; both leave it below 0.72 down); both
+    /// jumps below ω_n, with the hysteresis between them.
+    #[test]
+    fn it_finds_the_jumps_of_the_time_integration() {
+        let (m, k, zeta): (f64, f64, f64) = (1.0, 1.0e8, 0.05);
+        let c = 2.0 * zeta * (k * m).sqrt();
+        let wn = (k / m).sqrt();
+        let (mean, amplitude, backlash) = (100.0, 25.0, 5e-6);
+        let sys = pair(m, k, c, backlash);
+        let excitation = force(mean, amplitude);
+        let ratios: Vec<f64> = (0..=30).map(|i| 0.6 + 0.02 * i as f64).collect();
+        let omegas: Vec<f64> = ratios.iter().map(|r| r * wn).collect();
+        let options = BalanceOptions::default();
+        let solve = |order: &[f64]| -> Vec<PeriodicState> {
+            sys.sweep(&excitation, order, &options)
+                .into_iter()
+                .map(Result::unwrap)
+                .collect()
+        };
+        let up = solve(&omegas);
+        let reversed: Vec<f64> = omegas.iter().rev().copied().collect();
+        let mut down = solve(&reversed);
+        down.reverse();
+        let reversed_ratios: Vec<f64> = ratios.iter().rev().copied().collect();
+        let rk_up = integrate_sweep(m, k, c, backlash, mean, amplitude, &ratios);
+        let mut rk_down = integrate_sweep(m, k, c, backlash, mean, amplitude, &reversed_ratios);
+        rk_down.reverse();
+        for i in 0..ratios.len() {
+            let (hu, hd) = (up[i].amplitude(0, 2048), down[i].amplitude(0, 2048));
+            eprintln!(
+                "{:.2}: HB up {hu:.4e} {} {:.4} down {hd:.4e} {} {:.4} | RK up {:.4e} {} down {:.4e} {}",
+                ratios[i],
+                up[i].separates,
+                up[i].floquet,
+                down[i].separates,
+                down[i].floquet,
+                rk_up[i].1,
+                rk_up[i].2,
+                rk_down[i].1,
+                rk_down[i].2
+            );
+        }
+        // The branch of an orbit: the large (separating) one where its amplitude exceeds the
+        // linear response in contact, F_1/|k − mω² + icω|, by 30 %.
+        let large = |r: f64, a: f64| {
+            let w = r * wn;
+            a > 1.3 * amplitude / ((k - m * w * w).powi(2) + (c * w).powi(2)).sqrt()
+        };
+        // On the same branch the same orbit; a point where they sit on different coexisting
+        // branches can only be next to the up-jump (the harmonic balance follows the contact
+        // branch to its fold, the integration's sweep may leave it a step earlier).
+        let mut elsewhere = Vec::new();
+        for i in 0..ratios.len() {
+            for (hb, rk, sweep) in [(&up[i], rk_up[i], "up"), (&down[i], rk_down[i], "down")] {
+                if large(ratios[i], hb.amplitude(0, 2048)) != large(ratios[i], rk.1) {
+                    elsewhere.push((sweep, ratios[i]));
+                    continue;
+                }
+                let a = hb.amplitude(0, 2048);
+                assert!(
+                    (a / rk.1 - 1.0).abs() < 1e-2,
+                    "{sweep} at {:.2} ω_n: HB {a:e}, RK {:e}",
+                    ratios[i],
+                    rk.1
+                );
+                assert!(hb.stable(), "{sweep} at {:.2}: {}", ratios[i], hb.floquet);
+            }
+        }
+        // The lowest frequency on the large branch.
+        let first = |amplitudes: Vec<f64>| {
+            ratios[(0..ratios.len())
+                .position(|i| large(ratios[i], amplitudes[i]))
+                .unwrap()]
+        };
+        let jump_up = first(up.iter().map(|s| s.amplitude(0, 2048)).collect());
+        let rk_jump_up = first(rk_up.iter().map(|s| s.1).collect());
+        let drop = first(down.iter().map(|s| s.amplitude(0, 2048)).collect());
+        let rk_drop = first(rk_down.iter().map(|s| s.1).collect());
+        eprintln!(
+            "up-jump HB {jump_up}, RK {rk_jump_up}; down-sweep separates down to HB {drop}, RK {rk_drop}"
+        );
+        assert!(elsewhere.len() <= 1, "{elsewhere:?}");
+        assert!(
+            elsewhere
+                .iter()
+                .all(|(s, r)| *s == "up" && (r - rk_jump_up).abs() < 1e-9)
+        );
+        assert!(jump_up >= rk_jump_up && jump_up <= rk_jump_up + 0.02 + 1e-9);
+        assert!((drop - rk_drop).abs() < 1e-9);
+        // Kahraman & Singh's finding: both jumps below ω_n, the down-sweep stays on the
+        // separating branch far below where the up-sweep jumped onto it.
+        assert!(drop + 0.1 < jump_up && jump_up < 1.0, "{drop} {jump_up}");
+    }
 }

@@ -1,4 +1,4 @@
-//! The losses acting on the power flow (docs/model.md §17): each loss against its closed form
+//! The losses acting on the power flow (docs/model.md §20): each loss against its closed form
 //! or its source's exponents, the torque balance it enters, and the power and energy balances
 //! of steady running, a run-up and a crash stop in both mesh models.
 
@@ -39,6 +39,93 @@ fn the_unloaded_carrier_bearing_has_petroffs_friction() {
     assert!((carrier.viscous - petroff).abs() < 1e-9 * petroff);
     assert_eq!(carrier.constant, 0.0);
     assert_eq!(carrier.ratio, 1.0);
+}
+
+/// The element forces and the carrier-referred torque the speed update uses are two code paths:
+/// rᵀ f_loss = −T_loss (the loss power is T_loss·Ω), at speeds ahead, near zero and astern.
+#[test]
+fn the_loss_forces_do_the_work_of_the_carrier_torque() {
+    let gb = Gearbox::reference();
+    let sys = assemble(&gb, &lossy(), &rated(&gb, &lossy())).unwrap();
+    let l = sys.losses.as_ref().unwrap();
+    let td = sys.operating_point.input_torque;
+    for omega in [sys.speeds.carrier, 1e-4, -0.3 * sys.speeds.carrier] {
+        let work = sys.rigid_body.dot(&l.force(sys.dof(), omega, td));
+        let torque = l.carrier_torque(omega, td);
+        assert!(
+            (work + torque).abs() < 1e-12 * torque.abs().max(1.0),
+            "{work} vs {torque}"
+        );
+        assert!(torque * omega >= 0.0);
+        let p = l.powers(omega, td).total();
+        assert!((p - torque * omega).abs() < 1e-12 * p.abs().max(1e-9));
+    }
+}
+
+/// μ_mz·H_V of the encased stage's sun–planet and ring–planet meshes at rated, by hand from the
+/// gear data (ISO/TR 14179-2 as in Höhn, Michaelis & Hinterstoißer 2009: Ohlendorf's H_V with
+/// the addendum contact ratios, Schlenk's μ_mz in N/mm, m/s, mm, mPa·s, µm; no profile shift,
+/// so the working pressure angle is α_t and the working pitch radii the pitch radii).
+#[test]
+fn mesh_friction_is_the_hand_calculation() {
+    let gb = Gearbox::reference();
+    let e = &gb.encased;
+    let op = rated(&gb, &lossy());
+    let sys = assemble(&gb, &lossy(), &op).unwrap();
+    let (zs, zp, zr) = (
+        f64::from(e.sun_teeth),
+        f64::from(e.planet_teeth),
+        f64::from(e.ring_teeth),
+    );
+    let mn = e.normal_module;
+    let alpha_n = e.normal_pressure_angle_deg.to_radians();
+    let beta = e.helix_angle_deg.to_radians();
+    let alpha_t = (alpha_n.tan() / beta.cos()).atan();
+    let beta_b = (beta.tan() * alpha_t.cos()).atan();
+    let mt = mn / beta.cos();
+    let pitch = |z: f64| 0.5 * mt * z;
+    let base = |z: f64| pitch(z) * alpha_t.cos();
+    let p_bt = PI * mt * alpha_t.cos();
+    let tip = |z: f64| (pitch(z) + mn).powi(2) - base(z).powi(2);
+    let ring_tip = (pitch(zr) - mn).powi(2) - base(zr).powi(2);
+    let eps_planet = (tip(zp).sqrt() - base(zp) * alpha_t.tan()) / p_bt;
+    let eps_sun_mesh =
+        (tip(zs).sqrt() + tip(zp).sqrt() - (pitch(zs) + pitch(zp)) * alpha_t.sin()) / p_bt;
+    let eps_ring_mesh =
+        (tip(zp).sqrt() - ring_tip.sqrt() + (pitch(zr) - pitch(zp)) * alpha_t.sin()) / p_bt;
+    let h_v = |eps: f64, other: f64| {
+        PI * (1.0 / zp + other) / beta_b.cos()
+            * (1.0 - eps + eps_planet.powi(2) + (eps - eps_planet).powi(2))
+    };
+    let spin = edgt::model::kinematics::speeds(&gb, op.input_speed)
+        .star_planet
+        .abs();
+    let force = sys.static_mesh_force[1].abs();
+    let load = force / (2.0 * e.face_width_per_helix * 1e3);
+    let v_sum = 2.0 * spin * pitch(zp) * alpha_t.sin();
+    let rho = |z: f64| 1e3 * pitch(z) * alpha_t.sin() / beta_b.cos();
+    let mu = |rho_red: f64| {
+        0.048 * (load / (v_sum * rho_red)).powf(0.2) * 40f64.powf(-0.05) * 0.5f64.powf(0.25)
+    };
+    let sun = mu(rho(zp) * rho(zs) / (rho(zs) + rho(zp))) * h_v(eps_sun_mesh, 1.0 / zs);
+    let ring = mu(rho(zp) * rho(zr) / (rho(zr) - rho(zp))) * h_v(eps_ring_mesh, -1.0 / zr);
+    let f = mesh_loss_factors(
+        &gb,
+        &sys.geometry,
+        StageId::Encased,
+        op.input_speed,
+        op.input_torque,
+    );
+    assert!(
+        (f.sun_planet / sun - 1.0).abs() < 1e-12,
+        "{} vs {sun}",
+        f.sun_planet
+    );
+    assert!(
+        (f.ring_planet / ring - 1.0).abs() < 1e-12,
+        "{} vs {ring}",
+        f.ring_planet
+    );
 }
 
 /// Schlenk's coefficient of friction (ISO/TR 14179-2; Höhn, Michaelis & Hinterstoißer 2009):
@@ -141,24 +228,28 @@ fn the_planet_loss_torques_split_the_planet_mesh_forces() {
                     / sys.geometry[stage.index()].planet_base_radius
             });
             let scale = sys.static_mesh_force[stage.index()].abs();
-            // Sign: the planet's spin brakes the drive from the sun and the ring's reaction
-            // follows; compare magnitudes, to 1e-6 of the mesh force.
+            // Sign: the loss torque on the planet turns it against its spin (clockwise relative
+            // to H for the differential planets, counter-clockwise for the star planets), and
+            // in both stages the sun pushes harder than the ring takes: F_sun − F_ring =
+            // |T|/r_bp > 0 (asserted below with the losses). To 1e-6 of the mesh force.
             assert!(
-                (difference.abs() - expected.abs()).abs() < 1e-6 * scale,
+                (difference - expected.abs()).abs() < 1e-6 * scale,
                 "{stage:?} (losses {}): {difference} N vs {expected} N",
                 config.losses
             );
             if config.losses {
-                assert!(expected.abs() > 1e-3 * scale, "{stage:?}: {expected}");
+                assert!(difference > 1e-3 * scale, "{stage:?}: {difference}");
             }
         }
     }
 }
 
-/// Steady running, free speed under the balancing load: the mean input power less the mean
-/// output power (shaft torques × shaft speeds, measured from the motion) equals the mean of the
-/// reported losses within 1e-3 of the losses, and the speed holds (issue requirement; the
-/// balance is the rigid-body equation J dΩ/dt = i·T_D − T_L − T_loss).
+/// Steady running, free speed under the balancing load: the mean input power less the mean power
+/// the elastic train delivers to the output shaft (its output torque from the pin forces and the
+/// sleeve's twist, plus the losses' torque on H, times the output speed) equals the mean of the
+/// reported losses within 1e-3 of the losses, and the speed holds (issue requirement; with the
+/// loss forces left out of the elastic equation, the deformation would carry a d'Alembert share
+/// of the loss torque and the delivered power would miss it).
 #[test]
 fn steady_running_balances_the_power_with_the_losses() {
     let gb = Gearbox::reference();
@@ -176,12 +267,31 @@ fn steady_running_balances_the_power_with_the_losses() {
         let mut stepper = Stepper::new(Simulator::new(&gb, &config, settings, &op).unwrap());
         stepper.step(settle, None, |_| {}).unwrap();
         let mut sums = PowerSums::from(settle);
-        stepper.step(window, None, |v| sums.add(v)).unwrap();
+        // The power the elastic train delivers to the output shaft: its output torque (pins,
+        // sleeve, the losses' torque on H) times the output speed, by rectangles.
+        let (mut delivered, mut previous) = (0.0, settle);
+        stepper
+            .step(window, None, |v| {
+                sums.add(v);
+                let [_, wo] = v
+                    .system
+                    .shaft_speeds(v.carrier_speed, v.velocity.as_slice());
+                let torque = v.system.output_torque_at(
+                    v.displacement.as_slice(),
+                    v.velocity.as_slice(),
+                    v.carrier_speed,
+                    v.input_torque,
+                );
+                delivered += (v.time - previous) * torque * wo;
+                previous = v.time;
+            })
+            .unwrap();
         let m = sums.mean().unwrap();
-        let measured = m.input - m.output;
+        let delivered = delivered / window;
         assert!(
-            (measured - m.loss_total).abs() < 1e-3 * m.loss_total,
-            "{mesh_model:?}: P_in − P_out = {measured} W, losses {} W",
+            (m.input - delivered - m.loss_total).abs() < 1e-3 * m.loss_total,
+            "{mesh_model:?}: P_in − P_delivered = {} W, losses {} W",
+            m.input - delivered,
             m.loss_total
         );
         let efficiency = m.efficiency();
@@ -202,8 +312,7 @@ fn steady_running_balances_the_power_with_the_losses() {
 /// on the rigid-body rotation less the losses, ∫(i·T_D − T_L − T_loss) Ω dt, equals the change
 /// of its kinetic energy ½JΩ² (the rigid-body equation of docs/model.md §16.1; the elastic
 /// motion does no work on it) to 1e-4 of the energy put through (discretization: the loss is
-/// taken at the end of each step, the power here by trapezoids); the loss power stays ≥ 0 ahead,
-/// through zero and astern.
+/// taken at the end of each step, the power here by trapezoids).
 #[test]
 fn run_up_and_crash_stop_balance_the_energy() {
     let gb = Gearbox::reference();
@@ -235,7 +344,7 @@ fn run_up_and_crash_stop_balance_the_energy() {
         };
         let mut sim = Simulator::new(&gb, &config, settings, &op).unwrap();
         let j = sim.reduced_inertia();
-        let (mut net, mut through, mut min_loss) = (0.0, 0.0, f64::INFINITY);
+        let (mut net, mut through) = (0.0, 0.0);
         let mut previous = (0.0, 0.0);
         let mut omega = 0.0f64;
         let mut min_speed = f64::INFINITY;
@@ -254,7 +363,6 @@ fn run_up_and_crash_stop_balance_the_energy() {
                 net += 0.5 * h * (p + previous.1);
                 through += h * (ratio * v.input_torque * w).abs();
                 previous = (v.time, p);
-                min_loss = min_loss.min(v.losses.total());
             })
             .unwrap();
             omega = sim.carrier_speed();
@@ -262,7 +370,6 @@ fn run_up_and_crash_stop_balance_the_energy() {
             max_speed = max_speed.max(omega);
         }
         let stored = 0.5 * j * omega * omega;
-        assert!(min_loss >= 0.0, "{mesh_model:?}: {min_loss}");
         assert!(max_speed > 0.0 && min_speed < max_speed);
         if mesh_model == MeshModel::Averaged {
             assert!(
@@ -298,6 +405,16 @@ fn losses_are_off_in_the_lossless_model_and_cost_two_percent_at_rated() {
     let input = sys.operating_point.input_torque * sys.operating_point.input_speed;
     let efficiency = 1.0 - p.total() / input;
     assert!((efficiency - 0.9773).abs() < 5e-4, "{efficiency}");
+    // The README's breakdown [kW].
+    for (got, want) in [
+        (p.meshes[0], 4.94),
+        (p.meshes[1], 3.29),
+        (p.planet_bearings[0], 9.78),
+        (p.planet_bearings[1], 4.27),
+        (p.carrier_bearing, 0.40),
+    ] {
+        assert!((got / 1e3 - want).abs() < 0.006, "{got} W vs {want} kW");
+    }
     // The output power is the input less the losses: the balancing load carries them.
     let output = sys.operating_point.load_torque * sys.speeds.carrier;
     assert!((input - output - p.total()).abs() < 1e-9 * input);

@@ -506,8 +506,10 @@ static BLOCKS: &[(Over, &[Spec])] = &[
                 "output_torque",
                 "N.m",
                 OutputId::OutputTorque,
-                "Torque delivered into the carrier H by the differential planet pins, r_c*sum(F_eta), plus \
-                 the f2-H sleeve, kappa*(theta_f2 - theta_H) + c*(omega_f2 - omega_H); pin forces K*Delta + D*dDelta/dt.",
+                "Torque the train delivers to the output shaft through the carrier H: the differential \
+                 planet pins, r_c*sum(F_eta), plus the f2-H sleeve, kappa*(theta_f2 - theta_H) + \
+                 c*(omega_f2 - omega_H), plus the losses' torque on H (the planets' friction reacted \
+                 on it less the carrier bearing's drag); pin forces K*Delta + D*dDelta/dt.",
             ),
             output(
                 "input_power",

@@ -335,8 +335,6 @@ struct ForceBasis {
     loss: DVector<f64>,
     /// The loss torque referred to the carrier at the assembled point [N·m].
     assembled_loss: f64,
-    /// The part of `base` that holds the loaded flanks a gap away (`System::gap_force`).
-    gap: Option<DVector<f64>>,
     /// The deltas of the force last handed to the integrator core (NaN: none yet; a plain array,
     /// not an `Option`, whose absent payload memory checkers flag in the comparison).
     applied: [f64; 4],
@@ -431,10 +429,10 @@ impl ForceBasis {
             e[i] = sign;
             projected(sys, &e)
         };
-        let gap = sys.gap_force().map(|g| projected(sys, &g));
+        // The gap force holds the loaded flanks a gap away (`System::gap_force`).
         let mut base = projected(sys, &sys.force);
-        if let Some(g) = &gap {
-            base += g;
+        if let Some(g) = sys.gap_force() {
+            base += projected(sys, &g);
         }
         let op = &sys.operating_point;
         let (loss, assembled_loss) = match &sys.losses {
@@ -446,7 +444,6 @@ impl ForceBasis {
         };
         ForceBasis {
             base,
-            gap,
             input: unit(sys.layout.sun1 + THETA, 1.0),
             load: unit(sys.layout.carrier + THETA, -1.0),
             centrifugal: projected(sys, &sys.centrifugal),

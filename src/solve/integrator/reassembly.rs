@@ -171,16 +171,11 @@ impl Simulator {
             let new_static = statics::elastic_deflection(&with_other_flanks_loaded(&sys), &force)?;
             self.core.displacement() + (new_static - old_static)
         } else {
-            // Each system's static deflection under the same external force and its own gaps.
+            // Each system's static deflection under its own force at this instant: the same
+            // torques and centrifugal force, its own gaps and its own loss torques (the new
+            // system is assembled here, so its force is its base).
             let force = self.force_now(t, omega).clone();
-            let mut new_force = force.clone();
-            if let Some(g) = &self.forces.gap {
-                new_force -= g;
-            }
-            let new_forces = ForceBasis::of(&sys);
-            if let Some(g) = &new_forces.gap {
-                new_force += g;
-            }
+            let new_force = ForceBasis::of(&sys).base;
             let old_static = statics::elastic_deflection(&self.sys, &force)?;
             let new_static = statics::elastic_deflection(&sys, &new_force)?;
             self.core.displacement() + (new_static - old_static)

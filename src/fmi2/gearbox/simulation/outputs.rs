@@ -200,7 +200,7 @@ fn outputs(sys: &System, view: &View, input_torque: f64) -> Outputs {
         output_speed,
         input_angle,
         output_angle,
-        output_torque: sys.output_torque(view.d, view.v),
+        output_torque: sys.output_torque_at(view.d, view.v, view.carrier_speed, input_torque),
         input_power: input_torque * input_speed,
     }
 }
