@@ -288,3 +288,81 @@ fn a_torque_step_moves_the_step_mean_speed_its_own_way() {
         }
     }
 }
+
+/// A worn mesh (`mesh_backlash_{mesh}`): in a reversal of both torques from rated to −rated at
+/// the rated speed (prescribed), the teeth of every mesh cross their backlash before the coast
+/// flank carries; with 3 µm more backlash than the stage's (less than the meshes' deflection
+/// under the load, about 5.5 µm, so it comes to carry too) the worn mesh reaches its coast flank
+/// later than without, the others of its group at most one communication step apart from their
+/// own times without (0 = the stage's backlash). A value below 10 µm is refused at the start.
+#[test]
+fn a_worn_mesh_crosses_its_larger_backlash_later() {
+    let group: Vec<String> = output_names()
+        .into_iter()
+        .filter_map(|n| n.strip_prefix("mesh_force_rms_").map(str::to_string))
+        .filter(|m| m.starts_with("encased_internal_"))
+        .collect();
+    assert_eq!(group.len(), 5);
+    let worn = "encased_internal_3";
+    let arrivals = |extra: f64| {
+        let mut inst = new_instance("worn");
+        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+        let stage = get(&mut inst, "backlash_encased");
+        assert_eq!(get(&mut inst, &format!("mesh_backlash_{worn}")), 0.0);
+        if extra > 0.0 {
+            set(&mut inst, &format!("mesh_backlash_{worn}"), stage + extra).unwrap();
+        }
+        FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+        let (rated, load) = (
+            get(&mut inst, "input_torque"),
+            get(&mut inst, "load_torque"),
+        );
+        let mut t = 0.0;
+        for _ in 0..20 {
+            inst.do_step(t, 1e-4, true).unwrap();
+            t += 1e-4;
+        }
+        set(&mut inst, "input_torque", -rated).unwrap();
+        set(&mut inst, "load_torque", -load).unwrap();
+        // Communication steps of 10 µs: the extra 3 µm take a few tens of µs to cross.
+        let h = 1e-5;
+        let mut arrival = vec![f64::NAN; group.len()];
+        for _ in 0..1000 {
+            inst.do_step(t, h, true).unwrap();
+            t += h;
+            for (m, a) in group.iter().zip(arrival.iter_mut()) {
+                let mut state = [7];
+                inst.get_integer(&[vr(&format!("contact_state_{m}"))], &mut state)
+                    .unwrap();
+                if state[0] == -1 && a.is_nan() {
+                    *a = t;
+                }
+            }
+            if arrival.iter().all(|a| !a.is_nan()) {
+                break;
+            }
+        }
+        assert!(arrival.iter().all(|a| !a.is_nan()), "{arrival:?}");
+        FmiInstance::terminate(&mut inst).unwrap();
+        arrival
+    };
+    let (base, with) = (arrivals(0.0), arrivals(3e-6));
+    let k = group.iter().position(|m| m == worn).unwrap();
+    assert!(
+        with[k] > base[k] + 1.5e-5,
+        "worn: {} s, before {} s",
+        with[k],
+        base[k]
+    );
+    for j in (0..group.len()).filter(|&j| j != k) {
+        assert!(
+            (with[j] - base[j]).abs() < 1.5e-5,
+            "{}: {base:?} {with:?}",
+            group[j]
+        );
+    }
+    let mut bad = new_instance("worn-bad");
+    FmiInstance::enter_initialization_mode(&mut bad, None, 0.0, None).unwrap();
+    set(&mut bad, &format!("mesh_backlash_{worn}"), 1e-6).unwrap();
+    assert!(FmiInstance::exit_initialization_mode(&mut bad).is_err());
+}

@@ -11,6 +11,7 @@ use super::variables::{
 use crate::fmi2::chain::{MAX_MEAN_SPEED, MAX_SPEED, MAX_TORQUE};
 use crate::fmi2::core::variable::{self, Bound, Variability, fill};
 use crate::model::assembly::AssemblyError;
+use crate::model::declare::FieldPath;
 use crate::model::params::{
     BearingMode, CLEARANCE_RATIO, ECCENTRICITY, MAX_BACKLASH, MAX_DAMPING_RATIO,
     MAX_ERROR_AMPLITUDE, MAX_PIN_ERROR, MIN_BACKLASH, PlanetSupport, STIFFNESS, StageParams,
@@ -795,6 +796,41 @@ static BLOCKS: &[(Over, &[Spec])] = &[
         }
         .discrete()],
     ),
+    // One mesh's own backlash (a worn or tolerance case): added last for the same reason.
+    (
+        Over::Meshes,
+        &[control(
+            "mesh_backlash_{mesh}",
+            Some("m"),
+            Makes::Computed(|d, at| {
+                let At::Mesh(j) = at else {
+                    unreachable!("a mesh row repeats per mesh")
+                };
+                let m = &d.sys.meshes[j];
+                Role::GearboxListItem(mesh_backlash_path(m.stage, m.kind), m.planet - 1)
+            }),
+            "Normal backlash of mesh {mesh} alone, for a worn or tolerance case (gearbox file: \
+             {field}[{index}]); 0 = the stage's (backlash_differential or backlash_encased). At \
+             least 1e-5 m where given.",
+            (In(0.0), In(MAX_BACKLASH)),
+            |d, at| {
+                let At::Mesh(j) = at else {
+                    unreachable!("a mesh row repeats per mesh")
+                };
+                let m = &d.sys.meshes[j];
+                let s = [&d.gb.differential, &d.gb.encased][m.stage.index()];
+                let list = match m.kind {
+                    MeshKind::External => &s.sun_mesh_backlash,
+                    MeshKind::Internal => &s.ring_mesh_backlash,
+                };
+                Some(
+                    list.as_ref()
+                        .and_then(|v| v.get(m.planet - 1).copied())
+                        .unwrap_or(0.0),
+                )
+            },
+        )],
+    ),
     // Losses acting on the dynamics: added last for the same reason.
     (
         Over::Once,
@@ -855,6 +891,15 @@ static BLOCKS: &[(Over, &[Spec])] = &[
         ],
     ),
 ];
+
+/// The gearbox file's per-mesh backlash list of a stage's sun or ring meshes.
+pub fn mesh_backlash_path(stage: StageId, kind: MeshKind) -> FieldPath {
+    let paths = [&Gearbox::PATHS.differential, &Gearbox::PATHS.encased][stage.index()];
+    match kind {
+        MeshKind::External => paths.sun_mesh_backlash,
+        MeshKind::Internal => paths.ring_mesh_backlash,
+    }
+}
 
 /// The repetitions of a block for a design.
 fn repetitions(over: Over, d: &Design) -> Vec<At> {
@@ -931,7 +976,11 @@ fn words(d: &Design, at: At) -> Vec<(&'static str, String)> {
                 .to_string(),
             ));
         }
-        At::Mesh(j) => w.push(("mesh", d.sys.meshes[j].name.clone())),
+        At::Mesh(j) => {
+            let m = &d.sys.meshes[j];
+            w.push(("mesh", m.name.clone()));
+            w.push(("index", (m.planet - 1).to_string()));
+        }
         At::Bearing(i) => {
             let b = &d.sys.planet_bearings[i];
             w.push(("bearing", b.output_key()));

@@ -275,7 +275,26 @@ impl Slave {
         }
         for (path, mut items) in lists {
             items.sort_by_key(|(k, _)| *k);
-            let list = items.iter().map(|(_, v)| *v).collect();
+            let mut list: Vec<f64> = items.iter().map(|(_, v)| *v).collect();
+            // A mesh backlash of 0 is the stage's: left out where every mesh of the list is.
+            if let Some(stage) = mesh_backlash_stage(path) {
+                if list.iter().all(|v| *v == 0.0) {
+                    continue;
+                }
+                let stage_path =
+                    [&Gearbox::PATHS.differential, &Gearbox::PATHS.encased][stage.index()].backlash;
+                let stage_value = self
+                    .slots
+                    .gearbox_fields
+                    .iter()
+                    .find(|(_, p)| *p == stage_path)
+                    .map(|&(i, _)| values[i]);
+                if let Some(b) = stage_value {
+                    for v in list.iter_mut().filter(|v| **v == 0.0) {
+                        *v = b;
+                    }
+                }
+            }
             assignments.push((path, FieldValue::Reals(list)));
         }
         let gearbox = Gearbox::from_toml_str(&self.gearbox_toml, &[])
@@ -653,4 +672,14 @@ impl Model for Slave {
     fn layout(&self) -> u64 {
         layout_of::<Snapshot>()
     }
+}
+
+/// The stage whose per-mesh backlash list `path` is, if it is one.
+fn mesh_backlash_stage(path: FieldPath) -> Option<StageId> {
+    use crate::model::MeshKind;
+    StageId::ALL.into_iter().find(|&stage| {
+        [MeshKind::External, MeshKind::Internal]
+            .iter()
+            .any(|&kind| super::rows::mesh_backlash_path(stage, kind) == path)
+    })
 }
