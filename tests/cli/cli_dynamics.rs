@@ -173,21 +173,28 @@ fn simulate_runs_up_from_rest_and_coasts_down() {
     assert!((end / 3000.0 - 1.0).abs() < 2e-3, "{end} r/min");
     assert!(j["input_speed_range_rpm"][0].as_f64().unwrap() < 10.0);
     assert!(j["reassemblies"].as_u64().unwrap() > 100);
-    let (code, j, stderr) = edgt(&[
-        "simulate",
-        "--speed",
-        "3000",
-        "--speed-mode",
-        "free",
-        "--input-torque",
-        "0",
-        "--propeller",
-        &k,
-        "--duration",
-        "0.5",
-        "--json",
-    ]);
-    assert_eq!(code, 0, "{stderr}");
+    // The coast-down from 3000 r/min with the engine off, its final input speed [r/min].
+    let coast = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "--speed",
+            "3000",
+            "--speed-mode",
+            "free",
+            "--input-torque",
+            "0",
+            "--propeller",
+            &k,
+            "--duration",
+            "0.5",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let (code, j, stderr) = edgt(&args);
+        assert_eq!(code, 0, "{stderr}");
+        j["final_input_speed_rpm"].as_f64().unwrap()
+    };
+    let lossy = coast(&[]);
     // Coasting against K·ω²: J ω' = −K ω², so ω(t) = ω0/(1 + K·ω0·t/J), J = rᵀMr of the train
     // (from `edgt matrices`).
     let (_, m, _) = edgt(&["matrices", "--json"]);
@@ -201,33 +208,15 @@ fn simulate_runs_up_from_rest_and_coasts_down() {
         .map(|i| m["M"][i][i].as_f64().unwrap() * r[i] * r[i])
         .sum();
     let omega0 = 3000.0 * std::f64::consts::PI / 30.0 / (1.0 + 2.6 * (1.0 + 106.0 / 44.0));
-    let k: f64 = k.parse().unwrap();
-    let expected = 3000.0 / (1.0 + k * omega0 * 0.5 / j_train);
+    let k_value: f64 = k.parse().unwrap();
+    let expected = 3000.0 / (1.0 + k_value * omega0 * 0.5 / j_train);
     // With the losses (the default) the train coasts down faster than the closed form;
     // without them it follows it.
-    let lossy = j["final_input_speed_rpm"].as_f64().unwrap();
     assert!(
         lossy < 0.99 * expected,
         "{lossy} r/min, lossless {expected}"
     );
-    let (code, j, stderr) = edgt(&[
-        "simulate",
-        "--speed",
-        "3000",
-        "--speed-mode",
-        "free",
-        "--input-torque",
-        "0",
-        "--propeller",
-        &k.to_string(),
-        "--duration",
-        "0.5",
-        "--set",
-        "losses.enabled=false",
-        "--json",
-    ]);
-    assert_eq!(code, 0, "{stderr}");
-    let end = j["final_input_speed_rpm"].as_f64().unwrap();
+    let end = coast(&["--set", "losses.enabled=false"]);
     assert!(
         (end / expected - 1.0).abs() < 5e-3,
         "{end} r/min, expected {expected}"

@@ -1001,19 +1001,15 @@ fn words(d: &Design, at: At) -> Vec<(&'static str, String)> {
     w
 }
 
-/// Assembled system at the default operating point: the source of mesh and bearing names.
-fn reference_system(gb: &Gearbox) -> Result<System, AssemblyError> {
-    let op = default_operating_point(gb);
-    assemble(gb, &ModelConfig::default(), &op)
-}
-
 /// The variable table of a gearbox.
 pub fn table(gb: &Gearbox) -> Result<Table, AssemblyError> {
-    let sys = reference_system(gb)?;
+    // Assembled at the default operating point: the source of mesh and bearing names.
+    let op = default_operating_point(gb);
+    let sys = assemble(gb, &ModelConfig::default(), &op)?;
     let d = Design {
         gb,
         sys: &sys,
-        op: default_operating_point(gb),
+        op,
         ratio: sys.ratios.overall,
     };
     let mut rows = Rows::default();
