@@ -103,6 +103,11 @@ fn main() {
         losses(&gb);
         return;
     }
+    // `cargo bench --bench solvers -- contact`: the harmonic balance with tooth contact alone.
+    if std::env::args().any(|a| a == "contact") {
+        contact_steady(&gb);
+        return;
+    }
     println!(
         "{} logical cores; every figure on one thread; reference gearbox, journal bearings, 1 MW",
         std::thread::available_parallelism()
@@ -159,6 +164,57 @@ fn main() {
 /// The cost of the losses acting (docs/model.md §20): free speed at rated under the balancing
 /// load, 0.25 simulated s, both mesh models, lossless (baseline, same run) against lossy; the
 /// median of five runs each, the two interleaved.
+/// The harmonic balance with tooth contact at operating points where the teeth separate,
+/// against the linear harmonic balance (the baseline) and against the time integration that
+/// finds the same state (settled for ten decay times of the slowest mode, then 200 encased
+/// mesh periods), each the median of 3.
+fn contact_steady(gb: &Gearbox) {
+    use edgt::model::modes;
+    use edgt::solve::harmonic::ContactOptions;
+    println!("\nharmonic balance with tooth contact (median of 3):");
+    println!(
+        "{:>6} {:>6} {:>11} {:>12} {:>8} {:>7} {:>14} {:>9}",
+        "r/min", "kW", "linear [ms]", "contact [ms]", "ratio", "Newton", "time int. [s]", "ratio"
+    );
+    for (rpm, power) in [(3000.0, 200e3), (3000.0, 300e3), (4800.0, 300e3)] {
+        let op = OperatingPoint::from_power(gb, rpm, power);
+        let config = ModelConfig::default();
+        let sys = assemble(gb, &config, &op).unwrap();
+        let orders = HarmonicOrders::default();
+        let (mut lin, mut con, mut ti, mut newton) = (vec![], vec![], vec![], 0);
+        for _ in 0..3 {
+            let t = Instant::now();
+            let ss = harmonic::solve(&sys, orders).unwrap();
+            std::hint::black_box(ss.mesh_stats(&sys));
+            lin.push(t.elapsed().as_secs_f64());
+            let t = Instant::now();
+            let c =
+                harmonic::solve_contact(&sys, orders, &ContactOptions::default(), None).unwrap();
+            std::hint::black_box(c.mesh_stats(&sys));
+            con.push(t.elapsed().as_secs_f64());
+            newton = c.newton_iterations().unwrap_or(0);
+            let t = Instant::now();
+            let mut sim = Simulator::new(gb, &config, Settings::default(), &op).unwrap();
+            let settle = 10.0 / modes::slowest_decay_rate(&modes::analyse(&sys).unwrap());
+            let window = 200.0 / sys.meshes.last().unwrap().frequency_hz;
+            sim.advance(settle + window, |_| {}).unwrap();
+            ti.push(t.elapsed().as_secs_f64());
+        }
+        let (l, c, t) = (median(lin), median(con), median(ti));
+        println!(
+            "{:>6} {:>6} {:>11.1} {:>12.1} {:>8.1} {:>7} {:>14.2} {:>9.2}",
+            rpm,
+            power / 1e3,
+            l * 1e3,
+            c * 1e3,
+            c / l,
+            newton,
+            t,
+            c / t
+        );
+    }
+}
+
 fn losses(gb: &Gearbox) {
     println!("\nlosses acting, free speed at rated (0.25 simulated s, median of 5, interleaved):");
     println!(

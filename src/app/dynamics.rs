@@ -101,6 +101,8 @@ pub enum Separation {
     Simulated,
     /// In a harmonic-balance steady state, which assumes contact.
     SteadyState,
+    /// In the harmonic balance with tooth contact, which separates the teeth.
+    ToothContact,
 }
 
 /// The note for a mesh leaving the flank the input torque loads.
@@ -113,6 +115,12 @@ pub fn contact_loss_note(loss: bool, found: Separation, notes: &mut Vec<String>)
             "contact loss: a mesh left the flank the input torque loads — the \
              teeth separated inside the backlash (rattle, a reversal) and struck again; the \
              mesh-force statistics include the free flight and the impacts"
+                .into()
+        }
+        Separation::ToothContact => {
+            "contact loss: in the steady state the teeth separate inside the backlash and strike \
+             again; the harmonic balance with tooth contact includes the free flight and the \
+             impacts (its statistics are those of the contact solution)"
                 .into()
         }
         Separation::SteadyState => {

@@ -48,6 +48,9 @@ pub struct SteadyReport {
     /// The retained orders (P, Q).
     pub harmonics: [usize; 2],
     pub contact_loss: bool,
+    /// The harmonic balance with tooth contact, run where the linear steady state leaves the
+    /// loaded flank (null otherwise).
+    pub tooth_contact: Option<ToothContact>,
     /// The losses acting on the power flow at the operating point.
     #[serde(flatten)]
     pub losses: super::LossReport,
@@ -62,6 +65,18 @@ pub struct SteadyReport {
     pub max_relative_growth: f64,
     pub operating_point: OperatingPointReport,
     pub notes: Vec<String>,
+}
+
+/// The harmonic balance with tooth contact of a steady state with contact loss.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ToothContact {
+    /// True when it converged: the statistics are then those of the contact solution.
+    pub solved: bool,
+    pub newton_iterations: Option<usize>,
+    pub residual: Option<f64>,
+    pub wall_seconds: f64,
+    /// Why it did not converge (the statistics are then the linear ones).
+    pub error: Option<String>,
 }
 
 /// An unstable operating point: no steady state (status 3); the fields of a steady state are
@@ -166,10 +181,52 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         });
     }
     let start = std::time::Instant::now();
-    let ss = harmonic::solve(sys, orders)?;
-    let stats = ss.mesh_stats(sys);
+    let mut ss = harmonic::solve(sys, orders)?;
+    let mut stats = ss.mesh_stats(sys);
     let seconds = start.elapsed().as_secs_f64();
-    let loss = contact_loss(&stats, &mut notes);
+    let (iterations, residual) = (ss.iterations(), ss.residual());
+    let mut tooth_contact = None;
+    let mut loss = stats.iter().any(|s| s.min < 0.0);
+    if loss {
+        // The linear steady state leaves the loaded flank: solve it again with the teeth in
+        // contact, separating and striking (docs/model.md §9.4), from the linear state.
+        let t = std::time::Instant::now();
+        let solved =
+            harmonic::solve_contact(sys, orders, &harmonic::ContactOptions::default(), Some(&ss));
+        let wall_seconds = t.elapsed().as_secs_f64();
+        match solved {
+            Ok(contact) => {
+                stats = contact.mesh_stats(sys);
+                tooth_contact = Some(ToothContact {
+                    solved: true,
+                    newton_iterations: contact.newton_iterations(),
+                    residual: Some(contact.residual()),
+                    wall_seconds,
+                    error: None,
+                });
+                ss = contact;
+                loss = stats.iter().any(|s| s.min <= 0.0);
+                super::dynamics::contact_loss_note(
+                    loss,
+                    super::dynamics::Separation::ToothContact,
+                    &mut notes,
+                );
+            }
+            Err(e) => {
+                tooth_contact = Some(ToothContact {
+                    solved: false,
+                    newton_iterations: None,
+                    residual: None,
+                    wall_seconds,
+                    error: Some(e.to_string()),
+                });
+                contact_loss(&stats, &mut notes);
+                notes.push(format!(
+                    "the harmonic balance with tooth contact found no quasi-periodic steady state                      from the linear one ({e}); the statistics are the linear steady state's"
+                ));
+            }
+        }
+    }
     // ISO 6336 / AGMA 6123 K_γ: the largest time-mean planet mesh force over the mean of all.
     let means: Vec<f64> = stats.iter().map(|m| m.mean).collect();
     let k_gamma = crate::model::StageId::ALL.map(|st| sys.load_sharing(&means, st));
@@ -266,11 +323,26 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         "harmonics P,Q = {},{}; {} iterations, residual {:.2e}; {:.1} ms",
         orders.p,
         orders.q,
-        ss.iterations(),
-        ss.residual(),
+        iterations,
+        residual,
         seconds * 1e3
     )
     .unwrap();
+    if let Some(tc) = &tooth_contact {
+        match (&tc.error, tc.newton_iterations, tc.residual) {
+            (None, Some(its), Some(r)) => writeln!(
+                text,
+                "with tooth contact: {its} Newton iterations, residual {r:.2e}; {:.1} ms",
+                tc.wall_seconds * 1e3
+            ),
+            _ => writeln!(
+                text,
+                "with tooth contact: no steady state found ({}); the statistics above are linear",
+                tc.error.as_deref().unwrap_or("no convergence")
+            ),
+        }
+        .unwrap();
+    }
     let report = SteadyReport {
         stable: true,
         meshes,
@@ -278,13 +350,14 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         deviation: def.as_str(),
         harmonics: [orders.p, orders.q],
         contact_loss: loss,
+        tooth_contact,
         losses,
         load_sharing_factor: PerStage::of(k_gamma),
         stress_edition: stress_edition(),
         bearings,
         carrier_bearing,
-        iterations: ss.iterations(),
-        residual: ss.residual(),
+        iterations,
+        residual,
         wall_seconds: seconds,
         max_relative_growth: an.max_relative_growth,
         operating_point: operating_point(&p),

@@ -125,6 +125,55 @@ fn steady_contract() {
     assert!(j["error"].as_str().unwrap().contains("--harmonics"));
 }
 
+/// Where the linear steady state takes the differential mesh forces below zero (200 kW at
+/// 3000 r/min), `steady` solves the harmonic balance with tooth contact: the teeth separate
+/// (minimum force 0, never negative), the means stay the static forces (lossless: the losses
+/// take their share along the power path), and the JSON says how it was solved. At rated
+/// load there is no contact loss and no contact solve.
+#[test]
+fn steady_with_contact_loss_solves_the_tooth_contact() {
+    let (code, j, stderr) = edgt(&[
+        "steady",
+        "--speed",
+        "3000",
+        "--power",
+        "200",
+        "--set",
+        "losses.enabled=false",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(j["contact_loss"], true, "{j}");
+    let tc = &j["tooth_contact"];
+    assert_eq!(tc["solved"], true, "{tc}");
+    assert!(tc["newton_iterations"].as_u64().unwrap() > 0, "{tc}");
+    assert!(tc["residual"].as_f64().unwrap() < 1e-8, "{tc}");
+    for m in j["meshes"].as_array().unwrap() {
+        let (min, mean, fs) = (
+            m["min"].as_f64().unwrap(),
+            m["mean"].as_f64().unwrap(),
+            m["static_force"].as_f64().unwrap(),
+        );
+        assert!(min >= 0.0, "{m}");
+        assert!((mean - fs).abs() < 2e-3 * fs, "{m}");
+        if m["name"].as_str().unwrap().starts_with("differential") {
+            assert_eq!(min, 0.0, "{m}");
+        }
+    }
+    assert!(
+        j["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("tooth contact")),
+        "{j}"
+    );
+    let (code, j, _) = edgt(&["steady", "--speed", "3000", "--json"]);
+    assert_eq!(code, 0);
+    assert_eq!(j["contact_loss"], false);
+    assert!(j["tooth_contact"].is_null(), "{j}");
+}
+
 #[test]
 fn steady_unstable_exits_3_with_null_metrics() {
     let mut args = vec!["steady", "--speed", "6000", "--json"];

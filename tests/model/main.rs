@@ -8,6 +8,7 @@ mod common;
 
 mod averaged;
 mod contact;
+mod contact_steady;
 mod design_outputs;
 mod drivetrain;
 mod harmonic_balance;

@@ -193,13 +193,9 @@ impl Reduced {
 }
 
 /// GMRES buffers, allocated once per solve.
+/// Scratch of the reduced operator (the full-box coupling buffers).
 pub(super) struct Workspace {
-    basis: Vec<Vec<C>>,
-    hess: Vec<f64>,
-    cs: Vec<f64>,
-    sn: Vec<f64>,
-    g: Vec<f64>,
-    yk: Vec<f64>,
+    pub(super) krylov: Krylov,
     pub(super) full: Split,
     ybuf: Split,
     accbuf: Split,
@@ -208,20 +204,60 @@ pub(super) struct Workspace {
 impl Workspace {
     pub(super) fn new(len: usize, restart: usize, full_len: usize, m: usize) -> Workspace {
         Workspace {
+            krylov: Krylov::new(len, restart),
+            full: Split::zeros(full_len),
+            ybuf: Split::zeros(m),
+            accbuf: Split::zeros(m),
+        }
+    }
+
+    /// Restarted GMRES on the reduced operator.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn gmres(
+        &mut self,
+        op: &Reduced,
+        b: &[C],
+        x: &mut [C],
+        w: &[f64],
+        tol: f64,
+        restart: usize,
+        max_iter: usize,
+    ) -> Result<(usize, f64), (usize, f64)> {
+        let Workspace {
+            krylov,
+            full,
+            ybuf,
+            accbuf,
+        } = self;
+        let mut apply = |v: &[C], out: &mut [C]| op.apply(v, out, full, ybuf, accbuf);
+        gmres(&mut apply, b, x, w, tol, restart, max_iter, krylov)
+    }
+}
+
+/// The Krylov basis, Hessenberg matrix and Givens rotations of one GMRES (allocated once).
+pub(super) struct Krylov {
+    basis: Vec<Vec<C>>,
+    hess: Vec<f64>,
+    cs: Vec<f64>,
+    sn: Vec<f64>,
+    g: Vec<f64>,
+    yk: Vec<f64>,
+}
+
+impl Krylov {
+    pub(super) fn new(len: usize, restart: usize) -> Krylov {
+        Krylov {
             basis: (0..=restart).map(|_| vec![ZERO; len]).collect(),
             hess: vec![0.0; (restart + 1) * restart],
             cs: vec![0.0; restart],
             sn: vec![0.0; restart],
             g: vec![0.0; restart + 1],
             yk: vec![0.0; restart],
-            full: Split::zeros(full_len),
-            ybuf: Split::zeros(m),
-            accbuf: Split::zeros(m),
         }
     }
 }
 
-fn wdot(w: &[f64], a: &[C], b: &[C]) -> f64 {
+pub(super) fn wdot(w: &[f64], a: &[C], b: &[C]) -> f64 {
     let mut s = 0.0;
     for i in 0..a.len() {
         s += w[i] * (a[i].re * b[i].re + a[i].im * b[i].im);
@@ -233,14 +269,14 @@ fn wdot(w: &[f64], a: &[C], b: &[C]) -> f64 {
 /// Re Σ over the whole box). Returns (iterations, relative residual) or the same on failure.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn gmres(
-    op: &Reduced,
+    apply: &mut dyn FnMut(&[C], &mut [C]),
     b: &[C],
     x: &mut [C],
     w: &[f64],
     tol: f64,
     restart: usize,
     max_iter: usize,
-    ws: &mut Workspace,
+    ws: &mut Krylov,
 ) -> Result<(usize, f64), (usize, f64)> {
     let len = b.len();
     let bnorm = wdot(w, b, b).sqrt();
@@ -254,7 +290,7 @@ pub(super) fn gmres(
         // r = b − A x
         {
             let (first, _) = ws.basis.split_at_mut(1);
-            op.apply(x, &mut first[0], &mut ws.full, &mut ws.ybuf, &mut ws.accbuf);
+            apply(x, &mut first[0]);
             for i in 0..len {
                 first[0][i] = b[i] - first[0][i];
             }
@@ -275,13 +311,7 @@ pub(super) fn gmres(
         for k in 0..restart {
             {
                 let (lo, hi) = ws.basis.split_at_mut(k + 1);
-                op.apply(
-                    &lo[k],
-                    &mut hi[0],
-                    &mut ws.full,
-                    &mut ws.ybuf,
-                    &mut ws.accbuf,
-                );
+                apply(&lo[k], &mut hi[0]);
                 // Modified Gram–Schmidt.
                 for (i, vi) in lo.iter().enumerate() {
                     let hik = wdot(w, vi, &hi[0]);

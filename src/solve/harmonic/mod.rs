@@ -65,15 +65,19 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
+mod aft;
 mod blocks;
 mod cmat;
+mod contact;
 mod eigen;
 mod gmres;
+mod lines;
 mod problem;
 mod response;
 mod run;
 mod spectrum;
 
+pub use contact::{ContactOptions, solve_contact};
 pub use spectrum::Spectrum;
 
 use crate::model::System;
@@ -126,6 +130,16 @@ pub enum HarmonicError {
     IterationLimits {
         restart: usize,
         max_iterations: usize,
+    },
+    /// `ContactOptions` with a limit of 0.
+    #[error(
+        "contact options: max_newton ({max_newton}), max_linear ({max_linear}) and oversampling \
+         ({oversampling}) must each be at least 1"
+    )]
+    ContactLimits {
+        max_newton: usize,
+        max_linear: usize,
+        oversampling: usize,
     },
     #[error("the system has no meshes")]
     NoMeshes,
@@ -239,6 +253,8 @@ pub struct SteadyState {
     timings: SolveTimings,
     /// Eigenvalues of the first-order mean system (modal path only).
     roots: Option<Vec<C>>,
+    /// The coast flanks and contact law of a solution with tooth contact (`solve_contact`).
+    contact: Option<Box<contact::ContactSolution>>,
 }
 
 /// Solves the harmonic balance with the default options (tolerance 1e-10).

@@ -19,7 +19,7 @@ pub(super) struct Grid {
 }
 
 impl Grid {
-    fn new(orders: HarmonicOrders) -> Grid {
+    pub(super) fn new(orders: HarmonicOrders) -> Grid {
         let nq = 2 * orders.q + 1;
         let nb = (2 * orders.p + 1) * nq;
         Grid {

@@ -5,6 +5,9 @@
 //!
 //! § and decision numbers without a document name refer to the theory manual, docs/model.md.
 
+use super::aft::Aft;
+use super::contact::{FlankSamples, flank_force};
+use super::problem::Grid;
 use super::spectrum::{Spectrum, TorusGrid};
 use super::{BlockSolver, C, HarmonicOrders, SolveTimings, SteadyState, ZERO};
 use crate::model::System;
@@ -114,12 +117,17 @@ impl SteadyState {
 
     /// w_jᵀq(t) and its rate for one mesh.
     fn mesh_deflection(&self, j: usize, t: f64) -> (f64, f64) {
+        self.flank_deflection(&self.delta, j, t)
+    }
+
+    /// Column j of block-major full-box coefficients (m per block) and its rate at time t.
+    fn flank_deflection(&self, coefficients: &[C], j: usize, t: f64) -> (f64, f64) {
         let (e1, e2) = self.phases(t);
         let (mut d, mut dv) = (0.0, 0.0);
         for b in 0..self.grid.nb {
             let (p, q) = self.grid.pq(b);
             let f = e1[(p + self.grid.p as i32) as usize] * e2[(q + self.grid.q as i32) as usize];
-            let z = self.delta[b * self.m + j] * f;
+            let z = coefficients[b * self.m + j] * f;
             d += z.re;
             dv -= self.frequency(p, q) * z.im;
         }
@@ -143,9 +151,28 @@ impl SteadyState {
 
     /// Reported (transverse) mesh force of mesh j at time t,
     /// cosβ_b·[k_j(t)(w_jᵀq + e_j) + c_j(w_jᵀq' + e_j')], with k_j and e_j from the mesh itself.
+    /// With tooth contact (`solve_contact`) it is cosβ_b·(N_d − N_c), the two flanks' forces by
+    /// the contact law.
     pub fn mesh_force(&self, sys: &System, j: usize, t: f64) -> f64 {
         let mesh = &sys.meshes[j];
         let (d, dv) = self.mesh_deflection(j, t);
+        if let Some(contact) = &self.contact {
+            let (dc, dcv) = self.flank_deflection(&contact.coast, j, t);
+            let om = 2.0 * PI * mesh.frequency_hz;
+            let theta = om * t;
+            let mut force = 0.0;
+            for (sense, phase, gap, u, uv, sign) in [
+                (1.0, mesh.phase, mesh.gap, d, dv, 1.0),
+                (-1.0, mesh.other.phase, mesh.other.gap, dc, dcv, -1.0),
+            ] {
+                let angle = sense * theta - 2.0 * PI * phase;
+                let k = mesh.k0 * mesh.relative_stiffness(angle);
+                let (e, ev) = mesh.error(angle, sense * om);
+                let (n, _, _) = flank_force(k, mesh.damping, u + e - gap, uv + ev, contact.ramp[j]);
+                force += sign * n;
+            }
+            return mesh.cos_base_helix * force;
+        }
         let angle = mesh.angle(t);
         let k = mesh.k0 * mesh.relative_stiffness(angle);
         let (e, ev) = mesh.error(angle, 2.0 * PI * mesh.frequency_hz);
@@ -154,8 +181,14 @@ impl SteadyState {
 
     /// 2-D spectrum of the reported force of mesh j (the full product, decision 10): orders
     /// |p| ≤ P+S+1, |q| ≤ Q for a differential mesh, |p| ≤ P, |q| ≤ Q+S+1 for an encased one.
+    ///
+    /// With tooth contact (`solve_contact`) the spectrum of the sampled contact forces, on
+    /// the same orders, from the grid of `CONTACT_STATS_OVERSAMPLING`.
     pub fn mesh_force_spectrum(&self, j: usize) -> Spectrum {
         let md = &self.meshes[j];
+        if self.contact.is_some() {
+            return self.contact_force_spectrum(j);
+        }
         let g = self.grid;
         let s_max = self.harmonics as i32;
         let (pe, qe) = if md.stage == 0 {
@@ -213,12 +246,18 @@ impl SteadyState {
     /// mean, rms, rms_dynamic and mean_square_deviation exactly by Parseval; max, min and
     /// mean_abs_deviation on the torus grid (20 points per period of the highest order of the
     /// mesh-force spectrum in each direction).
+    ///
+    /// With tooth contact (`solve_contact`) every statistic is the grid mean over the contact
+    /// forces sampled on `CONTACT_STATS_OVERSAMPLING`·(2P+1) × ·(2Q+1) points of the torus.
     pub fn mesh_stats(&self, sys: &System) -> Vec<MeshStats> {
         assert_eq!(
             sys.meshes.len(),
             self.m,
             "mesh_stats needs the system that was solved"
         );
+        if let Some(contact) = &self.contact {
+            return contact.stats.clone();
+        }
         let spectra: Vec<Spectrum> = (0..self.m).map(|j| self.mesh_force_spectrum(j)).collect();
         let mut stats = Vec::with_capacity(self.m);
         // One torus evaluator per stage (spectra of a stage share their orders).
@@ -248,4 +287,127 @@ impl SteadyState {
         }
         stats
     }
+}
+
+/// Samples per period and retained order of the grid on which the statistics and spectra of a
+/// contact solution are taken (twice the solver's default: its samples are among them).
+pub const CONTACT_STATS_OVERSAMPLING: usize = 8;
+
+impl SteadyState {
+    /// True when the solution is one with tooth contact (`solve_contact`).
+    pub fn has_contact(&self) -> bool {
+        self.contact.is_some()
+    }
+
+    /// Newton iterations of a solution with tooth contact.
+    pub fn newton_iterations(&self) -> Option<usize> {
+        self.contact.as_ref().map(|c| c.newton_iterations)
+    }
+
+    /// The reported force of every mesh on the statistics grid, and that grid.
+    fn contact_force_samples(&self, sys: &System) -> (Aft, Vec<Vec<f64>>) {
+        let contact = self.contact.as_ref().expect("a contact solution");
+        let g = self.grid;
+        let n = [
+            CONTACT_STATS_OVERSAMPLING * (2 * g.p + 1),
+            CONTACT_STATS_OVERSAMPLING * (2 * g.q + 1),
+        ];
+        let aft = Aft::new(g, n, self.omega);
+        let flanks = FlankSamples::new(sys, n);
+        let m = self.m;
+        let half = g.center * m;
+        let len = aft.len();
+        let mut buf = [vec![0.0; len], vec![0.0; len]];
+        let forces = (0..m)
+            .map(|j| {
+                let mut force = vec![0.0; len];
+                for (col, coefficients, sign) in
+                    [(j, &self.delta, 1.0), (m + j, &contact.coast, -1.0)]
+                {
+                    let [x, xv] = &mut buf;
+                    aft.to_samples(&coefficients[half..], m, j, false, x);
+                    aft.to_samples(&coefficients[half..], m, j, true, xv);
+                    let st = flanks.stage[col];
+                    let (k, e, ev) = (&flanks.k[col], &flanks.e[col], &flanks.ev[col]);
+                    for s in 0..len {
+                        let i = aft.stage_index(s, st);
+                        let (f, _, _) = flank_force(
+                            k[i],
+                            flanks.damping[col],
+                            x[s] + e[i],
+                            xv[s] + ev[i],
+                            contact.ramp[j],
+                        );
+                        force[s] += sign * sys.meshes[j].cos_base_helix * f;
+                    }
+                }
+                force
+            })
+            .collect();
+        (aft, forces)
+    }
+
+    fn contact_force_spectrum(&self, j: usize) -> Spectrum {
+        let contact = self.contact.as_ref().expect("a contact solution");
+        contact.spectra[j].clone()
+    }
+
+    /// The statistics and spectra of a contact solution, from its sampled forces (stored with
+    /// it by `solve_contact`: the spectra need the flank data of the system).
+    pub(super) fn contact_results(&self, sys: &System) -> (Vec<MeshStats>, Vec<Spectrum>) {
+        let (aft, forces) = self.contact_force_samples(sys);
+        let stats = contact_mesh_stats(sys, &forces);
+        let spectra = forces
+            .iter()
+            .enumerate()
+            .map(|(j, f)| {
+                let (pe, qe) = if self.meshes[j].stage == 0 {
+                    (self.grid.p + self.harmonics + 1, self.grid.q)
+                } else {
+                    (self.grid.p, self.grid.q + self.harmonics + 1)
+                };
+                let box_grid = Grid::new(HarmonicOrders { p: pe, q: qe });
+                let on_box = Aft::new(box_grid, aft.n, self.omega);
+                let mut half = vec![ZERO; box_grid.nh()];
+                on_box.to_half_box(f, &mut half, 1, 0);
+                let mut out = Spectrum::zeros(pe, qe);
+                for (hh, v) in half.iter().enumerate() {
+                    let b = box_grid.center + hh;
+                    out.coeffs[b] = *v;
+                    out.coeffs[box_grid.nb - 1 - b] = v.conj();
+                }
+                out
+            })
+            .collect();
+        (stats, spectra)
+    }
+}
+
+/// Grid means of the sampled contact forces of every mesh.
+fn contact_mesh_stats(sys: &System, forces: &[Vec<f64>]) -> Vec<MeshStats> {
+    sys.meshes
+        .iter()
+        .zip(forces)
+        .map(|(mesh, f)| {
+            let len = f.len() as f64;
+            let fs = mesh.static_force;
+            let mean = f.iter().sum::<f64>() / len;
+            let mean_sq = f.iter().map(|v| v * v).sum::<f64>() / len;
+            let dyn_sq = f.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / len;
+            MeshStats {
+                name: mesh.name.clone(),
+                stage: mesh.stage,
+                kind: mesh.kind,
+                planet: mesh.planet,
+                static_force: fs,
+                mean,
+                rms: mean_sq.sqrt(),
+                rms_dynamic: dyn_sq.sqrt(),
+                max: f.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                min: f.iter().copied().fold(f64::INFINITY, f64::min),
+                mean_square_deviation: f.iter().map(|v| (v - fs).powi(2)).sum::<f64>() / len,
+                mean_abs_deviation: f.iter().map(|v| (v - fs).abs()).sum::<f64>() / len,
+            }
+        })
+        .collect()
 }

@@ -4,7 +4,7 @@
 
 use super::blocks::{Blocks, Direct, Modal};
 use super::cmat::{CMat, mul_real_left, weighted_norm_cmat};
-use super::gmres::{Reduced, Split, Workspace, gmres};
+use super::gmres::{Reduced, Split, Workspace};
 use super::problem::Problem;
 use super::{BlockSolver, C, HarmonicError, SolveTimings, SteadyState, ZERO};
 use crate::model::System;
@@ -67,7 +67,7 @@ impl Problem {
             let t2 = Instant::now();
             let mut delta = vec![ZERO; nh * m];
             let remaining = self.options.max_iterations.saturating_sub(iterations);
-            let out = gmres(
+            let out = ws.gmres(
                 &op,
                 &g,
                 &mut delta,
@@ -75,7 +75,6 @@ impl Problem {
                 inner_tol,
                 self.options.restart,
                 remaining.max(1),
-                &mut ws,
             );
             timings.iterations += t2.elapsed().as_secs_f64();
             let its = match out {
@@ -161,7 +160,7 @@ impl Problem {
         (r, norm)
     }
 
-    fn finish(
+    pub(super) fn finish(
         &self,
         xh: CMat,
         iterations: usize,
@@ -216,6 +215,7 @@ impl Problem {
             block_solver: path,
             timings,
             roots,
+            contact: None,
         }
     }
 }
