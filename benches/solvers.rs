@@ -161,9 +161,6 @@ fn main() {
     losses(&gb);
 }
 
-/// The cost of the losses acting (docs/model.md §20): free speed at rated under the balancing
-/// load, 0.25 simulated s, both mesh models, lossless (baseline, same run) against lossy; the
-/// median of five runs each, the two interleaved.
 /// The harmonic balance with tooth contact at operating points where the teeth separate,
 /// against the linear harmonic balance (the baseline) and against the time integration that
 /// finds the same state (settled for ten decay times of the slowest mode, then 200 encased
@@ -215,6 +212,9 @@ fn contact_steady(gb: &Gearbox) {
     }
 }
 
+/// The cost of the losses acting (docs/model.md §20): free speed at rated under the balancing
+/// load, 0.25 simulated s, both mesh models, lossless (baseline, same run) against lossy; the
+/// median of five runs each, the two interleaved.
 fn losses(gb: &Gearbox) {
     println!("\nlosses acting, free speed at rated (0.25 simulated s, median of 5, interleaved):");
     println!(

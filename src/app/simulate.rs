@@ -111,7 +111,11 @@ pub struct SimulateReport {
     pub duration: f64,
     pub settle: f64,
     pub window: &'static str,
+    /// Wall time of the stepping [s].
     pub wall_seconds: f64,
+    /// Wall time from the command's start to its first step [s]: the gearbox, the assembly,
+    /// the settle time and everything the simulator precomputes.
+    pub setup_seconds: f64,
     pub speed_mode: &'static str,
     pub mesh_model: &'static str,
     pub final_input_speed_rpm: f64,
@@ -312,9 +316,10 @@ pub fn simulate(
     a: &SimulateRequest,
     progress: Option<Progress<'_>>,
 ) -> Result<(Report, Option<History>), Failure> {
+    let started = std::time::Instant::now();
     check_duration(a)?;
     let set_up = set_up(a)?;
-    let run = run(a, &set_up, progress)?;
+    let run = run(a, &set_up, progress, started)?;
     report(a, set_up, run)
 }
 
@@ -456,6 +461,7 @@ struct Run {
     sys: System,
     result: Result<Measured, SimError>,
     seconds: f64,
+    setup_seconds: f64,
     steps: u64,
     h: f64,
     history: Option<History>,
@@ -467,6 +473,7 @@ fn run(
     a: &SimulateRequest,
     set_up: &SetUp,
     progress: Option<Progress<'_>>,
+    started: std::time::Instant,
 ) -> Result<Run, Failure> {
     let p = &set_up.p;
     let sim = Simulator::new(&p.gearbox, &p.config, set_up.settings, &p.operating_point)?;
@@ -497,6 +504,7 @@ fn run(
     };
     let mut io_error = None;
     let (steps, h) = sim.step_plan(a.duration);
+    let setup_seconds = started.elapsed().as_secs_f64();
     let start = std::time::Instant::now();
     let mut stepper = Stepper::new(sim);
     let mut progress = progress.map(|report| Reporter::new(report, a.duration));
@@ -549,6 +557,7 @@ fn run(
         sys,
         result,
         seconds,
+        setup_seconds,
         steps,
         h,
         history,
@@ -585,6 +594,7 @@ fn report(
         sys,
         result,
         seconds,
+        setup_seconds,
         steps,
         h,
         history,
@@ -661,14 +671,15 @@ fn report(
     writeln!(
         text,
         "{steps} steps of {h:.4e} s planned over [0, {}] s ({} taken, {} re-assemblies), summary over [{settle:.4}, {}] s \
-         (Hann window); final input speed {:.3} r/min; {:.2} s wall, {:.2} simulated s per wall s",
+         (Hann window); final input speed {:.3} r/min; {:.2} s wall, {:.2} simulated s per wall s (set-up {:.2} s)",
         a.duration,
         sim.steps(),
         sim.reassemblies(),
         a.duration,
         rpm(final_input_speed),
         seconds,
-        a.duration / seconds
+        a.duration / seconds,
+        setup_seconds
     )
     .unwrap();
     let losses = LossReport::of_means(&powers.unwrap_or_default());
@@ -696,6 +707,7 @@ fn report(
         settle,
         window: "hann",
         wall_seconds: seconds,
+        setup_seconds,
         speed_mode: if free { "free" } else { "prescribed" },
         mesh_model: match settings.mesh_model {
             MeshModel::Resolved => "resolved",

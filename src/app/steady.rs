@@ -221,9 +221,17 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
                     error: Some(e.to_string()),
                 });
                 contact_loss(&stats, &mut notes);
-                notes.push(format!(
-                    "the harmonic balance with tooth contact found no quasi-periodic steady state                      from the linear one ({e}); the statistics are the linear steady state's"
-                ));
+                notes.push(match e {
+                    harmonic::HarmonicError::ContactNoConvergence { .. } => format!(
+                        "{e}, started from the linear steady state: no quasi-periodic steady \
+                         state with tooth contact found near it; the statistics are the linear \
+                         steady state's"
+                    ),
+                    _ => format!(
+                        "the harmonic balance with tooth contact failed ({e}); the statistics are \
+                         the linear steady state's"
+                    ),
+                });
             }
         }
     }

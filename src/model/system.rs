@@ -257,6 +257,20 @@ impl Mesh {
         self.series.relative_stiffness(angle / (2.0 * PI))
     }
 
+    /// One flank's stiffness k, error less its gap e − gap and error rate at mesh phase θ = ω t
+    /// and mesh angular frequency ω: the drive flank along θ − 2πγ, the coast flank (`coast`)
+    /// along −θ − 2πγ_c, its contact running the other way (docs/model.md §15.3).
+    pub fn flank_terms(&self, coast: bool, theta: f64, omega: f64) -> (f64, f64, f64) {
+        let (sense, phase, gap) = if coast {
+            (-1.0, self.other.phase, self.other.gap)
+        } else {
+            (1.0, self.phase, self.gap)
+        };
+        let angle = sense * theta - 2.0 * PI * phase;
+        let (e, rate) = self.error(angle, sense * omega);
+        (self.k0 * self.relative_stiffness(angle), e - gap, rate)
+    }
+
     /// Normal-plane transmission error and its rate at mesh angle θ and mesh angular speed θ'.
     pub fn error(&self, angle: f64, angle_rate: f64) -> (f64, f64) {
         let phi = angle + self.error_phase;

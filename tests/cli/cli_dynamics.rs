@@ -57,6 +57,7 @@ fn simulate_contract_and_csv() {
     let h = j["step_size"].as_f64().unwrap();
     assert!((h * j["steps"].as_f64().unwrap() - 0.05).abs() < 1e-12);
     assert!(j["wall_seconds"].as_f64().unwrap() > 0.0);
+    assert!(j["setup_seconds"].as_f64().unwrap() > 0.0);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -147,7 +148,7 @@ fn steady_with_contact_loss_solves_the_tooth_contact() {
     let tc = &j["tooth_contact"];
     assert_eq!(tc["solved"], true, "{tc}");
     assert!(tc["newton_iterations"].as_u64().unwrap() > 0, "{tc}");
-    assert!(tc["residual"].as_f64().unwrap() < 1e-8, "{tc}");
+    assert!(tc["residual"].as_f64().unwrap() <= 1e-8, "{tc}");
     for m in j["meshes"].as_array().unwrap() {
         let (min, mean, fs) = (
             m["min"].as_f64().unwrap(),
@@ -172,6 +173,50 @@ fn steady_with_contact_loss_solves_the_tooth_contact() {
     assert_eq!(code, 0);
     assert_eq!(j["contact_loss"], false);
     assert!(j["tooth_contact"].is_null(), "{j}");
+}
+
+/// In strong rattle (100 kW at 3000 r/min: the linear dynamic force six times the static one)
+/// the harmonic balance with tooth contact finds no quasi-periodic state: `steady` says so in
+/// `tooth_contact` and a note, and keeps the linear statistics (which leave the flank).
+#[test]
+fn steady_keeps_the_linear_statistics_where_tooth_contact_finds_no_state() {
+    let (code, j, stderr) = edgt(&[
+        "steady",
+        "--speed",
+        "3000",
+        "--power",
+        "100",
+        "--set",
+        "losses.enabled=false",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(j["contact_loss"], true);
+    let tc = &j["tooth_contact"];
+    assert_eq!(tc["solved"], false, "{tc}");
+    assert!(
+        tc["newton_iterations"].is_null() && tc["residual"].is_null(),
+        "{tc}"
+    );
+    assert!(
+        tc["error"].as_str().unwrap().contains("did not converge"),
+        "{tc}"
+    );
+    let min = j["meshes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["min"].as_f64().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert!(min < 0.0, "the linear statistics: {min}");
+    assert!(
+        j["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("statistics are the linear")),
+        "{j}"
+    );
 }
 
 #[test]

@@ -81,3 +81,32 @@ pub fn library() -> std::path::PathBuf {
     );
     lib
 }
+
+/// The time-integrated steady state of an assembled operating point: settled for ten decay
+/// times of the slowest damped mode (docs/model.md §0.1 decision 11), then the mesh statistics
+/// over 200 encased mesh periods, Hann-weighted against slow combination-tone beats.
+pub fn settled_statistics(
+    gb: &edgt::model::Gearbox,
+    config: &edgt::model::ModelConfig,
+    op: &edgt::model::OperatingPoint,
+    sys: &edgt::model::System,
+) -> Vec<edgt::solve::metrics::MeshStats> {
+    use edgt::model::modes;
+    use edgt::solve::integrator::{Settings, Simulator};
+    use edgt::solve::metrics::{Accumulator, HannWindow};
+    let mut sim = Simulator::new(gb, config, Settings::default(), op).unwrap();
+    let settle = 10.0 / modes::slowest_decay_rate(&modes::analyse(sys).unwrap());
+    sim.advance(settle, |_| {}).unwrap();
+    let window = HannWindow {
+        start: settle,
+        length: 200.0 / sys.meshes.last().unwrap().frequency_hz,
+    };
+    let mut acc = Accumulator::new(sys);
+    sim.advance(window.length, |v| {
+        if let Some(w) = window.weight(v.time) {
+            acc.add(v.mesh_forces, w);
+        }
+    })
+    .unwrap();
+    acc.finish(sys)
+}

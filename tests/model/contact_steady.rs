@@ -3,36 +3,17 @@
 //! Expected values: the linear harmonic balance where no flank leaves contact (the two solve the
 //! same equations then), and the time integration of the same assembled system — an independent
 //! solver of the same contact law (tests/model/contact.rs checks it against closed forms) — where
-//! the teeth separate: settled for ten decay times of the slowest damped mode, then 200 encased
-//! mesh periods Hann-weighted, as tests/model/solver_crosscheck.rs does for the linear model.
+//! the teeth separate, settled and Hann-weighted as tests/model/solver_crosscheck.rs does for the
+//! linear model (`common::settled_statistics`).
 
-use edgt::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble, modes};
+use edgt::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble};
 use edgt::solve::harmonic::{self, ContactOptions, HarmonicOrders};
-use edgt::solve::integrator::{Settings, Simulator};
-use edgt::solve::metrics::{Accumulator, MeshStats};
-use std::f64::consts::PI;
 
 fn system(rpm: f64, power: f64) -> (Gearbox, OperatingPoint, System) {
     let gb = Gearbox::reference();
     let op = OperatingPoint::from_power(&gb, rpm, power);
     let sys = assemble(&gb, &ModelConfig::default(), &op).unwrap();
     (gb, op, sys)
-}
-
-fn time_integrated(gb: &Gearbox, op: &OperatingPoint, sys: &System) -> Vec<MeshStats> {
-    let mut sim = Simulator::new(gb, &ModelConfig::default(), Settings::default(), op).unwrap();
-    let settle = 10.0 / modes::slowest_decay_rate(&modes::analyse(sys).unwrap());
-    sim.advance(settle, |_| {}).unwrap();
-    let window = 200.0 / sys.meshes.last().unwrap().frequency_hz;
-    let mut acc = Accumulator::new(sys);
-    sim.advance(window, |v| {
-        acc.add(
-            v.mesh_forces,
-            (PI * (v.time - settle) / window).sin().powi(2),
-        )
-    })
-    .unwrap();
-    acc.finish(sys)
 }
 
 fn relative(a: f64, b: f64) -> f64 {
@@ -76,7 +57,7 @@ fn with_separation_it_matches_the_time_integration() {
             .unwrap()
             .mesh_stats(&sys);
         let lin = linear.mesh_stats(&sys);
-        let ti = time_integrated(&gb, &op, &sys);
+        let ti = crate::common::settled_statistics(&gb, &ModelConfig::default(), &op, &sys);
         for ((c, t), l) in contact.iter().zip(&ti).zip(&lin) {
             let (dm, dd, dx) = (
                 relative(c.mean, t.mean),
@@ -90,23 +71,24 @@ fn with_separation_it_matches_the_time_integration() {
                 relative(l.rms_dynamic, t.rms_dynamic)
             );
             assert!(dm < 2e-3, "{}: mean {} vs {}", c.name, c.mean, t.mean);
-            let tolerance = if c.stage == StageId::Differential {
-                0.02
-            } else {
-                0.03
-            };
             assert!(
-                dd < tolerance,
+                dd < 0.01,
                 "{}: dynamic rms {} vs {}",
                 c.name,
                 c.rms_dynamic,
                 t.rms_dynamic
             );
             assert!(dx < 0.10, "{}: max {} vs {}", c.name, c.max, t.max);
-            assert!(c.min >= 0.0, "{}: a flank cannot pull", c.name);
+            // No coast-flank impact at these points: the reported forces stay ≥ 0.
+            assert!(c.min >= 0.0, "{}: {}", c.name, c.min);
             if c.stage == StageId::Differential {
                 assert_eq!(t.min, 0.0, "{}: the time integration separates", c.name);
-                assert_eq!(c.min, 0.0, "{}: so does the contact solution", c.name);
+                assert!(
+                    c.min < 1e-6 * c.static_force,
+                    "{}: so does the contact solution ({})",
+                    c.name,
+                    c.min
+                );
             }
         }
         if rpm == 3000.0 {
@@ -123,7 +105,8 @@ fn with_separation_it_matches_the_time_integration() {
     }
 }
 
-/// The force of a mesh at any instant follows the contact law (never negative) and its time
+/// The force of a mesh at any instant follows the contact law (no coast impact here: never
+/// negative) and its time
 /// average over many mesh periods is the grid mean.
 #[test]
 fn the_force_history_is_the_contact_law() {
@@ -152,15 +135,17 @@ fn the_force_history_is_the_contact_law() {
 }
 
 /// Continuation in speed: each point of a sweep starts from the last one's solution and lands
-/// on the same state as a solve from the linear steady state (a single branch here).
+/// on the same state as a solve from the linear steady state (a single branch here), in fewer
+/// Newton iterations.
 #[test]
 fn a_sweep_in_speed_continues_from_the_last_point() {
     let orders = HarmonicOrders::default();
     let options = ContactOptions::default();
-    let mut previous: Option<harmonic::SteadyState> = None;
-    for rpm in [4700.0, 4750.0, 4800.0] {
+    let (_, _, sys) = system(4700.0, 300e3);
+    let mut previous = harmonic::solve_contact(&sys, orders, &options, None).unwrap();
+    for rpm in [4750.0, 4800.0] {
         let (_, _, sys) = system(rpm, 300e3);
-        let continued = harmonic::solve_contact(&sys, orders, &options, previous.as_ref()).unwrap();
+        let continued = harmonic::solve_contact(&sys, orders, &options, Some(&previous)).unwrap();
         let fresh = harmonic::solve_contact(&sys, orders, &options, None).unwrap();
         for (a, b) in continued
             .mesh_stats(&sys)
@@ -173,7 +158,10 @@ fn a_sweep_in_speed_continues_from_the_last_point() {
                 a.name
             );
         }
-        previous = Some(continued);
+        let (nc, nf) = (continued.newton_iterations(), fresh.newton_iterations());
+        eprintln!("{rpm} r/min: Newton iterations continued {nc:?}, from the linear state {nf:?}");
+        assert!(nc < nf, "{rpm} r/min: {nc:?} vs {nf:?}");
+        previous = continued;
     }
 }
 

@@ -7,9 +7,6 @@ use crate::common;
 
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport, assemble, modes};
 use edgt::solve::harmonic::{self, HarmonicOrders};
-use edgt::solve::integrator::{Settings, Simulator};
-use edgt::solve::metrics::Accumulator;
-use std::f64::consts::PI;
 
 fn crosscheck(support: PlanetSupport, rpm: f64) {
     let gb = Gearbox::reference();
@@ -23,22 +20,7 @@ fn crosscheck(support: PlanetSupport, rpm: f64) {
         .unwrap()
         .mesh_stats(&sys);
 
-    let mut sim = Simulator::new(&gb, &config, Settings::default(), &op).unwrap();
-    // Settling: ten decay times of the slowest damped mode (docs/model.md §0.1 decision 11).
-    let settle = 10.0 / modes::slowest_decay_rate(&modes::analyse(&sys).unwrap());
-    sim.advance(settle, |_| {}).unwrap();
-    // Window: 200 encased mesh periods, Hann-weighted against slow combination-tone beats.
-    let f2 = sys.meshes.last().unwrap().frequency_hz;
-    let window = 200.0 / f2;
-    let mut acc = Accumulator::new(&sys);
-    sim.advance(window, |v| {
-        acc.add(
-            v.mesh_forces,
-            (PI * (v.time - settle) / window).sin().powi(2),
-        )
-    })
-    .unwrap();
-    let ti = acc.finish(&sys);
+    let ti = common::settled_statistics(&gb, &config, &op, &sys);
     let worst = |f: fn(&edgt::solve::metrics::MeshStats) -> f64| {
         hb.iter()
             .zip(&ti)

@@ -143,20 +143,28 @@ pub fn solve_contact(
 
     let t1 = Instant::now();
     let newton = Newton::new(sys, &two, &h, &blocks, options, start, &linear);
+    let gnorm = wdot(&newton.weights, &newton.g, &newton.g).sqrt();
+    if !(gnorm.is_finite() && gnorm > 0.0) {
+        return Err(HarmonicError::ContactUnloaded);
+    }
     // Continuation in the ramp width: the wider ramps are smoother and Newton reaches them from
     // the linear state; each solution starts the next, narrower one.
     let mut u = newton.u0.clone();
     let mut iterations = 0;
     let mut residual = f64::NAN;
-    // A start that already solves the final law (no flank leaves contact, or a converged
-    // neighbour) takes no continuation.
+    // A start that already solves the final law (no flank leaves contact) takes no
+    // continuation, nor does a neighbour's solution (a wider ramp could leave its branch): the
+    // ladder of ramps only if Newton does not reach the final law from it.
     let final_width = RAMP_CONTINUATION.len() - 1;
-    let mut width =
-        if newton.relative_residual(&u, RAMP_CONTINUATION[final_width]) <= options.tolerance {
-            final_width
-        } else {
-            0
-        };
+    let continued = !std::ptr::eq(start, &linear);
+    let mut width = if continued
+        || newton.relative_residual(&u, RAMP_CONTINUATION[final_width]) <= options.tolerance
+    {
+        final_width
+    } else {
+        0
+    };
+    let mut ladder_tried = !continued;
     while width < RAMP_CONTINUATION.len() {
         let scale = RAMP_CONTINUATION[width];
         let last = width == final_width;
@@ -171,6 +179,10 @@ pub fn solve_contact(
                 iterations += its;
                 residual = rel;
                 width += 1;
+            }
+            Err(_) if last && !ladder_tried => {
+                ladder_tried = true;
+                width = 0;
             }
             Err(e) if last => return Err(e),
             // A wider ramp that stalls: the final width from the last solution.
@@ -199,7 +211,7 @@ pub fn solve_contact(
     timings.recovery = t2.elapsed().as_secs_f64();
     let mut steady = pr.finish(x, iterations, residual, path, timings, blocks.roots());
     steady.contact = Some(Box::new(ContactSolution {
-        coast: full_box(&coast_half, pr.grid, m),
+        coast: pr.grid.full_box(m, |hh, j| coast_half.get(j, hh)),
         ramp: newton.ramp.clone(),
         newton_iterations: iterations,
         stats: vec![],
@@ -211,23 +223,6 @@ pub fn solve_contact(
         c.spectra = spectra;
     }
     Ok(steady)
-}
-
-/// Block-major coefficients over the whole box from the half box (columns of `half`).
-fn full_box(half: &CMat, g: Grid, m: usize) -> Vec<C> {
-    let mut out = vec![ZERO; g.nb * m];
-    for hh in 0..g.nh() {
-        let b = g.center + hh;
-        for j in 0..m {
-            let mut v = half.get(j, hh);
-            if hh == 0 {
-                v.im = 0.0;
-            }
-            out[b * m + j] = v;
-            out[(g.nb - 1 - b) * m + j] = v.conj();
-        }
-    }
-    out
 }
 
 /// Newton stops when its residual has not halved over this many iterations.
@@ -297,21 +292,10 @@ impl FlankSamples {
                 let st = mesh.stage.index();
                 let ns = n[st];
                 let om = 2.0 * PI * mesh.frequency_hz;
-                // The drive flank's mesh angle is θ − 2πγ, the coast flank's −θ − 2πγ_c: its
-                // contact runs the other way (§15.3).
-                let (sense, phase, gap) = if coast {
-                    (-1.0, mesh.other.phase, mesh.other.gap)
-                } else {
-                    (1.0, mesh.phase, mesh.gap)
-                };
                 let (mut k, mut e, mut ev) = (vec![0.0; ns], vec![0.0; ns], vec![0.0; ns]);
                 for a in 0..ns {
                     let th = 2.0 * PI * a as f64 / ns as f64;
-                    let angle = sense * th - 2.0 * PI * phase;
-                    k[a] = mesh.k0 * mesh.relative_stiffness(angle);
-                    let (err, rate) = mesh.error(angle, sense * om);
-                    e[a] = err - gap;
-                    ev[a] = rate;
+                    (k[a], e[a], ev[a]) = mesh.flank_terms(coast, th, om);
                 }
                 out.k.push(k);
                 out.e.push(e);
@@ -530,9 +514,11 @@ impl<'a> Newton<'a> {
             // Stagnation (no quasi-periodic state near this start, or a fold): stop early.
             history.push(rel);
             if it >= STAGNATION_WINDOW && rel > 0.5 * history[it - STAGNATION_WINDOW] {
-                return Err(HarmonicError::NoConvergence {
-                    iterations: total_linear,
+                return Err(HarmonicError::ContactNoConvergence {
+                    newton: it,
+                    linear: total_linear,
                     residual: rel,
+                    ramp: scale,
                 });
             }
             let pre = LinePreconditioner::new(
@@ -587,9 +573,11 @@ impl<'a> Newton<'a> {
                 lambda *= 0.5;
             }
             if !accepted {
-                return Err(HarmonicError::NoConvergence {
-                    iterations: total_linear,
+                return Err(HarmonicError::ContactNoConvergence {
+                    newton: it + 1,
+                    linear: total_linear,
                     residual: rnorm / gnorm,
+                    ramp: scale,
                 });
             }
         }
@@ -597,9 +585,11 @@ impl<'a> Newton<'a> {
         if rel <= tolerance {
             Ok((u, self.options.max_newton, rel))
         } else {
-            Err(HarmonicError::NoConvergence {
-                iterations: total_linear,
+            Err(HarmonicError::ContactNoConvergence {
+                newton: self.options.max_newton,
+                linear: total_linear,
                 residual: rel,
+                ramp: scale,
             })
         }
     }

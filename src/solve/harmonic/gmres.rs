@@ -192,8 +192,8 @@ impl Reduced {
     }
 }
 
-/// GMRES buffers, allocated once per solve.
-/// Scratch of the reduced operator (the full-box coupling buffers).
+/// GMRES buffers and the reduced operator's scratch (the full-box coupling buffers), allocated
+/// once per solve.
 pub(super) struct Workspace {
     pub(super) krylov: Krylov,
     pub(super) full: Split,

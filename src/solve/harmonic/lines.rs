@@ -132,6 +132,7 @@ impl<'a> LinePreconditioner<'a> {
                     b[(s + half) as usize * nn + ii] = full_value(r, g, mm, p, q, c);
                 }
             }
+            // A singular line system leaves that line unpreconditioned (GMRES still converges).
             let x = lu.solve(&b).unwrap_or(b);
             for s in -half..=half {
                 if line == 0 && s < 0 {

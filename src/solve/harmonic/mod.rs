@@ -131,6 +131,22 @@ pub enum HarmonicError {
         restart: usize,
         max_iterations: usize,
     },
+    /// The harmonic balance with tooth contact stalled or ran out of iterations.
+    #[error(
+        "the harmonic balance with tooth contact did not converge: relative residual {residual:e} \
+         after {newton} Newton iterations ({linear} GMRES iterations), entry ramp {ramp}×ε"
+    )]
+    ContactNoConvergence {
+        newton: usize,
+        linear: usize,
+        residual: f64,
+        ramp: f64,
+    },
+    /// No static mesh load (zero torque): nothing sets the scale of the contact residual.
+    #[error(
+        "the harmonic balance with tooth contact needs a static mesh load (a non-zero input torque)"
+    )]
+    ContactUnloaded,
     /// `ContactOptions` with a limit of 0.
     #[error(
         "contact options: max_newton ({max_newton}), max_linear ({max_linear}) and oversampling \

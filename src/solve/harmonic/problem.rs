@@ -39,6 +39,25 @@ impl Grid {
         ((p + self.p as i32) * self.nq as i32 + (q + self.q as i32)) as usize
     }
 
+    /// Block-major values over the whole box (`width` per block) from the half box, `value(hh,
+    /// i)`: each block's partner is its conjugate, block (0,0) real.
+    pub(super) fn full_box(&self, width: usize, value: impl Fn(usize, usize) -> C) -> Vec<C> {
+        let mut out = vec![ZERO; self.nb * width];
+        for hh in 0..self.nh() {
+            let b = self.center + hh;
+            let pb = self.nb - 1 - b;
+            for i in 0..width {
+                let mut v = value(hh, i);
+                if hh == 0 {
+                    v.im = 0.0;
+                }
+                out[b * width + i] = v;
+                out[pb * width + i] = v.conj();
+            }
+        }
+        out
+    }
+
     pub(super) fn pq(&self, b: usize) -> (i32, i32) {
         (
             (b / self.nq) as i32 - self.p as i32,

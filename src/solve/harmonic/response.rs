@@ -11,17 +11,19 @@ use super::problem::Grid;
 use super::spectrum::{Spectrum, TorusGrid};
 use super::{BlockSolver, C, HarmonicOrders, SolveTimings, SteadyState, ZERO};
 use crate::model::System;
-use crate::solve::metrics::MeshStats;
+use crate::solve::metrics::{Accumulator, MeshStats};
 use nalgebra::DVector;
 use std::f64::consts::PI;
 
 impl SteadyState {
-    /// Total GMRES iterations (all refinement passes).
+    /// Total GMRES iterations (all refinement passes); for a solution with tooth contact the
+    /// Newton iterations (as `newton_iterations`).
     pub fn iterations(&self) -> usize {
         self.iterations
     }
 
-    /// Relative residual ‖F − 𝒜X‖/‖F‖ of the full block equations over the whole box.
+    /// Relative residual ‖F − 𝒜X‖/‖F‖ of the full block equations over the whole box; for a
+    /// solution with tooth contact the Newton residual ‖R(u)‖/‖W₂ᵀD⁻¹F‖ (docs/model.md §9.4).
     pub fn residual(&self) -> f64 {
         self.residual
     }
@@ -161,14 +163,9 @@ impl SteadyState {
             let om = 2.0 * PI * mesh.frequency_hz;
             let theta = om * t;
             let mut force = 0.0;
-            for (sense, phase, gap, u, uv, sign) in [
-                (1.0, mesh.phase, mesh.gap, d, dv, 1.0),
-                (-1.0, mesh.other.phase, mesh.other.gap, dc, dcv, -1.0),
-            ] {
-                let angle = sense * theta - 2.0 * PI * phase;
-                let k = mesh.k0 * mesh.relative_stiffness(angle);
-                let (e, ev) = mesh.error(angle, sense * om);
-                let (n, _, _) = flank_force(k, mesh.damping, u + e - gap, uv + ev, contact.ramp[j]);
+            for (coast, u, uv, sign) in [(false, d, dv, 1.0), (true, dc, dcv, -1.0)] {
+                let (k, e, ev) = mesh.flank_terms(coast, theta, om);
+                let (n, _, _) = flank_force(k, mesh.damping, u + e, uv + ev, contact.ramp[j]);
                 force += sign * n;
             }
             return mesh.cos_base_helix * force;
@@ -371,11 +368,7 @@ impl SteadyState {
                 let mut half = vec![ZERO; box_grid.nh()];
                 on_box.to_half_box(f, &mut half, 1, 0);
                 let mut out = Spectrum::zeros(pe, qe);
-                for (hh, v) in half.iter().enumerate() {
-                    let b = box_grid.center + hh;
-                    out.coeffs[b] = *v;
-                    out.coeffs[box_grid.nb - 1 - b] = v.conj();
-                }
+                out.coeffs = box_grid.full_box(1, |hh, _| half[hh]);
                 out
             })
             .collect();
@@ -383,31 +376,15 @@ impl SteadyState {
     }
 }
 
-/// Grid means of the sampled contact forces of every mesh.
+/// Grid means of the sampled contact forces of every mesh (each sample one equal weight).
 fn contact_mesh_stats(sys: &System, forces: &[Vec<f64>]) -> Vec<MeshStats> {
-    sys.meshes
-        .iter()
-        .zip(forces)
-        .map(|(mesh, f)| {
-            let len = f.len() as f64;
-            let fs = mesh.static_force;
-            let mean = f.iter().sum::<f64>() / len;
-            let mean_sq = f.iter().map(|v| v * v).sum::<f64>() / len;
-            let dyn_sq = f.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / len;
-            MeshStats {
-                name: mesh.name.clone(),
-                stage: mesh.stage,
-                kind: mesh.kind,
-                planet: mesh.planet,
-                static_force: fs,
-                mean,
-                rms: mean_sq.sqrt(),
-                rms_dynamic: dyn_sq.sqrt(),
-                max: f.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                min: f.iter().copied().fold(f64::INFINITY, f64::min),
-                mean_square_deviation: f.iter().map(|v| (v - fs).powi(2)).sum::<f64>() / len,
-                mean_abs_deviation: f.iter().map(|v| (v - fs).abs()).sum::<f64>() / len,
-            }
-        })
-        .collect()
+    let mut acc = Accumulator::new(sys);
+    let mut sample = vec![0.0; forces.len()];
+    for s in 0..forces.first().map_or(0, Vec::len) {
+        for (v, f) in sample.iter_mut().zip(forces) {
+            *v = f[s];
+        }
+        acc.add(&sample, 1.0);
+    }
+    acc.finish(sys)
 }

@@ -171,35 +171,14 @@ impl Problem {
     ) -> SteadyState {
         let (n, m) = (self.n, self.m);
         let g = self.grid;
-        let mut x = vec![ZERO; g.nb * n];
-        for hh in 0..g.nh() {
-            let b = g.center + hh;
-            let pb = g.nb - 1 - b;
-            for i in 0..n {
-                let mut v = xh.get(i, hh);
-                if hh == 0 {
-                    v.im = 0.0;
-                }
-                x[b * n + i] = v;
-                x[pb * n + i] = v.conj();
-            }
-        }
+        let x = g.full_box(n, |hh, i| xh.get(i, hh));
         // δ = Wᵀ X on the half box as one real matrix product, the other half by conjugation.
         let mut xh = xh;
         for i in 0..n {
             xh.im[(i, 0)] = 0.0;
         }
         let dh = mul_real_left(&self.wt, &xh);
-        let mut delta = vec![ZERO; g.nb * m];
-        for hh in 0..g.nh() {
-            let b = g.center + hh;
-            let pb = g.nb - 1 - b;
-            for j in 0..m {
-                let v = dh.get(j, hh);
-                delta[b * m + j] = v;
-                delta[pb * m + j] = v.conj();
-            }
-        }
+        let delta = g.full_box(m, |hh, j| dh.get(j, hh));
         SteadyState {
             orders: self.orders,
             grid: g,

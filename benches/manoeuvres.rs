@@ -1,0 +1,173 @@
+//! Manoeuvre benchmark: simulated seconds per wall second of the in-process simulator through
+//! the manoeuvres a gearbox is sized by, in both mesh models; prints figures, asserts nothing.
+//! Run with `cargo bench --bench manoeuvres` (one thread), or name manoeuvres to run only
+//! those (`cargo bench --bench manoeuvres -- crash-stop`).
+//!
+//! The shaft line of the README's run-up (20 kg·m² on the input, 5000 kg·m² on the output), a
+//! propeller law Q = k ω|ω| through the rated point, an engine governed by a proportional
+//! speed controller with its torque limited to ±rated, all driven at a 1 ms control interval as
+//! a co-simulation master does. Manoeuvres: steady running at rated; a run-up from rest to
+//! rated; a +30 % load step; a propeller emergence (load to 30 % for 0.5 s and back); a crash
+//! stop from rated through zero to rated astern. The same-run baseline of each averaged figure
+//! is the resolved model through the same manoeuvre (over a shorter stretch of it where the
+//! resolved model would take minutes: its rate is per simulated second); set-up (the
+//! simulator's construction) is timed apart.
+
+use edgt::model::{Gearbox, ModelConfig, OperatingPoint};
+use edgt::solve::integrator::{MeshModel, Settings, Simulator, SpeedMode};
+use std::time::Instant;
+
+const CONTROL: f64 = 1e-3;
+
+/// A manoeuvre: its name, duration [s], the governor's set-point [fraction of rated speed] and
+/// the propeller's load factor over time, and where it starts.
+struct Manoeuvre {
+    name: &'static str,
+    duration: f64,
+    set_point: fn(f64) -> f64,
+    load: fn(f64) -> f64,
+    from_rest: bool,
+}
+
+const MANOEUVRES: [Manoeuvre; 5] = [
+    Manoeuvre {
+        name: "steady",
+        duration: 20.0,
+        set_point: |_| 1.0,
+        load: |_| 1.0,
+        from_rest: false,
+    },
+    Manoeuvre {
+        name: "run-up",
+        duration: 60.0,
+        set_point: |_| 1.0,
+        load: |_| 1.0,
+        from_rest: true,
+    },
+    Manoeuvre {
+        name: "load-step",
+        duration: 20.0,
+        set_point: |_| 1.0,
+        load: |t| if t < 1.0 { 1.0 } else { 1.3 },
+        from_rest: false,
+    },
+    Manoeuvre {
+        name: "emergence",
+        duration: 20.0,
+        set_point: |_| 1.0,
+        load: |t| if (1.0..1.5).contains(&t) { 0.3 } else { 1.0 },
+        from_rest: false,
+    },
+    Manoeuvre {
+        name: "crash-stop",
+        duration: 60.0,
+        set_point: |t| if t < 1.0 { 1.0 } else { -1.0 },
+        load: |_| 1.0,
+        from_rest: false,
+    },
+];
+
+struct Figures {
+    simulated: f64,
+    wall: f64,
+    setup: f64,
+    steps: u64,
+    reassemblies: u64,
+}
+
+fn run(gb: &Gearbox, m: &Manoeuvre, mesh_model: MeshModel, duration: f64) -> Figures {
+    let rated = OperatingPoint::from_power(gb, 3000.0, 1.0e6);
+    let ratio = edgt::model::kinematics::Ratios::new(gb).overall;
+    let rated_carrier = rated.input_speed / ratio;
+    let k = rated.load_torque / rated_carrier.powi(2);
+    let config = ModelConfig {
+        input_inertia: 20.0,
+        output_inertia: 5000.0,
+        ..ModelConfig::default()
+    };
+    let start = if m.from_rest {
+        OperatingPoint {
+            input_speed: 0.0,
+            input_torque: rated.input_torque,
+            load_torque: 0.0,
+        }
+    } else {
+        rated
+    };
+    let settings = Settings {
+        speed_mode: SpeedMode::Free,
+        mesh_model,
+        ..Settings::default()
+    };
+    let t0 = Instant::now();
+    let mut sim = Simulator::new(gb, &config, settings, &start).unwrap();
+    let setup = t0.elapsed().as_secs_f64();
+    // Proportional governor: full torque at 5 % speed error, limited to ±rated.
+    let gain = rated.input_torque / (0.05 * rated.input_speed);
+    let t1 = Instant::now();
+    let (steps0, re0) = (sim.steps(), sim.reassemblies());
+    let mut omega = sim.carrier_speed();
+    while sim.time() < duration - 0.5 * CONTROL {
+        let t = sim.time();
+        let input_speed = omega * ratio;
+        let wanted = (m.set_point)(t) * rated.input_speed;
+        let engine = (gain * (wanted - input_speed)).clamp(-rated.input_torque, rated.input_torque);
+        let load = (m.load)(t) * k * omega * omega.abs();
+        sim.set_torques(engine, load).unwrap();
+        let before = sim.shaft_angles()[1];
+        sim.advance(CONTROL, |_| {}).unwrap();
+        omega = (sim.shaft_angles()[1] - before) / CONTROL;
+    }
+    Figures {
+        simulated: duration,
+        wall: t1.elapsed().as_secs_f64(),
+        setup,
+        steps: sim.steps() - steps0,
+        reassemblies: sim.reassemblies() - re0,
+    }
+}
+
+fn main() {
+    let gb = Gearbox::reference();
+    let chosen: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    println!(
+        "{:<11} {:<9} {:>9} {:>9} {:>10} {:>9} {:>10} {:>8} {:>16}",
+        "manoeuvre",
+        "model",
+        "sim [s]",
+        "wall [s]",
+        "sim s/s",
+        "setup [s]",
+        "steps",
+        "re-ass.",
+        "vs resolved"
+    );
+    for m in MANOEUVRES
+        .iter()
+        .filter(|m| chosen.is_empty() || chosen.iter().any(|c| c == m.name))
+    {
+        // The resolved model over the first 2 s (10 s for the run-up from rest, where the
+        // train is slow): its rate per simulated second is the baseline.
+        let resolved_span = f64::min(if m.from_rest { 10.0 } else { 2.0 }, m.duration);
+        let resolved = run(&gb, m, MeshModel::Resolved, resolved_span);
+        let averaged = run(&gb, m, MeshModel::Averaged, m.duration);
+        let rate = |f: &Figures| f.simulated / f.wall;
+        for (model, f) in [("resolved", &resolved), ("averaged", &averaged)] {
+            println!(
+                "{:<11} {:<9} {:>9.1} {:>9.3} {:>10.1} {:>9.3} {:>10} {:>8} {:>16.2}",
+                m.name,
+                model,
+                f.simulated,
+                f.wall,
+                rate(f),
+                f.setup,
+                f.steps,
+                f.reassemblies,
+                rate(f) / rate(&resolved)
+            );
+        }
+    }
+}
