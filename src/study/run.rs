@@ -368,7 +368,9 @@ fn solve_inner(
         return Err((PointStatus::Unstable, None));
     }
     let stats = match steady {
-        Some(hb) => hb.map(|ss| ss.mesh_stats(&sys)).map_err(failed),
+        Some(hb) => hb
+            .map(|ss| with_tooth_contact(&sys, study.orders, &ss, &mut result.notes))
+            .map_err(failed),
         None => time_integrated(study, gb, &config, &op, &sys, st.slowest_decay),
     }?;
     // ISO 6336 stresses at each mesh's peak force over the cycle.
@@ -381,6 +383,35 @@ fn solve_inner(
         })
         .collect();
     Ok((stats, stresses))
+}
+
+/// The statistics of a linear steady state, or, where it leaves the loaded flank, of the
+/// harmonic balance with tooth contact started from it (as `edgt steady`, docs/model.md §9.4);
+/// the linear ones with a note where that finds no state.
+fn with_tooth_contact(
+    sys: &System,
+    orders: harmonic::HarmonicOrders,
+    linear: &harmonic::SteadyState,
+    notes: &mut Vec<String>,
+) -> Vec<MeshStats> {
+    let stats = linear.mesh_stats(sys);
+    if stats.iter().all(|s| s.min >= 0.0) {
+        return stats;
+    }
+    match harmonic::solve_contact(
+        sys,
+        orders,
+        &harmonic::ContactOptions::default(),
+        Some(linear),
+    ) {
+        Ok(contact) => contact.mesh_stats(sys),
+        Err(e) => {
+            notes.push(format!(
+                "{e}; the statistics are the linear steady state's (which leaves the loaded flank)"
+            ));
+            stats
+        }
+    }
 }
 
 /// Settled, Hann-windowed time integration (the recipe of tests/model/solver_crosscheck.rs).
@@ -478,6 +509,8 @@ fn group_result(
                 .map(|s| metrics::dynamic_deviation(std::slice::from_ref(*s), stage, kind, def))
                 .fold(f64::NEG_INFINITY, f64::max),
         },
-        contact_loss: group.iter().any(|s| s.min < 0.0),
+        // Free flight reads 0 in the time integration and the contact balance, a pull < 0 in
+        // the linear steady state.
+        contact_loss: group.iter().any(|s| s.min <= 0.0),
     }
 }

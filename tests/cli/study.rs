@@ -495,6 +495,54 @@ fn stress_metrics_equal_the_steady_command() {
     assert_eq!(rows, 2 * 4);
 }
 
+/// A study point where the linear steady state loses contact (200 kW at 3000 r/min) takes the
+/// harmonic balance with tooth contact, as `edgt steady` does: the same dynamic RMS per group
+/// (the group's mean and largest planet) and the contact loss flagged.
+#[test]
+fn contact_loss_points_take_the_tooth_contact_as_steady_does() {
+    let dir = scratch("tooth-contact");
+    let text = format!(
+        "gearbox = '{}'\npower_kw = 200\nbearings = [\"journal\"]\n\
+         metrics = [\"rms_dynamic\"]\n[speed]\nfrom = 3000\nto = 3000\nstep = 1\n",
+        reference()
+    );
+    let file = write_study(&dir, "contact", &text);
+    let out = dir.join("out");
+    run_cli(&file, &out, "1");
+    let table = std::fs::read_to_string(out.join("contact.csv")).unwrap();
+    let (code, steady, err) = edgt(&["steady", "--speed", "3000", "--power", "200", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(steady["tooth_contact"]["solved"], true, "{steady}");
+    let meshes = steady["meshes"].as_array().unwrap();
+    let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
+    let mut rows = 0;
+    for line in table.lines().skip(1) {
+        let r: Vec<&str> = line.split(',').collect();
+        let prefix = format!("{}_", r[col("group")]);
+        let values: Vec<f64> = meshes
+            .iter()
+            .filter(|m| {
+                let name = m["name"].as_str().unwrap();
+                name.starts_with(&prefix) && name[prefix.len()..].parse::<u32>().is_ok()
+            })
+            .map(|m| m["rms_dynamic"].as_f64().unwrap())
+            .collect();
+        let mean = values.iter().sum::<f64>() / values.len() as f64;
+        let max = values.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let (m, x): (f64, f64) = (
+            r[col("mean")].parse().unwrap(),
+            r[col("max")].parse().unwrap(),
+        );
+        assert!((m / mean - 1.0).abs() < 1e-9, "{line}: {mean}");
+        assert!((x / max - 1.0).abs() < 1e-9, "{line}: {max}");
+        // The differential stage separates; the encased stage stays in contact.
+        let separates = r[col("stage")] == "differential";
+        assert_eq!(r[col("contact_loss")], separates.to_string(), "{line}");
+        rows += 1;
+    }
+    assert_eq!(rows, 4);
+}
+
 /// `[grid]`: the full factorial of several paths (sorted by path, the last fastest), with
 /// `power_kw` as a load axis; every design point gives exactly the result of a study that sets
 /// the same values by `set` and `power_kw` (the same point solved another way).
