@@ -139,6 +139,22 @@ def _arrays(v: Any) -> Any:
     return v
 
 
+_TIMINGS = {"seconds", "points_per_second"}
+
+
+def _without_timings(value):
+    """A JSON value without its wall-clock timings (keys ending in `_seconds`, at any depth)."""
+    if isinstance(value, dict):
+        return {
+            k: _without_timings(v)
+            for k, v in value.items()
+            if k not in _TIMINGS and not k.endswith("_seconds")
+        }
+    if isinstance(value, list):
+        return [_without_timings(v) for v in value]
+    return value
+
+
 class Result(Mapping[str, Any]):
     """A command's result: the fields of the command line's JSON, as a read-only mapping and as
     attributes. Lists of numbers (and lists of such lists, e.g. matrices) read as NumPy arrays at
@@ -177,10 +193,7 @@ class Result(Mapping[str, Any]):
         """Equal fields, wall-clock timings aside."""
         if not isinstance(other, Result):
             return False
-        timing = {"wall_seconds", "solver_seconds", "seconds", "points_per_second"}
-        return {k: v for k, v in self.json.items() if k not in timing} == {
-            k: v for k, v in other.json.items() if k not in timing
-        }
+        return _without_timings(self.json) == _without_timings(other.json)
 
     __hash__ = None
 

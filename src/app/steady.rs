@@ -196,6 +196,18 @@ pub fn steady(a: &SteadyRequest) -> Result<Report, Failure> {
         let wall_seconds = t.elapsed().as_secs_f64();
         match solved {
             Ok(contact) => {
+                // Strong rattle (a linear swing below −2 F_s): the time integration also shows
+                // impacts beyond the quasi-periodic state.
+                if stats.iter().any(|s| s.min < -2.0 * s.static_force.abs()) {
+                    notes.push(
+                        "strong rattle: the linear steady state swings a mesh force below twice \
+                         its static force in pull; the time integration (`simulate`) may show \
+                         impacts beyond the quasi-periodic state found here (at 3000 r/min, \
+                         100 kW its peaks are twice these and the encased stage's dynamic RMS \
+                         twice; docs/model.md §9.4)"
+                            .into(),
+                    );
+                }
                 stats = contact.mesh_stats(sys);
                 tooth_contact = Some(ToothContact {
                     solved: true,

@@ -169,18 +169,17 @@ fn steady_with_contact_loss_solves_the_tooth_contact() {
             .any(|n| n.as_str().unwrap().contains("tooth contact")),
         "{j}"
     );
-    let (code, j, _) = edgt(&["steady", "--speed", "3000", "--json"]);
-    assert_eq!(code, 0);
-    assert_eq!(j["contact_loss"], false);
-    assert!(j["tooth_contact"].is_null(), "{j}");
-}
-
-/// In strong rattle (100 kW at 3000 r/min: the linear dynamic force six times the static one)
-/// the harmonic balance with tooth contact finds no quasi-periodic state: `steady` says so in
-/// `tooth_contact` and a note, and keeps the linear statistics (which leave the flank).
-#[test]
-fn steady_keeps_the_linear_statistics_where_tooth_contact_finds_no_state() {
-    let (code, j, stderr) = edgt(&[
+    assert!(
+        !j["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("strong rattle")),
+        "{j}"
+    );
+    // 100 kW: strong rattle, solved through the homotopy, with the note that the time
+    // integration's peaks exceed the quasi-periodic state's.
+    let (code, j, _) = edgt(&[
         "steady",
         "--speed",
         "3000",
@@ -188,6 +187,37 @@ fn steady_keeps_the_linear_statistics_where_tooth_contact_finds_no_state() {
         "100",
         "--set",
         "losses.enabled=false",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(j["tooth_contact"]["solved"], true, "{j}");
+    assert!(
+        j["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("strong rattle")),
+        "{j}"
+    );
+    let (code, j, _) = edgt(&["steady", "--speed", "3000", "--json"]);
+    assert_eq!(code, 0);
+    assert_eq!(j["contact_loss"], false);
+    assert!(j["tooth_contact"].is_null(), "{j}");
+}
+
+/// Where the harmonic balance with tooth contact finds no quasi-periodic state (here 100 kW at
+/// 3000 r/min with only two harmonics of each mesh frequency), `steady` says so in
+/// `tooth_contact` and a note, and keeps the linear statistics (which leave the flank).
+#[test]
+fn steady_keeps_the_linear_statistics_where_tooth_contact_finds_no_state() {
+    let (code, j, stderr) = edgt(&[
+        "steady",
+        "--speed",
+        "3000",
+        "--harmonics",
+        "2,2",
+        "--power",
+        "100",
         "--json",
     ]);
     assert_eq!(code, 0, "{stderr}");

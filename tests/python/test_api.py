@@ -20,7 +20,7 @@ edgt = pytest.importorskip("edgt", reason="the edgt wheel is not installed (buil
 
 ROOT = Path(__file__).resolve().parents[2]
 BIN = ROOT / "target" / "release" / "edgt"
-TIMING = {"wall_seconds", "solver_seconds", "points_per_second", "seconds", "csv", "png", "svg", "out"}
+TIMING = {"wall_seconds", "setup_seconds", "solver_seconds", "points_per_second", "seconds", "csv", "png", "svg", "out"}
 UNSTABLE = {
     "differential.planet_bearing.eccentricity": 0.01,
     "differential.planet_bearing.clearance_ratio": 0.005,

@@ -67,7 +67,7 @@ impl Default for ContactOptions {
         ContactOptions {
             tolerance: 1e-8,
             max_newton: 60,
-            max_linear: 80,
+            max_linear: 40,
             oversampling: 4,
         }
     }
@@ -150,13 +150,15 @@ pub fn solve_contact(
     // Continuation in the ramp width: the wider ramps are smoother and Newton reaches them from
     // the linear state; each solution starts the next, narrower one.
     let mut u = newton.u0.clone();
+    let linear_start = flank_coordinates(&two, &linear);
     let mut iterations = 0;
     let mut residual = f64::NAN;
     // A start that already solves the final law (no flank leaves contact) takes no
     // continuation, nor does a neighbour's solution (a wider ramp could leave its branch): the
     // ladder of ramps only if Newton does not reach the final law from it.
     let final_width = RAMP_CONTINUATION.len() - 1;
-    let continued = !std::ptr::eq(start, &linear);
+    // A contact solution is a neighbour's; a linear state (given or not) takes the ladder.
+    let continued = start.contact.is_some();
     let mut width = if continued
         || newton.relative_residual(&u, RAMP_CONTINUATION[final_width]) <= options.tolerance
     {
@@ -184,7 +186,15 @@ pub fn solve_contact(
                 ladder_tried = true;
                 width = 0;
             }
-            Err(e) if last => return Err(e),
+            Err(e) if last => match homotopy(&newton, &linear_start, options) {
+                Some((next, its, rel)) => {
+                    u = next;
+                    iterations += its;
+                    residual = rel;
+                    break;
+                }
+                None => return Err(e),
+            },
             // A wider ramp that stalls: the final width from the last solution.
             Err(_) => width = final_width,
         }
@@ -225,8 +235,49 @@ pub fn solve_contact(
     Ok(steady)
 }
 
+/// The fallback where the ladder of ramps stalls: from the linear state, the force blended
+/// from the linear law to the contact law in adaptive steps of λ at the ramp 4ε, then ε at
+/// λ = 1; None if a step of λ below 1/32 stalls or Newton's budget is spent.
+fn homotopy(
+    newton: &Newton,
+    linear: &[C],
+    options: &ContactOptions,
+) -> Option<(Vec<C>, usize, f64)> {
+    let mut u = linear.to_vec();
+    let (mut lambda, mut step, mut iterations): (f64, f64, usize) = (0.0, 0.25, 0);
+    let loose = options.tolerance.max(1e-4);
+    while lambda < 1.0 && iterations < HOMOTOPY_BUDGET {
+        let next = (lambda + step).min(1.0);
+        newton.blend.set(next);
+        match newton.solve(u.clone(), 4.0, loose) {
+            Ok((v, its, _)) => {
+                iterations += its;
+                u = v;
+                lambda = next;
+                step = (1.5 * step).min(0.5);
+            }
+            Err(_) => {
+                iterations += STAGNATION_WINDOW;
+                step *= 0.5;
+                if step < 1.0 / 32.0 {
+                    break;
+                }
+            }
+        }
+    }
+    newton.blend.set(1.0);
+    if lambda < 1.0 {
+        return None;
+    }
+    let (v, its, rel) = newton.solve(u, 1.0, options.tolerance).ok()?;
+    Some((v, iterations + its, rel))
+}
+
+/// Newton iterations the homotopy may spend.
+const HOMOTOPY_BUDGET: usize = 30;
+
 /// Newton stops when its residual has not halved over this many iterations.
-const STAGNATION_WINDOW: usize = 8;
+const STAGNATION_WINDOW: usize = 6;
 
 /// The ramp widths of the continuation, in units of the final one.
 const RAMP_CONTINUATION: [f64; 3] = [16.0, 4.0, 1.0];
@@ -328,6 +379,9 @@ struct Newton<'a> {
     k_lin: Vec<f64>,
     c_lin: Vec<f64>,
     ramp: Vec<f64>,
+    /// The share λ of the contact law in the force, (1 − λ) of the linear one: 1 but in the
+    /// homotopy that a stalled ladder of ramps falls back to.
+    blend: std::cell::Cell<f64>,
     /// W₂ᵀ D⁻¹ F (block 0 only).
     g: Vec<C>,
     u0: Vec<C>,
@@ -395,6 +449,7 @@ impl<'a> Newton<'a> {
             k_lin,
             c_lin,
             ramp,
+            blend: std::cell::Cell::new(1.0),
             g,
             u0,
             weights,
@@ -404,6 +459,7 @@ impl<'a> Newton<'a> {
 
     fn forces(&self, u: &[C], scale: f64) -> Forces {
         let (mm, m) = (self.mm, self.mm / 2);
+        let blend = self.blend.get();
         let ns = self.aft.len();
         let nh = self.grid.nh();
         let mut y = vec![ZERO; nh * mm];
@@ -420,7 +476,20 @@ impl<'a> Newton<'a> {
             let (mut a, mut b) = (vec![0.0; ns], vec![0.0; ns]);
             for s in 0..ns {
                 let i = self.aft.stage_index(s, st);
-                let (nf, dn, dnv) = flank_force(k[i], damping, x[s] + e[i], xv[s] + ev[i], ramp);
+                let (d, dd) = (x[s] + e[i], xv[s] + ev[i]);
+                let (mut nf, mut dn, mut dnv) = flank_force(k[i], damping, d, dd, ramp);
+                if blend < 1.0 {
+                    // The homotopy towards the contact law from the linear one (the drive
+                    // flank always in contact, the coast flank never).
+                    let (lf, ld, ldv) = if c < m {
+                        (k[i] * d + damping * dd, k[i], damping)
+                    } else {
+                        (0.0, 0.0, 0.0)
+                    };
+                    nf = blend * nf + (1.0 - blend) * lf;
+                    dn = blend * dn + (1.0 - blend) * ld;
+                    dnv = blend * dnv + (1.0 - blend) * ldv;
+                }
                 f[s] = nf - self.k_lin[c] * x[s] - self.c_lin[c] * xv[s];
                 a[s] = dn - self.k_lin[c];
                 b[s] = dnv - self.c_lin[c];
