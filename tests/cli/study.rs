@@ -449,21 +449,32 @@ fn time_integration_solver_agrees_with_the_steady_state() {
     }
 }
 
-/// The stress metrics of a study are those `edgt steady` reports at the same point (the peak
-/// force of each mesh over the steady-state cycle): the group's mean and largest planet, in Pa.
-#[test]
-fn stress_metrics_equal_the_steady_command() {
-    let dir = scratch("stresses");
+/// A one-point study (`power_kw`, `speed` r/min, `metrics`) against `edgt steady` at the same
+/// point (`steady_args` added): every row's mean and max equal the group's mean and largest
+/// planet of `steady`'s per-mesh value of its metric to 1e-9; `check(row, steady)` looks at the
+/// rest. Returns the rows.
+fn study_rows_equal_steady(
+    name: &str,
+    power_kw: f64,
+    speed: f64,
+    metrics: &str,
+    steady_args: &[&str],
+    check: impl Fn(&[&str], &serde_json::Value),
+) -> usize {
+    let dir = scratch(name);
     let text = format!(
-        "gearbox = '{}'\npower_kw = 1000\nbearings = [\"journal\"]\n\
-         metrics = [\"contact_stress\", \"root_stress\"]\n[speed]\nfrom = 2000\nto = 2000\nstep = 1\n",
+        "gearbox = '{}'\npower_kw = {power_kw}\nbearings = [\"journal\"]\n\
+         metrics = [{metrics}]\n[speed]\nfrom = {speed}\nto = {speed}\nstep = 1\n",
         reference()
     );
-    let file = write_study(&dir, "stresses", &text);
+    let file = write_study(&dir, name, &text);
     let out = dir.join("out");
     run_cli(&file, &out, "1");
-    let table = std::fs::read_to_string(out.join("stresses.csv")).unwrap();
-    let (code, steady, err) = edgt(&["steady", "--speed", "2000", "--json"]);
+    let table = std::fs::read_to_string(out.join(format!("{name}.csv"))).unwrap();
+    let speed_arg = speed.to_string();
+    let mut args = vec!["steady", "--speed", &speed_arg, "--json"];
+    args.extend(steady_args);
+    let (code, steady, err) = edgt(&args);
     assert_eq!(code, 0, "{err}");
     let meshes = steady["meshes"].as_array().unwrap();
     let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
@@ -471,7 +482,6 @@ fn stress_metrics_equal_the_steady_command() {
     for line in table.lines().skip(1) {
         let r: Vec<&str> = line.split(',').collect();
         let metric = r[col("metric")];
-        assert_eq!(r[col("unit")], "Pa");
         let prefix = format!("{}_", r[col("group")]);
         let values: Vec<f64> = meshes
             .iter()
@@ -490,8 +500,21 @@ fn stress_metrics_equal_the_steady_command() {
         );
         assert!((m / mean - 1.0).abs() < 1e-9, "{line}: {mean}");
         assert!((x / max - 1.0).abs() < 1e-9, "{line}: {max}");
+        check(&r, &steady);
         rows += 1;
     }
+    rows
+}
+
+/// The stress metrics of a study are those `edgt steady` reports at the same point (the peak
+/// force of each mesh over the steady-state cycle): the group's mean and largest planet, in Pa.
+#[test]
+fn stress_metrics_equal_the_steady_command() {
+    let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
+    let metrics = "\"contact_stress\", \"root_stress\"";
+    let rows = study_rows_equal_steady("stresses", 1000.0, 2000.0, metrics, &[], |r, _| {
+        assert_eq!(r[col("unit")], "Pa");
+    });
     assert_eq!(rows, 2 * 4);
 }
 
@@ -500,46 +523,21 @@ fn stress_metrics_equal_the_steady_command() {
 /// (the group's mean and largest planet) and the contact loss flagged.
 #[test]
 fn contact_loss_points_take_the_tooth_contact_as_steady_does() {
-    let dir = scratch("tooth-contact");
-    let text = format!(
-        "gearbox = '{}'\npower_kw = 200\nbearings = [\"journal\"]\n\
-         metrics = [\"rms_dynamic\"]\n[speed]\nfrom = 3000\nto = 3000\nstep = 1\n",
-        reference()
-    );
-    let file = write_study(&dir, "contact", &text);
-    let out = dir.join("out");
-    run_cli(&file, &out, "1");
-    let table = std::fs::read_to_string(out.join("contact.csv")).unwrap();
-    let (code, steady, err) = edgt(&["steady", "--speed", "3000", "--power", "200", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    assert_eq!(steady["tooth_contact"]["solved"], true, "{steady}");
-    let meshes = steady["meshes"].as_array().unwrap();
     let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
-    let mut rows = 0;
-    for line in table.lines().skip(1) {
-        let r: Vec<&str> = line.split(',').collect();
-        let prefix = format!("{}_", r[col("group")]);
-        let values: Vec<f64> = meshes
-            .iter()
-            .filter(|m| {
-                let name = m["name"].as_str().unwrap();
-                name.starts_with(&prefix) && name[prefix.len()..].parse::<u32>().is_ok()
-            })
-            .map(|m| m["rms_dynamic"].as_f64().unwrap())
-            .collect();
-        let mean = values.iter().sum::<f64>() / values.len() as f64;
-        let max = values.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        let (m, x): (f64, f64) = (
-            r[col("mean")].parse().unwrap(),
-            r[col("max")].parse().unwrap(),
-        );
-        assert!((m / mean - 1.0).abs() < 1e-9, "{line}: {mean}");
-        assert!((x / max - 1.0).abs() < 1e-9, "{line}: {max}");
-        // The differential stage separates; the encased stage stays in contact.
-        let separates = r[col("stage")] == "differential";
-        assert_eq!(r[col("contact_loss")], separates.to_string(), "{line}");
-        rows += 1;
-    }
+    let steady_args = ["--power", "200"];
+    let rows = study_rows_equal_steady(
+        "contact",
+        200.0,
+        3000.0,
+        "\"rms_dynamic\"",
+        &steady_args,
+        |r, steady| {
+            assert_eq!(steady["tooth_contact"]["solved"], true, "{steady}");
+            // The differential stage separates; the encased stage stays in contact.
+            let separates = r[col("stage")] == "differential";
+            assert_eq!(r[col("contact_loss")], separates.to_string(), "{r:?}");
+        },
+    );
     assert_eq!(rows, 4);
 }
 
