@@ -28,7 +28,8 @@
 //! once); the samples would then make R jump with the entry instant and Newton stall, so H(δ) is
 //! the ramp min(1, δ/ε) with ε one grid step's travel of that mesh's deflection in the linear
 //! steady state (2π·rms(u')/(ω N)): the damping force builds up over about one sample, the
-//! impulse it loses is c ε/2. Newton reaches the wider ramps 16ε and 4ε first (continuation).
+//! impulse it loses is c ε/2. Newton reaches the wider ramps 16ε and 4ε first (continuation);
+//! where that stalls, a homotopy blends the force from the linear law to the contact law.
 //!
 //! § numbers refer to the theory manual, docs/model.md.
 
