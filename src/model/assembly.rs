@@ -146,36 +146,45 @@ fn journal(p: &JournalParams) -> JournalBearing {
     }
 }
 
-/// Oil-film coefficients of a planet bearing in planet (ζ, η) coordinates (§7.5, decision 3).
+/// Oil-film coefficients of a planet bearing in planet (ζ, η) coordinates (§7.5, decision 3),
+/// with its eccentricity ratio and journal speed; the notes on holds go to `notes` (none when
+/// absent: the time integration's evaluation between assemblies).
 fn planet_bearing_coefficients(
     params: &JournalParams,
     relative_spin: f64,
     load: Vector2<f64>,
     gb: &Gearbox,
     label: &str,
-    notes: &mut Vec<String>,
+    mut notes: Option<&mut Vec<String>>,
 ) -> Result<(Coefficients, f64, f64), AssemblyError> {
     let bearing = journal(params);
     let err = |source| AssemblyError::Bearing {
         context: label.to_string(),
         source,
     };
-    let omega = held_journal_speed(relative_spin.abs(), gb, label, notes);
+    let omega = match notes.as_deref_mut() {
+        Some(notes) => held_journal_speed(relative_spin.abs(), gb, label, notes),
+        None => relative_spin.abs().max(gb.model.min_journal_speed),
+    };
     let eps = match params.mode {
         BearingMode::Paper => params.eccentricity,
         BearingMode::SelfConsistent if load.norm() < MIN_SELF_CONSISTENT_LOAD => {
-            notes.push(format!(
-                "{label}: the static load {:.3e} N is below {MIN_SELF_CONSISTENT_LOAD} N; the self-consistent \
-                 eccentricity ratio is held at {MIN_SELF_CONSISTENT_ECCENTRICITY}",
-                load.norm()
-            ));
+            if let Some(notes) = notes {
+                notes.push(format!(
+                    "{label}: the static load {:.3e} N is below {MIN_SELF_CONSISTENT_LOAD} N; the self-consistent \
+                     eccentricity ratio is held at {MIN_SELF_CONSISTENT_ECCENTRICITY}",
+                    load.norm()
+                ));
+            }
             MIN_SELF_CONSISTENT_ECCENTRICITY
         }
         BearingMode::SelfConsistent => {
             let eps = bearing
                 .eccentricity_for_load(load.norm(), omega, gb.model.max_eccentricity)
                 .map_err(err)?;
-            if (eps - gb.model.max_eccentricity).abs() < 1e-12 {
+            if let Some(notes) = notes
+                && (eps - gb.model.max_eccentricity).abs() < 1e-12
+            {
                 notes.push(format!(
                     "{label}: self-consistent eccentricity ratio held at model.max_eccentricity = {}",
                     gb.model.max_eccentricity
@@ -197,6 +206,57 @@ fn planet_bearing_coefficients(
         Vector2::new(0.0, 1.0)
     };
     Ok((c.oriented(direction), eps, omega))
+}
+
+/// The oil-film state every planet bearing of a stage shares (they carry the same static load).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanetFilm {
+    /// Stiffness and damping in planet (ζ, η) coordinates [N/m, N·s/m].
+    pub k: Matrix2<f64>,
+    pub d: Matrix2<f64>,
+    pub eccentricity: f64,
+    /// Journal speed with the low-speed hold [rad/s].
+    pub journal_speed: f64,
+    pub static_load: Vector2<f64>,
+}
+
+/// The journal-bearing films of both stages' planets at carrier speed Ω and input torque T_D,
+/// as `assemble` sets them there (without its notes): what the time integration evaluates
+/// between assemblies, where the films follow the speed and the load continuously.
+pub fn planet_films(
+    gb: &Gearbox,
+    geometry: &[StageGeometry; 2],
+    carrier_speed: f64,
+    input_torque: f64,
+) -> Result<[PlanetFilm; 2], AssemblyError> {
+    let ratio = Ratios::new(gb).overall;
+    let speeds = kinematics::speeds(gb, carrier_speed * ratio);
+    let loads = planet_bearing_loads(gb, geometry, input_torque, carrier_speed);
+    let film = |params: &JournalParams, spin: f64, load: Vector2<f64>, label: &str| {
+        planet_bearing_coefficients(params, spin, load, gb, label, None).map(|(c, eps, w)| {
+            PlanetFilm {
+                k: c.k,
+                d: c.d,
+                eccentricity: eps,
+                journal_speed: w,
+                static_load: load,
+            }
+        })
+    };
+    Ok([
+        film(
+            &gb.differential.planet_bearing,
+            speeds.planet_relative,
+            loads[0],
+            "differential planet bearings",
+        )?,
+        film(
+            &gb.encased.planet_bearing,
+            speeds.star_planet,
+            loads[1],
+            "encased planet bearings",
+        )?,
+    ])
 }
 
 /// Sense of rotation for the oil-film coefficients: sign(ω) at and above the low-speed hold,
@@ -816,7 +876,7 @@ fn add_planet_bearing(
                 load,
                 gb,
                 &label,
-                &mut parts.notes,
+                Some(&mut parts.notes),
             )?;
             (coef.k, coef.d, Some(eps), w)
         }

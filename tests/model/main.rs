@@ -7,6 +7,7 @@
 mod common;
 
 mod averaged;
+mod averaged_subspace;
 mod contact;
 mod contact_steady;
 mod design_outputs;

@@ -48,15 +48,20 @@ impl Simulator {
 
     /// Starts or ends a resolved stretch of the averaged model where the criteria say so; true
     /// if it did (the step plan changes with it).
-    pub(super) fn update_fidelity(&mut self) -> bool {
+    pub(super) fn update_fidelity(&mut self) -> Result<bool, super::SimError> {
         if self.settings.mesh_model != MeshModel::Averaged {
-            return false;
+            return Ok(false);
         }
         let want = self.linear_step_fails();
         let now = self.state.time;
         if want == self.state.resolving || (!want && now - self.state.resolved_since < MIN_RESOLVED)
         {
-            return false;
+            return Ok(false);
+        }
+        // From the subspace step, whose films follow the moment, the resolved step takes the
+        // films of the moment as its assembly (nothing to carry over).
+        if want && self.film_deviation()?.is_some_and(|d| d > 0.0) {
+            self.reassemble(false)?;
         }
         self.state.resolving = want;
         if want {
@@ -69,7 +74,7 @@ impl Simulator {
         // The acceleration and the history term of the state as it is, with or without the
         // mesh excitation (the exact step does not read them; the resolved one does).
         self.core.reinitialize(phi, omega);
-        true
+        Ok(true)
     }
 
     /// Whether the linear step would misrepresent the next interval.

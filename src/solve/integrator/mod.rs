@@ -19,6 +19,7 @@
 //! * Time is t_start + k·h with an integer k: `advance(duration)` covers the interval exactly
 //!   with h = duration / ceil(duration / h_nominal), re-planned after a re-assembly.
 
+mod cyclic;
 mod exact;
 mod fidelity;
 mod reassembly;
@@ -27,7 +28,9 @@ use super::galpha::{Contact, GeneralizedAlpha, LinearModel, MeshTerm, OtherTerm}
 use crate::model::dofs::THETA;
 use crate::model::losses::LossPowers;
 use crate::model::schema::number;
-use crate::model::{Gearbox, ModelConfig, OperatingPoint, StageId, System, assemble, statics};
+use crate::model::{
+    Gearbox, ModelConfig, OperatingPoint, PlanetSupport, StageId, System, assemble, statics,
+};
 use nalgebra::DVector;
 use std::f64::consts::PI;
 
@@ -56,6 +59,18 @@ pub enum MeshModel {
     Averaged,
 }
 
+/// How the averaged mesh model takes its exact step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum AveragedStep {
+    /// In the axisymmetric subspace where the assembly and the state allow it (`cyclic.rs`),
+    /// the whole system otherwise: the same answer to round-off.
+    #[default]
+    Axisymmetric,
+    /// Always the whole system (the implementation before the subspace; kept as the
+    /// benchmarks' baseline and the subspace's reference in the tests).
+    Full,
+}
+
 /// Longest internal step of the averaged mesh model [s] (re-assembly checks and the rigid-body
 /// speed update happen at this interval in free speed mode).
 pub const AVERAGED_MAX_STEP: f64 = 1e-3;
@@ -69,12 +84,21 @@ pub struct Settings {
     pub rho_inf: f64,
     pub speed_mode: SpeedMode,
     pub mesh_model: MeshModel,
+    #[serde(default)]
+    pub averaged_step: AveragedStep,
     /// Relative change of the carrier speed that triggers a re-assembly (relative to the speed,
     /// but at least to the speed at which the fastest journal reaches the low-speed hold).
     pub speed_tolerance: f64,
     /// Change of a planet-bearing load that triggers a re-assembly: its direction in rad, and
     /// (self-consistent bearings) its magnitude relative to the larger of old and new.
     pub load_tolerance: f64,
+    /// Whether a re-assembly of the whole system carries the elastic state over
+    /// quasi-statically (`reassembly.rs`: the assembled terms jump, the static deflection jumps
+    /// with them). Without, the state is kept: with a small `speed_tolerance` and
+    /// `load_tolerance` that approaches films following the speed and the load continuously,
+    /// which the averaged model's axisymmetric step has exactly (the reference of its tests).
+    #[serde(default = "default_transfer")]
+    pub quasi_static_transfer: bool,
     /// Overspeed limit: a free-speed step beyond this |input speed| [rad/s] ends the advance with
     /// `SimError::Overspeed`.
     pub max_input_speed: f64,
@@ -89,12 +113,18 @@ impl Default for Settings {
             rho_inf: 0.9,
             speed_mode: SpeedMode::Prescribed,
             mesh_model: MeshModel::Resolved,
+            averaged_step: AveragedStep::Axisymmetric,
             speed_tolerance: 0.005,
             load_tolerance: 0.01,
+            quasi_static_transfer: true,
             max_input_speed: f64::INFINITY,
             max_steps: MAX_STEPS_PER_ADVANCE,
         }
     }
+}
+
+fn default_transfer() -> bool {
+    true
 }
 
 impl Settings {
@@ -354,6 +384,10 @@ pub struct Simulator {
     state: State,
     /// The exact step of the averaged mesh model, for the current assembly and step size.
     propagator: Option<exact::Propagator>,
+    /// The same in the axisymmetric subspace, where the assembly leaves it invariant.
+    axisymmetric: Option<Reduced>,
+    axisymmetric_steps: u64,
+    complement_steps: u64,
     /// Per mesh, the force below which the averaged model runs resolved (`fidelity.rs`) [N],
     /// and the steady state's excursion below the mean the caller has given.
     margins: Vec<f64>,
@@ -452,6 +486,17 @@ impl ForceBasis {
             applied: [f64::NAN; 4],
             work: DVector::zeros(n),
         }
+    }
+
+    /// The force vectors in the order of the coefficients [1, ΔT_D, ΔT_L, Δ(Ω²), ΔT_loss].
+    fn bases(&self) -> [&DVector<f64>; 5] {
+        [
+            &self.base,
+            &self.input,
+            &self.load,
+            &self.centrifugal,
+            &self.loss,
+        ]
     }
 
     /// base + Σ delta_k·basis_k into the work vector.
@@ -610,6 +655,10 @@ impl Simulator {
     ) -> Simulator {
         let model = linear_model(&sys);
         let inertia = sys.rigid_body_inertia();
+        let forces = ForceBasis::of(&sys);
+        let axisymmetric = Reduced::wanted(&settings)
+            .then(|| Reduced::of(&sys, &model, &forces))
+            .flatten();
         let mut core = GeneralizedAlpha::new(model, settings.rho_inf);
         core.set_excitation(settings.mesh_model == MeshModel::Resolved || state.resolving);
         Simulator {
@@ -617,13 +666,16 @@ impl Simulator {
             config: *config,
             settings,
             core,
-            forces: ForceBasis::of(&sys),
+            forces,
             margins: fidelity::margins(gearbox, &sys),
             excursions: Vec::new(),
             sys,
             inertia,
             state,
             propagator: None,
+            axisymmetric,
+            axisymmetric_steps: 0,
+            complement_steps: 0,
         }
     }
 
@@ -1011,7 +1063,7 @@ impl Simulator {
         let t_end = self.state.time + duration;
         // Refused before anything changes if the interval needs too many steps.
         self.check_duration(duration)?;
-        self.update_fidelity();
+        self.update_fidelity()?;
         let mut reassembled = self.maybe_reassemble()?;
         // After a re-assembly the plan may need more steps: the state has changed, so that is
         // a step limit reached, not a refusal.
@@ -1060,7 +1112,7 @@ impl Simulator {
             reassembled = false;
             // The averaged model's resolved stretches start and end between steps (its step
             // changes with them); the re-assembly checks follow the moving speed and torques.
-            let switched = self.update_fidelity();
+            let switched = self.update_fidelity()?;
             if self.settings.speed_mode == SpeedMode::Free || self.ramping() {
                 reassembled = self.maybe_reassemble()?;
             }
@@ -1127,25 +1179,24 @@ impl Simulator {
         omega: [f64; 2],
         phi1: f64,
     ) -> Result<(), crate::solve::galpha::Divergence> {
-        // Chunk lengths of a schedule or a coupling interval differ from each other by round-off
-        // of the time (≈ 1e-15 s); a propagator within 1e-9 of h is that step's to 1e-13.
-        let mut propagator = match self.propagator.take() {
-            Some(p) if (p.h - h).abs() <= 1e-9 * h => p,
-            _ => {
-                let f = &self.forces;
-                exact::Propagator::new(
-                    self.core.model(),
-                    &[&f.base, &f.input, &f.load, &f.centrifugal, &f.loss],
-                    h,
-                )
-            }
-        };
         let coefficients = |deltas: [f64; 4]| [1.0, deltas[0], deltas[1], deltas[2], deltas[3]];
         let u0 = coefficients(self.force_deltas(self.state.time, omega[0]));
         let u1 = coefficients(self.force_deltas(t, omega[1]));
-        let (d, v) = self.core.motion_mut();
-        propagator.advance(d, v, &u0, &u1);
-        self.propagator = Some(propagator);
+        if !self.reduced_step(t, h, omega, &u0, &u1) {
+            // Chunk lengths of a schedule or a coupling interval differ from each other by
+            // round-off of the time (≈ 1e-15 s); a propagator within 1e-9 of h is that step's
+            // to 1e-13.
+            let mut propagator = match self.propagator.take() {
+                Some(p) if same_step(p.h, h) => p,
+                _ => {
+                    let (m, f) = (self.core.model(), &self.forces);
+                    exact::Propagator::new(&m.mass, &m.damping, &m.stiffness, &f.bases(), h)
+                }
+            };
+            let (d, v) = self.core.motion_mut();
+            propagator.advance(d, v, &u0, &u1);
+            self.propagator = Some(propagator);
+        }
         self.apply_force(t, omega[1]);
         self.core.refresh_outputs(phi1, omega[1]);
         // Written so that a NaN deflection fails.
@@ -1160,6 +1211,270 @@ impl Simulator {
             Err(crate::solve::galpha::Divergence)
         }
     }
+
+    /// The exact step in the axisymmetric subspace (`cyclic.rs`), if the assembly leaves it
+    /// invariant; false: the full step is needed. The planet films and the rotating frame
+    /// follow the speed and the load through the step (`FilmCoupling`), so the assembly is
+    /// only the reference they are measured from. Motion outside the subspace (what a resolved
+    /// stretch's mesh excitation leaves) is free vibration there, which no input reaches: it
+    /// is stepped apart by the whole system's propagator with the films of the reference, until
+    /// it has decayed to round-off.
+    fn reduced_step(&mut self, t: f64, h: f64, omega: [f64; 2], u0: &[f64], u1: &[f64]) -> bool {
+        if !self.subspace_step_applies() {
+            return false;
+        }
+        let start = self.films_at(self.state.time, omega[0]);
+        let end = self.films_at(t, omega[1]);
+        let (Ok(start), Ok(end)) = (start, end) else {
+            return false;
+        };
+        let reduced = self.axisymmetric.as_mut().expect("checked above");
+        let model = self.core.model();
+        if !matches!(&reduced.propagator, Some(p) if same_step(p.h, h)) {
+            let (mass, damping, stiffness) = reduced.basis.reduce(model);
+            let mut inputs: Vec<DVector<f64>> = self
+                .forces
+                .bases()
+                .iter()
+                .map(|b| {
+                    let mut xi = DVector::zeros(reduced.basis.dim());
+                    reduced.basis.project(b, &mut xi);
+                    xi
+                })
+                .collect();
+            inputs.extend(reduced.coupling.inputs().iter().cloned());
+            let refs: Vec<&DVector<f64>> = inputs.iter().collect();
+            let mut propagator = exact::Propagator::new(&mass, &damping, &stiffness, &refs, h);
+            reduced.gain = propagator.feedback_gain(reduced.coupling.inputs());
+            reduced.propagator = Some(propagator);
+        }
+        let outside = !reduced.basis.outside_negligible(
+            self.core.displacement(),
+            self.core.velocity(),
+            reduced.time_scale,
+        );
+        if outside {
+            let n = model.mass.len();
+            let c = reduced.complement.get_or_insert_with(|| Complement {
+                propagator: None,
+                d: DVector::zeros(n),
+                v: DVector::zeros(n),
+            });
+            if !matches!(&c.propagator, Some(p) if same_step(p.h, h)) {
+                c.propagator = Some(exact::Propagator::new(
+                    &model.mass,
+                    &model.damping,
+                    &model.stiffness,
+                    &[],
+                    h,
+                ));
+            }
+        }
+        let (d, v) = self.core.motion_mut();
+        if outside {
+            // The part outside: what the subspace's part leaves of (d, v).
+            let c = reduced.complement.as_mut().expect("set above");
+            reduced.basis.project(d, &mut reduced.xi);
+            reduced.basis.lift(&reduced.xi, &mut c.d);
+            c.d.zip_apply(d, |w, x| *w = x - *w);
+            reduced.basis.project(v, &mut reduced.xi_rate);
+            reduced.basis.lift(&reduced.xi_rate, &mut c.v);
+            c.v.zip_apply(v, |w, x| *w = x - *w);
+            let p = c.propagator.as_mut().expect("set above");
+            p.advance(&mut c.d, &mut c.v, &[], &[]);
+        } else {
+            reduced.complement = None;
+            reduced.basis.project(d, &mut reduced.xi);
+            reduced.basis.project(v, &mut reduced.xi_rate);
+        }
+        let propagator = reduced.propagator.as_mut().expect("set above");
+        if reduced.coupling.len() == 0 {
+            propagator.advance(&mut reduced.xi, &mut reduced.xi_rate, u0, u1);
+        } else {
+            reduced
+                .coupling
+                .feedback(&start, omega[0], &mut reduced.feedback[0]);
+            reduced
+                .coupling
+                .feedback(&end, omega[1], &mut reduced.feedback[1]);
+            propagator.advance_with_feedback(
+                &mut reduced.xi,
+                &mut reduced.xi_rate,
+                u0,
+                u1,
+                reduced.coupling.inputs(),
+                &reduced.gain,
+                [&reduced.feedback[0], &reduced.feedback[1]],
+            );
+        }
+        reduced.basis.lift(&reduced.xi, d);
+        reduced.basis.lift(&reduced.xi_rate, v);
+        if let Some(c) = reduced.complement.as_ref().filter(|_| outside) {
+            *d += &c.d;
+            *v += &c.v;
+            self.complement_steps += 1;
+        }
+        self.set_films(&end);
+        self.axisymmetric_steps += 1;
+        true
+    }
+
+    /// Whether the averaged model's next step is taken in the axisymmetric subspace: the
+    /// setting asks for it, no resolved stretch, and the assembly leaves the subspace
+    /// invariant.
+    fn subspace_step_applies(&self) -> bool {
+        self.settings.mesh_model == MeshModel::Averaged
+            && self.settings.averaged_step == AveragedStep::Axisymmetric
+            && !self.state.resolving
+            && self.axisymmetric.is_some()
+    }
+
+    /// The planet films at time t and carrier speed Ω (the last two evaluations kept: a step's
+    /// start is the previous step's end).
+    fn films_at(
+        &mut self,
+        t: f64,
+        omega: f64,
+    ) -> Result<[crate::model::assembly::PlanetFilm; 2], SimError> {
+        let torque = self.torques_at(t).0;
+        let reduced = self.axisymmetric.as_mut().expect("called in the subspace");
+        if let Some(hit) = reduced
+            .films
+            .iter()
+            .find(|(key, _)| *key == (omega, torque))
+        {
+            return Ok(hit.1);
+        }
+        let films = if reduced.coupling.len() == 0 {
+            reduced.reference_films
+        } else {
+            crate::model::assembly::planet_films(&self.gearbox, &self.sys.geometry, omega, torque)?
+        };
+        reduced.films.rotate_left(1);
+        reduced.films[1] = ((omega, torque), films);
+        Ok(films)
+    }
+
+    /// The planet bearings of the system take the films of the moment (their forces, the
+    /// output torque and the film data follow them; the assembled matrices stay the reference).
+    fn set_films(&mut self, films: &[crate::model::assembly::PlanetFilm; 2]) {
+        if self.config.planet_support != PlanetSupport::Journal {
+            return;
+        }
+        for pb in &mut self.sys.planet_bearings {
+            let f = &films[pb.stage.index()];
+            pb.k = f.k;
+            pb.d = f.d;
+            pb.eccentricity = Some(f.eccentricity);
+            pb.journal_speed = f.journal_speed;
+            pb.static_load = f.static_load;
+        }
+    }
+
+    /// The films' largest relative departure from the assembled reference where the averaged
+    /// model steps in the axisymmetric subspace (None elsewhere: the assembly is the model).
+    fn film_deviation(&mut self) -> Result<Option<f64>, SimError> {
+        if !self.subspace_step_applies() {
+            return Ok(None);
+        }
+        let films = self.films_at(self.state.time, self.state.carrier_speed)?;
+        let reduced = self.axisymmetric.as_ref().expect("checked above");
+        Ok(Some(reduced.coupling.deviation(&films)))
+    }
+
+    /// Steps of the averaged model taken in the axisymmetric subspace since this simulator
+    /// was made (a diagnostic, not part of the state).
+    pub fn axisymmetric_steps(&self) -> u64 {
+        self.axisymmetric_steps
+    }
+
+    /// Of `axisymmetric_steps`, those that also stepped motion outside the subspace (the free
+    /// vibration a resolved stretch leaves).
+    pub fn complement_steps(&self) -> u64 {
+        self.complement_steps
+    }
+}
+
+/// The averaged model's exact step in the axisymmetric subspace and its work vectors.
+struct Reduced {
+    basis: cyclic::Axisymmetric,
+    coupling: cyclic::FilmCoupling,
+    propagator: Option<exact::Propagator>,
+    /// 1/ω0 of the reduced system (velocities in displacement units for the subspace test).
+    time_scale: f64,
+    /// The motion outside the subspace while it lasts.
+    complement: Option<Complement>,
+    /// The films of the reference and the last two evaluations, keyed by (Ω, T_D).
+    reference_films: [crate::model::assembly::PlanetFilm; 2],
+    films: [((f64, f64), [crate::model::assembly::PlanetFilm; 2]); 2],
+    feedback: [Vec<f64>; 2],
+    /// `Propagator::feedback_gain` of the propagator.
+    gain: Vec<f64>,
+    xi: DVector<f64>,
+    xi_rate: DVector<f64>,
+}
+
+impl Reduced {
+    /// Whether the settings ask for the subspace step.
+    fn wanted(settings: &Settings) -> bool {
+        settings.mesh_model == MeshModel::Averaged
+            && settings.averaged_step == AveragedStep::Axisymmetric
+    }
+
+    /// The subspace step of an assembly, if it leaves the subspace invariant.
+    fn of(sys: &System, model: &LinearModel, forces: &ForceBasis) -> Option<Reduced> {
+        let basis = cyclic::Axisymmetric::of(sys, model, &forces.bases())?;
+        let carrier_speed = sys.speeds.carrier;
+        let coupling = cyclic::FilmCoupling::of(sys, &basis, carrier_speed);
+        let (mass, _, stiffness) = basis.reduce(model);
+        let rate = (0..mass.len())
+            .map(|i| stiffness[(i, i)] / mass[i])
+            .filter(|x| x.is_finite() && *x > 0.0)
+            .sum::<f64>()
+            / mass.len() as f64;
+        let film_of = |id: StageId| {
+            sys.planet_bearings
+                .iter()
+                .find(|b| b.stage == id)
+                .map(|pb| crate::model::assembly::PlanetFilm {
+                    k: pb.k,
+                    d: pb.d,
+                    eccentricity: pb.eccentricity.unwrap_or(f64::NAN),
+                    journal_speed: pb.journal_speed,
+                    static_load: pb.static_load,
+                })
+                .expect("every stage has planets")
+        };
+        let reference_films = [film_of(StageId::Differential), film_of(StageId::Encased)];
+        let key = (carrier_speed, sys.operating_point.input_torque);
+        let r = basis.dim();
+        Some(Reduced {
+            basis,
+            coupling,
+            propagator: None,
+            time_scale: if rate > 0.0 { 1.0 / rate.sqrt() } else { 1.0 },
+            complement: None,
+            reference_films,
+            films: [(key, reference_films); 2],
+            feedback: [Vec::new(), Vec::new()],
+            gain: Vec::new(),
+            xi: DVector::zeros(r),
+            xi_rate: DVector::zeros(r),
+        })
+    }
+}
+
+/// Free vibration outside the axisymmetric subspace and its propagator (the whole system's,
+/// without inputs).
+struct Complement {
+    propagator: Option<exact::Propagator>,
+    d: DVector<f64>,
+    v: DVector<f64>,
+}
+
+/// Whether a propagator built for step `built` serves a step h (the same to round-off).
+fn same_step(built: f64, h: f64) -> bool {
+    (built - h).abs() <= 1e-9 * h
 }
 
 /// Operating point of the last assembly recorded in a state.

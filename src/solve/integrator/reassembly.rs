@@ -40,6 +40,9 @@ use std::f64::consts::PI;
 
 /// Relative speed change after which the step rule's natural frequencies are recomputed.
 const MODAL_REFRESH: f64 = 0.1;
+/// Relative change of a planet film (stiffness or damping, Frobenius norm) after which the
+/// averaged model in the axisymmetric subspace renews its reference assembly.
+const REFERENCE_TOLERANCE: f64 = 0.25;
 
 /// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
 /// mesh harmonic alone then sets the step).
@@ -100,14 +103,34 @@ impl Simulator {
         self.gearbox.model.min_journal_speed / fastest
     }
 
-    fn needs_reassembly(&self) -> bool {
-        let s = &self.state;
-        let (td, _) = self.torques_at(s.time);
+    fn needs_reassembly(&mut self) -> Result<bool, SimError> {
+        let (td, _) = self.torques_at(self.state.time);
         // The loaded flank changes with the sign of the torque (every support type).
-        if loaded_flank(td) != loaded_flank(s.assembled_input_torque) {
-            return true;
+        if loaded_flank(td) != loaded_flank(self.state.assembled_input_torque) {
+            return Ok(true);
         }
         let floor = self.speed_floor();
+        if let Some(deviation) = self.film_deviation()? {
+            // The averaged model in the axisymmetric subspace: the films follow the speed and
+            // the load; the assembly is their reference, renewed when they have moved far from
+            // it, and with it the rotating frame's and the losses' terms.
+            let s = &self.state;
+            return Ok(deviation > REFERENCE_TOLERANCE
+                || ((self.config.gyroscopic || self.config.losses)
+                    && moved(
+                        s.carrier_speed,
+                        s.assembled_speed,
+                        REFERENCE_TOLERANCE,
+                        floor,
+                    )));
+        }
+        Ok(self.assembly_outdated(td, floor))
+    }
+
+    /// Whether the speed or a bearing load has moved from the assembled point by more than
+    /// the settings' tolerances.
+    fn assembly_outdated(&self, td: f64, floor: f64) -> bool {
+        let s = &self.state;
         if self.speed_dependent()
             && moved(
                 s.carrier_speed,
@@ -143,14 +166,20 @@ impl Simulator {
 
     /// Re-assembles if the speed or a bearing load has moved enough; true if it did.
     pub(super) fn maybe_reassemble(&mut self) -> Result<bool, SimError> {
-        if !self.needs_reassembly() {
+        if !self.needs_reassembly()? {
             return Ok(false);
         }
-        self.reassemble()?;
+        // In the subspace the films have followed the moment: the state is already the new
+        // assembly's, nothing is carried over.
+        let transfer = self.settings.quasi_static_transfer && !self.subspace_step_applies();
+        self.reassemble(transfer)?;
         Ok(true)
     }
 
-    fn reassemble(&mut self) -> Result<(), SimError> {
+    /// Re-assembles at the present speed and torques. With `transfer` the elastic state is
+    /// carried over quasi-statically (the assembled terms jump); without, it is kept as it is
+    /// (they have followed the moment).
+    pub(super) fn reassemble(&mut self, transfer: bool) -> Result<(), SimError> {
         let t = self.state.time;
         let omega = self.state.carrier_speed;
         let (input_torque, load_torque) = self.torques_at(t);
@@ -163,7 +192,9 @@ impl Simulator {
         let flank_changed =
             loaded_flank(input_torque) != loaded_flank(self.state.assembled_input_torque);
         let contact = self.contact_states();
-        let d = if flank_changed && self.resolved_now() {
+        let d = if !transfer {
+            self.core.displacement().clone()
+        } else if flank_changed && self.resolved_now() {
             // The teeth stay where they are; only the rest (the bearings' re-oriented films)
             // is carried over quasi-statically, with the meshes of the old flank in both.
             let force = self.force_now(t, omega).clone();
@@ -214,6 +245,9 @@ impl Simulator {
         self.core = GeneralizedAlpha::new(linear_model(&sys), self.settings.rho_inf);
         self.propagator = None;
         self.forces = ForceBasis::of(&sys);
+        self.axisymmetric = super::Reduced::wanted(&self.settings)
+            .then(|| super::Reduced::of(&sys, self.core.model(), &self.forces))
+            .flatten();
         self.margins = super::fidelity::margins(&self.gearbox, &sys);
         self.inertia = sys.rigid_body_inertia();
         self.sys = sys;
