@@ -127,16 +127,11 @@ impl EnvelopeCache {
         self.attempted
     }
 
-    /// Recomputes the cache at a recorded attempt, so that a restored state continues with the
-    /// same envelope as the run it was saved from.
-    pub fn restore(
-        &mut self,
-        gb: &Gearbox,
-        config: &ModelConfig,
-        attempted: Option<OperatingPoint>,
-    ) {
-        self.attempted = attempted;
-        self.envelope = attempted.and_then(|op| Envelope::at(gb, config, &op).ok());
+    /// Sets the cache to a recorded attempt and the envelope found there (none: it failed), so
+    /// that a restored state continues with the same envelope as the run it was saved from.
+    pub fn restore(&mut self, attempted: OperatingPoint, envelope: Option<Envelope>) {
+        self.attempted = Some(attempted);
+        self.envelope = envelope;
     }
 }
 

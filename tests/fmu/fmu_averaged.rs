@@ -129,9 +129,9 @@ fn astern_the_averaged_fmu_warns_once() {
 }
 
 /// In averaged mode a saved state continues bit-identically, in the same instance and, from
-/// its serialized bytes, in another one: the state records the operating point of the envelope
-/// in use, and the envelope is recomputed there. The torque moves by 3 % after the save, so the
-/// continuation computes a new envelope too.
+/// its serialized bytes, in another one: the state records the envelope in use and its
+/// operating point (nothing is solved again on restoring). The torque moves by 3 % after the
+/// save, so the continuation computes a new envelope too.
 #[test]
 fn averaged_state_round_trip_continues_bit_identically() {
     let start = |name: &str| {

@@ -208,6 +208,17 @@ impl Axisymmetric {
         v: &DVector<f64>,
         time_scale: f64,
     ) -> bool {
+        // After a subspace step the state is a lift, exactly: nothing to measure.
+        let exact = |x: &DVector<f64>| {
+            self.translations.iter().all(|&i| x[i] == 0.0)
+                && self
+                    .columns
+                    .iter()
+                    .all(|col| col[1..].iter().all(|&i| x[i] == x[col[0]]))
+        };
+        if exact(d) && exact(v) {
+            return true;
+        }
         let scale = d
             .iter()
             .map(|x| x.abs())

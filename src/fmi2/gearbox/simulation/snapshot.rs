@@ -2,6 +2,7 @@
 //! nothing changes if it does not fit).
 
 use super::*;
+use crate::solve::envelope::Envelope;
 
 /// What an FMU state holds of the model side.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, postcard_schema::Schema)]
@@ -15,9 +16,15 @@ pub struct Snapshot {
     pub input_rates: [f64; 2],
     pub stats: Statistics,
     /// Averaged mesh model: the operating point of the envelope in use (input speed, input and
-    /// load torque) and whether its absence has been reported.
-    pub envelope: Option<([f64; 3], bool)>,
+    /// load torque), whether its absence has been reported, and the envelope found there (per
+    /// mesh the dynamic mean square and the excursions above and below the mean; none where the
+    /// harmonic balance failed), so that a restored state need not solve it again.
+    pub envelope: Option<EnvelopeRecord>,
 }
+
+/// The operating point (input speed, input and load torque) of the envelope in use, whether its
+/// absence has been reported, and per mesh [dynamic mean square, above, below] of the envelope.
+pub type EnvelopeRecord = ([f64; 3], bool, Option<Vec<[f64; 3]>>);
 
 impl Slave {
     pub fn snapshot(&self) -> Snapshot {
@@ -44,6 +51,12 @@ impl Slave {
                         (
                             [p.input_speed, p.input_torque, p.load_torque],
                             r.envelope_missing_reported,
+                            r.envelope.current().map(|e| {
+                                e.meshes
+                                    .iter()
+                                    .map(|m| [m.dynamic_mean_square, m.above, m.below])
+                                    .collect()
+                            }),
                         )
                     })
                 }),
@@ -85,7 +98,28 @@ impl Slave {
         numbers.extend(&stats.sum_sq);
         numbers.extend(&stats.deviation_sq);
         numbers.extend(&stats.sum);
-        numbers.extend(s.envelope.iter().flat_map(|(p, _)| *p));
+        if let Some((point, _, meshes)) = &s.envelope {
+            numbers.extend(point);
+            if let Some(meshes) = meshes {
+                if meshes.len() != m {
+                    return Err(SlaveError::Rejected(format!(
+                        "the FMU state has a steady-state envelope of {} meshes, this model has {m}",
+                        meshes.len()
+                    )));
+                }
+                numbers.extend(meshes.iter().flatten());
+                if meshes
+                    .iter()
+                    .any(|&[square, above, below]| !(square >= 0.0 && above >= 0.0 && below <= 0.0))
+                {
+                    return Err(SlaveError::Rejected(
+                        "the FMU state is not valid: a steady-state envelope has a negative mean \
+                         square, a negative excursion above or a positive one below the mean"
+                            .into(),
+                    ));
+                }
+            }
+        }
         if let Some((_, offset, step, origin)) = &s.run {
             numbers.push(*offset);
             numbers.extend(origin);
@@ -118,18 +152,27 @@ impl Slave {
                 let mut run = self.finish_run(gearbox, sim, *offset)?;
                 run.stepper.record = step.clone();
                 run.angle_origin = *origin;
-                if let Some(([input_speed, input_torque, load_torque], reported)) = s.envelope {
+                if let Some(([input_speed, input_torque, load_torque], reported, meshes)) =
+                    &s.envelope
+                {
                     let point = OperatingPoint {
-                        input_speed,
-                        input_torque,
-                        load_torque,
+                        input_speed: *input_speed,
+                        input_torque: *input_torque,
+                        load_torque: *load_torque,
                     };
-                    run.envelope.restore(
-                        run.stepper.sim().gearbox(),
-                        run.stepper.sim().config(),
-                        Some(point),
-                    );
-                    run.envelope_missing_reported = reported;
+                    let envelope = meshes.as_ref().map(|meshes| Envelope {
+                        point,
+                        meshes: meshes
+                            .iter()
+                            .map(|&[dynamic_mean_square, above, below]| MeshEnvelope {
+                                dynamic_mean_square,
+                                above,
+                                below,
+                            })
+                            .collect(),
+                    });
+                    run.envelope.restore(point, envelope);
+                    run.envelope_missing_reported = *reported;
                 }
                 Some(run)
             }
