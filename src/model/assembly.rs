@@ -220,43 +220,166 @@ pub struct PlanetFilm {
     pub static_load: Vector2<f64>,
 }
 
-/// The journal-bearing films of both stages' planets at carrier speed Ω and input torque T_D,
-/// as `assemble` sets them there (without its notes): what the time integration evaluates
-/// between assemblies, where the films follow the speed and the load continuously.
-pub fn planet_films(
-    gb: &Gearbox,
-    geometry: &[StageGeometry; 2],
-    carrier_speed: f64,
-    input_torque: f64,
-) -> Result<[PlanetFilm; 2], AssemblyError> {
-    let ratio = Ratios::new(gb).overall;
-    let speeds = kinematics::speeds(gb, carrier_speed * ratio);
-    let loads = planet_bearing_loads(gb, geometry, input_torque, carrier_speed);
-    let film = |params: &JournalParams, spin: f64, load: Vector2<f64>, label: &str| {
-        planet_bearing_coefficients(params, spin, load, gb, label, None).map(|(c, eps, w)| {
-            PlanetFilm {
-                k: c.k,
-                d: c.d,
-                eccentricity: eps,
-                journal_speed: w,
-                static_load: load,
-            }
+/// The journal-bearing films of both stages' planets as functions of the carrier speed Ω and
+/// the input torque T_D, as `assemble` sets them (without its notes): what the time
+/// integration evaluates between assemblies, where the films follow the speed and the load
+/// continuously. What depends on neither (the bearings' scales, paper-mode dimensionless
+/// coefficients, the load's geometry, the speed ratios) is computed once.
+#[derive(Debug, Clone)]
+pub struct FilmModel {
+    stages: [StageFilm; 2],
+    min_journal_speed: f64,
+    max_eccentricity: f64,
+}
+
+#[derive(Debug, Clone)]
+struct StageFilm {
+    label: &'static str,
+    bearing: JournalBearing,
+    mode: BearingMode,
+    /// Paper mode: the given eccentricity ratio and its dimensionless coefficients.
+    paper: Option<(f64, super::bearing::Dimensionless)>,
+    /// μB³/(ψ³d²) [N·s/m].
+    damping_scale: f64,
+    /// Planet spin relative to its pin per carrier speed.
+    spin_per_carrier: f64,
+    /// Static mesh force per input torque [N/(N·m)], and the load's tangential and radial
+    /// factors (cos α_s + cos α_r, sin α_s − sin α_r) and sign of the tangential part.
+    force_per_torque: f64,
+    tangential: f64,
+    radial: f64,
+    /// Centrifugal force per Ω² [N·s²] (differential planets only).
+    centrifugal: f64,
+}
+
+impl FilmModel {
+    pub fn new(gb: &Gearbox, geometry: &[StageGeometry; 2]) -> Result<FilmModel, AssemblyError> {
+        let r = Ratios::new(gb);
+        let d = &gb.differential;
+        let e = &gb.encased;
+        let [g1, g2] = geometry;
+        let stage = |label: &'static str,
+                     params: &JournalParams,
+                     spin_per_carrier: f64,
+                     force_per_torque: f64,
+                     g: &StageGeometry,
+                     sign: f64,
+                     centrifugal: f64| {
+            let bearing = journal(params);
+            let err = |source| AssemblyError::Bearing {
+                context: label.to_string(),
+                source,
+            };
+            bearing.validate().map_err(err)?;
+            let paper = match params.mode {
+                BearingMode::Paper => Some((
+                    params.eccentricity,
+                    super::bearing::dimensionless(params.eccentricity).map_err(err)?,
+                )),
+                BearingMode::SelfConsistent => None,
+            };
+            Ok::<StageFilm, AssemblyError>(StageFilm {
+                label,
+                bearing,
+                mode: params.mode,
+                paper,
+                damping_scale: bearing.damping_scale(),
+                spin_per_carrier,
+                force_per_torque,
+                tangential: sign * (g.pressure_angle.cos() + g.pressure_angle_ring.cos()),
+                radial: g.pressure_angle.sin() - g.pressure_angle_ring.sin(),
+                centrifugal,
+            })
+        };
+        Ok(FilmModel {
+            stages: [
+                stage(
+                    "differential planet bearings",
+                    &d.planet_bearing,
+                    -(d.sun_teeth as f64 / d.planet_teeth as f64) * (r.overall - 1.0),
+                    1.0 / (d.planets as f64 * g1.sun_base_radius),
+                    g1,
+                    1.0,
+                    d.planet.mass * g1.centre_distance,
+                )?,
+                stage(
+                    "encased planet bearings",
+                    &e.planet_bearing,
+                    (e.sun_teeth as f64 / e.planet_teeth as f64) * r.u2,
+                    r.u1 / (e.planets as f64 * g2.sun_base_radius),
+                    g2,
+                    -1.0,
+                    0.0,
+                )?,
+            ],
+            min_journal_speed: gb.model.min_journal_speed,
+            max_eccentricity: gb.model.max_eccentricity,
         })
-    };
-    Ok([
-        film(
-            &gb.differential.planet_bearing,
-            speeds.planet_relative,
-            loads[0],
-            "differential planet bearings",
-        )?,
-        film(
-            &gb.encased.planet_bearing,
-            speeds.star_planet,
-            loads[1],
-            "encased planet bearings",
-        )?,
-    ])
+    }
+
+    /// Both stages' films at carrier speed Ω and input torque T_D.
+    pub fn films(
+        &self,
+        carrier_speed: f64,
+        input_torque: f64,
+    ) -> Result<[PlanetFilm; 2], AssemblyError> {
+        let [a, b] = &self.stages;
+        Ok([
+            self.film(a, carrier_speed, input_torque)?,
+            self.film(b, carrier_speed, input_torque)?,
+        ])
+    }
+
+    fn film(&self, s: &StageFilm, omega: f64, torque: f64) -> Result<PlanetFilm, AssemblyError> {
+        let err = |source| AssemblyError::Bearing {
+            context: s.label.to_string(),
+            source,
+        };
+        let spin = s.spin_per_carrier * omega;
+        let force = s.force_per_torque * torque;
+        // The static load as `planet_bearing_loads` has it.
+        let load = Vector2::new(
+            s.centrifugal * omega * omega + force.abs() * s.radial,
+            force * s.tangential,
+        );
+        let journal_speed = spin.abs().max(self.min_journal_speed);
+        let (eps, c) = match (&s.paper, s.mode) {
+            (Some((eps, dimensionless)), _) => (
+                *eps,
+                Coefficients {
+                    k: dimensionless.k * (s.damping_scale * journal_speed),
+                    d: dimensionless.d * s.damping_scale,
+                },
+            ),
+            (None, _) => {
+                let eps = if load.norm() < MIN_SELF_CONSISTENT_LOAD {
+                    MIN_SELF_CONSISTENT_ECCENTRICITY
+                } else {
+                    s.bearing
+                        .eccentricity_for_load(load.norm(), journal_speed, self.max_eccentricity)
+                        .map_err(err)?
+                };
+                (
+                    eps,
+                    s.bearing.coefficients(eps, journal_speed).map_err(err)?,
+                )
+            }
+        };
+        let c = c.with_rotation((spin / self.min_journal_speed).clamp(-1.0, 1.0));
+        let direction = if load.norm() > 0.0 {
+            load
+        } else {
+            Vector2::new(0.0, 1.0)
+        };
+        let c = c.oriented(direction);
+        Ok(PlanetFilm {
+            k: c.k,
+            d: c.d,
+            eccentricity: eps,
+            journal_speed,
+            static_load: load,
+        })
+    }
 }
 
 /// Sense of rotation for the oil-film coefficients: sign(ω) at and above the low-speed hold,

@@ -248,7 +248,7 @@ impl JournalBearing {
     }
 
     /// μB³/(ψ³d²) (N s/m), the damping scale of §7.3 (equal to μRL³/(4c³)).
-    fn damping_scale(&self) -> f64 {
+    pub fn damping_scale(&self) -> f64 {
         let psi = self.clearance_ratio;
         self.viscosity * self.width.powi(3) / (psi * psi * psi * self.diameter * self.diameter)
     }

@@ -179,6 +179,57 @@ mod literature {
     }
 }
 
+mod structure {
+    use super::*;
+    use edgt::model::StageId;
+    use edgt::model::assembly::FilmModel;
+
+    /// The films the subspace step evaluates between assemblies are the assembly's: at speeds
+    /// through the low-speed hold, a standstill and astern, and torques of either sign and
+    /// zero, paper-mode and self-consistent films agree with every planet bearing of the
+    /// assembled system to round-off.
+    #[test]
+    fn the_films_between_assemblies_are_the_assemblys() {
+        let mut self_consistent = Gearbox::reference();
+        self_consistent.differential.planet_bearing.mode = BearingMode::SelfConsistent;
+        self_consistent.encased.planet_bearing.mode = BearingMode::SelfConsistent;
+        for gb in [Gearbox::reference(), self_consistent] {
+            let rated = rated(&gb);
+            let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+            let config = ModelConfig::default();
+            let sys = edgt::model::assemble(&gb, &config, &rated).unwrap();
+            let model = FilmModel::new(&gb, &sys.geometry).unwrap();
+            for speed_share in [-1.2, -0.3, -0.004, 0.0, 0.002, 0.01, 0.3, 1.0, 2.0] {
+                for torque_share in [-1.5, -0.2, 0.0, 0.05, 1.0, 1.7] {
+                    let op = OperatingPoint {
+                        input_speed: speed_share * rated.input_speed,
+                        input_torque: torque_share * rated.input_torque,
+                        load_torque: torque_share * rated.load_torque,
+                    };
+                    let sys = edgt::model::assemble(&gb, &config, &op).unwrap();
+                    let films = model
+                        .films(op.input_speed / ratio, op.input_torque)
+                        .unwrap();
+                    for pb in &sys.planet_bearings {
+                        let f = &films[usize::from(pb.stage == StageId::Encased)];
+                        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale;
+                        let (k, d) = (pb.k.norm(), pb.d.norm());
+                        let what = format!("{} at {speed_share}, {torque_share}", pb.name);
+                        for i in 0..4 {
+                            assert!(close(f.k[i], pb.k[i], k), "{what}: k {} {}", f.k, pb.k);
+                            assert!(close(f.d[i], pb.d[i], d), "{what}: d {} {}", f.d, pb.d);
+                        }
+                        assert!(
+                            close(f.eccentricity, pb.eccentricity.unwrap(), 1.0),
+                            "{what}: eccentricity"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
 mod regression {
     use super::*;
 

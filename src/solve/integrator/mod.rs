@@ -657,7 +657,7 @@ impl Simulator {
         let inertia = sys.rigid_body_inertia();
         let forces = ForceBasis::of(&sys);
         let axisymmetric = Reduced::wanted(&settings)
-            .then(|| Reduced::of(&sys, &model, &forces))
+            .then(|| Reduced::of(gearbox, &sys, &model, &forces))
             .flatten();
         let mut core = GeneralizedAlpha::new(model, settings.rho_inf);
         core.set_excitation(settings.mesh_model == MeshModel::Resolved || state.resolving);
@@ -1345,10 +1345,9 @@ impl Simulator {
         {
             return Ok(hit.1);
         }
-        let films = if reduced.coupling.len() == 0 {
-            reduced.reference_films
-        } else {
-            crate::model::assembly::planet_films(&self.gearbox, &self.sys.geometry, omega, torque)?
+        let films = match (&reduced.film_model, reduced.coupling.len()) {
+            (Some(model), 1..) => model.films(omega, torque)?,
+            _ => reduced.reference_films,
         };
         reduced.films.rotate_left(1);
         reduced.films[1] = ((omega, torque), films);
@@ -1404,7 +1403,9 @@ struct Reduced {
     time_scale: f64,
     /// The motion outside the subspace while it lasts.
     complement: Option<Complement>,
-    /// The films of the reference and the last two evaluations, keyed by (Ω, T_D).
+    /// The films as functions of the speed and the load (journal bearings), those of the
+    /// reference and the last two evaluations, keyed by (Ω, T_D).
+    film_model: Option<crate::model::assembly::FilmModel>,
     reference_films: [crate::model::assembly::PlanetFilm; 2],
     films: [((f64, f64), [crate::model::assembly::PlanetFilm; 2]); 2],
     feedback: [Vec<f64>; 2],
@@ -1422,7 +1423,7 @@ impl Reduced {
     }
 
     /// The subspace step of an assembly, if it leaves the subspace invariant.
-    fn of(sys: &System, model: &LinearModel, forces: &ForceBasis) -> Option<Reduced> {
+    fn of(gb: &Gearbox, sys: &System, model: &LinearModel, forces: &ForceBasis) -> Option<Reduced> {
         let basis = cyclic::Axisymmetric::of(sys, model, &forces.bases())?;
         let carrier_speed = sys.speeds.carrier;
         let coupling = cyclic::FilmCoupling::of(sys, &basis, carrier_speed);
@@ -1446,6 +1447,13 @@ impl Reduced {
                 .expect("every stage has planets")
         };
         let reference_films = [film_of(StageId::Differential), film_of(StageId::Encased)];
+        // Journal bearings only (the coupling has no film rows otherwise); a model that cannot
+        // be set up leaves the whole system's step.
+        let film_model = if sys.config.planet_support == PlanetSupport::Journal {
+            Some(crate::model::assembly::FilmModel::new(gb, &sys.geometry).ok()?)
+        } else {
+            None
+        };
         let key = (carrier_speed, sys.operating_point.input_torque);
         let r = basis.dim();
         Some(Reduced {
@@ -1454,6 +1462,7 @@ impl Reduced {
             propagator: None,
             time_scale: if rate > 0.0 { 1.0 / rate.sqrt() } else { 1.0 },
             complement: None,
+            film_model,
             reference_films,
             films: [(key, reference_films); 2],
             feedback: [Vec::new(), Vec::new()],

@@ -246,7 +246,7 @@ impl Simulator {
         self.propagator = None;
         self.forces = ForceBasis::of(&sys);
         self.axisymmetric = super::Reduced::wanted(&self.settings)
-            .then(|| super::Reduced::of(&sys, self.core.model(), &self.forces))
+            .then(|| super::Reduced::of(&self.gearbox, &sys, self.core.model(), &self.forces))
             .flatten();
         self.margins = super::fidelity::margins(&self.gearbox, &sys);
         self.inertia = sys.rigid_body_inertia();

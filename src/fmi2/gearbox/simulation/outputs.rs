@@ -66,17 +66,31 @@ impl Slave {
         let input_torque = self.values[self.slots.input_torque];
         let o = outputs(sys, &view, input_torque);
         // The film of each planet bearing at its instantaneous force, once per refresh (two kinds
-        // of output read it).
+        // of output read it); bearings of a stage at the same speed and force (the averaged
+        // model's axisymmetric motion) share one solution.
+        let mut solved: Vec<((usize, u64, u64), Option<crate::model::film::FilmData>)> = Vec::new();
         let films: Vec<Option<crate::model::film::FilmData>> = (0..sys.planet_bearings.len())
             .map(|b| {
                 let [fr, ft] = bearing_force(sys, &view, b);
-                crate::model::film::instantaneous_film(
+                let force = fr.hypot(ft);
+                let pb = &sys.planet_bearings[b];
+                let key = (
+                    pb.stage.index(),
+                    pb.relative_speed.to_bits(),
+                    force.to_bits(),
+                );
+                if let Some((_, film)) = solved.iter().find(|(k, _)| *k == key) {
+                    return *film;
+                }
+                let film = crate::model::film::instantaneous_film(
                     run.stepper.sim().gearbox(),
                     sys,
                     b,
-                    fr.hypot(ft),
+                    force,
                 )
-                .map(|(_, f)| f)
+                .map(|(_, f)| f);
+                solved.push((key, film));
+                film
             })
             .collect();
         let contact = if from_last_good {
