@@ -1027,11 +1027,16 @@ fn add_planet_bearing(
             }
         }
     }
+    let b_columns = (0..bld.n)
+        .filter(|&j| b[(0, j)] != 0.0 || b[(1, j)] != 0.0)
+        .map(|j| (j, [b[(0, j)], b[(1, j)]]))
+        .collect();
     parts.planet_bearings.push(PlanetBearing {
         name: label,
         stage: stage.id,
         planet: i + 1,
         b,
+        b_columns,
         k,
         d: dm,
         eccentricity: eps,

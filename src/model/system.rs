@@ -289,6 +289,8 @@ pub struct PlanetBearing {
     pub planet: usize,
     /// 2 × n map from q to the deformation Δ = planet − pin in planet (ζ, η) coordinates.
     pub b: DMatrix<f64>,
+    /// Its non-zero columns in ascending order: (coordinate, [row 0, row 1]).
+    pub b_columns: Vec<(usize, [f64; 2])>,
     /// Stiffness and damping in planet coordinates.
     pub k: Matrix2<f64>,
     pub d: Matrix2<f64>,
@@ -419,11 +421,10 @@ impl System {
         let mut delta = Vector2::zeros();
         let mut delta_rate = Vector2::zeros();
         for r in 0..2 {
-            for (k, (x, v)) in q.iter().zip(rate).enumerate() {
-                let c = pb.b[(r, k)];
-                if c != 0.0 {
-                    delta[r] += c * x;
-                    delta_rate[r] += c * v;
+            for &(k, c) in &pb.b_columns {
+                if c[r] != 0.0 {
+                    delta[r] += c[r] * q[k];
+                    delta_rate[r] += c[r] * rate[k];
                 }
             }
         }
