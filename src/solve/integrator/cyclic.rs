@@ -11,9 +11,10 @@
 //! stays in it and motion outside it does not reach it, so the exact step of the 15 coordinates
 //! is the exact step of the train for every state without the other part — the static solution
 //! and everything the torques drive from it. The invariance is checked on every assembly
-//! (pin-position errors, unequal backlash or unequal bearing loads break it): where it fails, or
-//! where the state has motion outside the subspace (after a resolved stretch, whose mesh
-//! excitation is not axisymmetric), the full step is taken.
+//! (pin-position errors, unequal backlash or unequal bearing loads break it): where it fails,
+//! the whole system's step is taken. Motion outside the subspace (after a resolved stretch,
+//! whose mesh excitation is not axisymmetric) is free vibration, stepped apart until it has
+//! decayed (`Simulator::reduced_step`).
 
 use crate::model::assembly::PlanetFilm;
 use crate::model::dofs::THETA;

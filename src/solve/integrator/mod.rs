@@ -325,7 +325,9 @@ pub struct State {
 /// What an observer sees after every step.
 pub struct StepView<'a> {
     pub time: f64,
-    /// The system as assembled for this step (bearing coefficients follow re-assemblies).
+    /// The system as assembled for this step (bearing coefficients follow re-assemblies; in the
+    /// averaged model's axisymmetric step the planet bearings carry the films of the moment,
+    /// the matrices those of the reference assembly).
     pub system: &'a System,
     /// Transverse mesh forces of both helices [N], in the order of `System::meshes`.
     pub mesh_forces: &'a [f64],

@@ -41,8 +41,13 @@ use std::f64::consts::PI;
 /// Relative speed change after which the step rule's natural frequencies are recomputed.
 const MODAL_REFRESH: f64 = 0.1;
 /// Relative change of a planet film (stiffness or damping, Frobenius norm) after which the
-/// averaged model in the axisymmetric subspace renews its reference assembly.
+/// averaged model in the axisymmetric subspace renews its reference assembly (the films follow
+/// the moment in between; measured in a run-up from 60 % speed: the same output torque to 1e-6
+/// of its peak with 0.05 and 0.5).
 const REFERENCE_TOLERANCE: f64 = 0.25;
+/// With losses, the relative speed change after which it renews the reference for the losses'
+/// split between the members.
+const LOSS_REFERENCE_TOLERANCE: f64 = 0.05;
 
 /// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
 /// mesh harmonic alone then sets the step).
@@ -111,16 +116,17 @@ impl Simulator {
         }
         let floor = self.speed_floor();
         if let Some(deviation) = self.film_deviation()? {
-            // The averaged model in the axisymmetric subspace: the films follow the speed and
-            // the load; the assembly is their reference, renewed when they have moved far from
-            // it, and with it the rotating frame's and the losses' terms.
+            // The averaged model in the axisymmetric subspace: the films and the rotating frame
+            // follow the speed and the load; the assembly is their reference, renewed when they
+            // have moved far from it, or, with losses, for the losses' split between the
+            // members (their total follows the moment).
             let s = &self.state;
             return Ok(deviation > REFERENCE_TOLERANCE
-                || ((self.config.gyroscopic || self.config.losses)
+                || (self.config.losses
                     && moved(
                         s.carrier_speed,
                         s.assembled_speed,
-                        REFERENCE_TOLERANCE,
+                        LOSS_REFERENCE_TOLERANCE,
                         floor,
                     )));
         }
