@@ -40,14 +40,13 @@ use std::f64::consts::PI;
 
 /// Relative speed change after which the step rule's natural frequencies are recomputed.
 const MODAL_REFRESH: f64 = 0.1;
-/// Relative change of a planet film (stiffness or damping, Frobenius norm) after which the
-/// averaged model in the axisymmetric subspace renews its reference assembly (the films follow
-/// the moment in between; measured in a run-up from 60 % speed: the same output torque to 1e-6
-/// of its peak with 0.05 and 0.5).
+/// Relative change of a planet film (stiffness or damping, Frobenius norm), or with losses of
+/// the speed, after which the averaged model in the axisymmetric subspace renews its reference
+/// assembly (the films follow the moment in between; measured in a run-up from 60 % speed: the
+/// same output torque to 1e-6 of its peak with 0.05 and 0.5; with the losses, whose split
+/// between the members is the reference's, 0.05 and 0.25 differ by 0.13 % of the peak in a run-up
+/// from rest, a third of either's difference from the resolved model).
 const REFERENCE_TOLERANCE: f64 = 0.25;
-/// With losses, the relative speed change after which it renews the reference for the losses'
-/// split between the members.
-const LOSS_REFERENCE_TOLERANCE: f64 = 0.05;
 
 /// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
 /// mesh harmonic alone then sets the step).
@@ -126,7 +125,7 @@ impl Simulator {
                     && moved(
                         s.carrier_speed,
                         s.assembled_speed,
-                        LOSS_REFERENCE_TOLERANCE,
+                        REFERENCE_TOLERANCE,
                         floor,
                     )));
         }
@@ -199,7 +198,15 @@ impl Simulator {
             loaded_flank(input_torque) != loaded_flank(self.state.assembled_input_torque);
         let contact = self.contact_states();
         let d = if !transfer {
-            self.core.displacement().clone()
+            // The films have followed the moment; only the losses' split between the members
+            // jumps to the new assembly's, and its static response is carried over.
+            let mut d = self.core.displacement().clone();
+            if self.config.losses {
+                let old = self.force_now(t, omega).clone();
+                let new = ForceBasis::of(&sys).base;
+                d += statics::elastic_deflection(&sys, &(new - old))?;
+            }
+            d
         } else if flank_changed && self.resolved_now() {
             // The teeth stay where they are; only the rest (the bearings' re-oriented films)
             // is carried over quasi-statically, with the meshes of the old flank in both.
