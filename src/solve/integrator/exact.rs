@@ -77,6 +77,21 @@ impl Propagator {
         }
     }
 
+    /// z = [d; v/ω0; u0; u1 − u0] for the given inputs (the first u0.len() of the k).
+    fn load(&mut self, d: &DVector<f64>, v: &DVector<f64>, u0: &[f64], u1: &[f64]) {
+        let n = d.len();
+        let k = self.z.len() / 2 - n;
+        let inv = 1.0 / self.omega0;
+        for i in 0..n {
+            self.z[i] = d[i];
+            self.z[n + i] = v[i] * inv;
+        }
+        for (c, (a, b)) in u0.iter().zip(u1).enumerate() {
+            self.z[2 * n + c] = *a;
+            self.z[2 * n + k + c] = b - a;
+        }
+    }
+
     /// Advances (d, v) over the step with the force coefficients u0 at its start and u1 at its
     /// end.
     pub(super) fn advance(
@@ -87,16 +102,7 @@ impl Propagator {
         u1: &[f64],
     ) {
         let n = d.len();
-        let inv = 1.0 / self.omega0;
-        for i in 0..n {
-            self.z[i] = d[i];
-            self.z[n + i] = v[i] * inv;
-        }
-        let k = u0.len();
-        for c in 0..k {
-            self.z[2 * n + c] = u0[c];
-            self.z[2 * n + k + c] = u1[c] - u0[c];
-        }
+        self.load(d, v, u0, u1);
         mat_vec(&self.rows, &self.z, &mut self.next);
         for i in 0..n {
             d[i] = self.next[i];
@@ -132,7 +138,7 @@ impl Propagator {
 
     /// Advances (d, v) where the last q of the k inputs are fed back from the motion: the
     /// force γ = −Λ [y; y'] of the coordinates y = Y q (rows `y`), Λ (q × 2q row-major) at
-    /// either end of the step (`lambda0`, `lambda1`), the first k − q inputs given as in
+    /// either end of the step (`lambda`), the first k − q inputs given as in
     /// `advance`. The end value makes the step implicit in γ: z1 = R + Γ1_γ γ1 with
     /// γ1 = −Λ1 [Y d1; Y v1], solved through the q × q system (I + Λ1 G) γ1 = −Λ1 y(R), G from
     /// `feedback_gain`.
@@ -179,17 +185,9 @@ impl Propagator {
             }
             g
         };
-        let inv = 1.0 / self.omega0;
-        let start = coordinates(d.as_slice(), v.as_slice(), inv);
+        let start = coordinates(d.as_slice(), v.as_slice(), 1.0 / self.omega0);
         let gamma0 = force(lambda[0], &start, self.omega0);
-        for i in 0..n {
-            self.z[i] = d[i];
-            self.z[n + i] = v[i] * inv;
-        }
-        for c in 0..given {
-            self.z[2 * n + c] = u0[c];
-            self.z[2 * n + k + c] = u1[c] - u0[c];
-        }
+        self.load(d, v, u0, u1);
         for (c, g) in gamma0.iter().enumerate().take(q) {
             self.z[2 * n + given + c] = *g;
             // The end value's part is added once it is known.

@@ -48,26 +48,27 @@ pub enum SpeedMode {
 pub enum MeshModel {
     /// Time-varying mesh stiffness and transmission error, resolved by the step rule.
     Resolved,
-    /// Mean mesh stiffness without mesh-frequency excitation: the model is linear
-    /// time-invariant between re-assemblies and is advanced exactly (matrix exponential) in
-    /// steps of at most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate
-    /// --mesh-model averaged`, the FMU's `mesh_model = 1`). Shaft speeds and mean mesh forces agree with
+    /// Mean mesh stiffness without mesh-frequency excitation: the model is linear apart from
+    /// its films and is advanced exactly (matrix exponential, `AveragedStep`) in steps of at
+    /// most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate --mesh-model
+    /// averaged`, the FMU's `mesh_model = 1`). Shaft speeds and mean mesh forces agree with
     /// `Resolved` in the drivetrain scenarios of tests/model/averaged.rs, the output torque in a
-    /// torque step too (0.035 %), but not yet in a run-up (0.25 %) or through a reversal (1.5 %
-    /// of the peak); the statistics of the mesh dynamics are not part of the run (the CLI and
-    /// the FMU take them from the harmonic balance, `solve::envelope`).
+    /// torque step too (0.04 %), but not in a run-up (0.27 %) or through a reversal (9.8 % of
+    /// the peak, where both rattle); the statistics of the mesh dynamics are not part of the run
+    /// (the CLI and the FMU take them from the harmonic balance, `solve::envelope`).
     Averaged,
 }
 
 /// How the averaged mesh model takes its exact step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum AveragedStep {
-    /// In the axisymmetric subspace where the assembly and the state allow it (`cyclic.rs`),
-    /// the whole system otherwise: the same answer to round-off.
+    /// In the axisymmetric subspace where the assembly leaves it invariant (`cyclic.rs`), with
+    /// the planet films following the speed and the load; the whole system otherwise.
     #[default]
     Axisymmetric,
-    /// Always the whole system (the implementation before the subspace; kept as the
-    /// benchmarks' baseline and the subspace's reference in the tests).
+    /// Always the whole system, its films re-assembled in steps of `Settings::speed_tolerance`
+    /// (the implementation before the subspace; kept as the benchmarks' baseline and the
+    /// subspace's reference in the tests).
     Full,
 }
 
