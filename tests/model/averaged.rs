@@ -151,6 +151,47 @@ mod literature {
     }
 }
 
+/// A reversal of the loaded flank with the losses acting: the re-assembly at the start of the
+/// averaged model's resolved stretch carries over the static response to the change of the
+/// losses' split only, not to the change of the gap force (the teeth stay where they are and
+/// cross the backlash, §16.8); a kick of the backlash's static deflection once sent the
+/// step-mean input speed the wrong way. Expected value, as the FMU's
+/// `a_torque_step_moves_the_step_mean_speed_its_own_way`: in the first 1e-4 s the input
+/// inertia alone takes the torque step, so the shaft's mean speed falls.
+#[test]
+fn a_flank_reversal_with_losses_moves_the_input_shaft_with_the_torque() {
+    let gb = Gearbox::reference();
+    let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+    let config = ModelConfig {
+        input_inertia: 12.0,
+        output_inertia: 2500.0,
+        losses: true,
+        ..ModelConfig::default()
+    };
+    let op = OperatingPoint {
+        input_speed: 100.0 * std::f64::consts::PI,
+        input_torque: 3183.0,
+        load_torque: 3183.0 * ratio,
+    };
+    let mut sim = Simulator::new(&gb, &config, averaged(SpeedMode::Free), &op).unwrap();
+    let h = 1e-4;
+    sim.advance(3.0 * h, |_| {}).unwrap();
+    let before = sim.shaft_angles()[0];
+    sim.advance(h, |_| {}).unwrap();
+    let speed_before = (sim.shaft_angles()[0] - before) / h;
+    sim.set_torques(-100.0, 3183.0 * ratio).unwrap();
+    let start = sim.shaft_angles()[0];
+    sim.advance(h, |_| {}).unwrap();
+    let speed_after = (sim.shaft_angles()[0] - start) / h;
+    assert!(sim.resolving(), "the reversal runs resolved");
+    let expected = (-100.0 - 3183.0) * h / (2.0 * 12.0);
+    eprintln!(
+        "step-mean input speed change {:.4e} rad/s (input inertia alone: {expected:.4e})",
+        speed_after - speed_before
+    );
+    assert!(((speed_after - speed_before) / expected - 1.0).abs() < 0.1);
+}
+
 mod resolved {
     use super::*;
 

@@ -199,12 +199,21 @@ impl Simulator {
         let contact = self.contact_states();
         let d = if !transfer {
             // The films have followed the moment; only the losses' split between the members
-            // jumps to the new assembly's, and its static response is carried over.
+            // jumps to the new assembly's, and its static response is carried over. Not the
+            // gap force's change where the loaded flank changes (the start of a reversal's
+            // resolved stretch): the teeth stay where they are and cross the backlash.
             let mut d = self.core.displacement().clone();
             if self.config.losses {
-                let old = self.force_now(t, omega).clone();
-                let new = ForceBasis::of(&sys).base;
-                d += statics::elastic_deflection(&sys, &(new - old))?;
+                let mut change = ForceBasis::of(&sys).base - self.force_now(t, omega);
+                if flank_changed {
+                    if let Some(gap) = sys.gap_force() {
+                        change -= gap;
+                    }
+                    if let Some(gap) = self.sys.gap_force() {
+                        change += gap;
+                    }
+                }
+                d += statics::elastic_deflection(&sys, &change)?;
             }
             d
         } else if flank_changed && self.resolved_now() {
