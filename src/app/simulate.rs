@@ -650,7 +650,13 @@ fn report(
         // at the final operating point.
         match final_point_statistics(&sim) {
             Ok(steady) => {
-                loss |= steady.iter().any(|m| m.min * loaded_flank(sim.input_torque()) < 0.0);
+                // The extreme towards zero (the minimum on the drive flank, the maximum on the
+                // coast flank) across zero: the teeth would separate.
+                let flank = loaded_flank(sim.input_torque());
+                loss |= steady.iter().any(|m| {
+                    let towards_zero = if flank < 0.0 { m.max } else { m.min };
+                    towards_zero * flank < 0.0
+                });
                 stats = steady;
                 notes.push(
                     "averaged mesh model: the mesh-force statistics are the harmonic-balance steady state at the \

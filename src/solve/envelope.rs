@@ -62,6 +62,19 @@ impl Envelope {
     }
 }
 
+impl Envelope {
+    /// Per mesh, how far the steady state's force swings from its mean towards zero [N, ≥ 0]:
+    /// below the mean on the drive flank (positive forces), above it on the coast flank
+    /// (negative forces, a negative input torque: astern).
+    pub fn excursions_towards_zero(&self) -> Vec<f64> {
+        let coast = crate::model::system::loaded_flank(self.point.input_torque) < 0.0;
+        self.meshes
+            .iter()
+            .map(|m| if coast { m.above } else { -m.below })
+            .collect()
+    }
+}
+
 /// Mesh-force statistics of the harmonic-balance steady state at `op` (default orders), for a
 /// stable averaged system only.
 pub fn steady_statistics(

@@ -1,6 +1,7 @@
 //! The packaged FMU with `mesh_model = 1` (averaged meshes) against `mesh_model = 0` (resolved),
 //! through the `fmi` importer: the same operating point, the envelopes and RMS values with the
-//! steady state's mesh dynamics added, and a warning where there is no steady state.
+//! steady state's mesh dynamics added (ahead and astern), and a warning where there is no steady
+//! state.
 
 use crate::importer;
 
@@ -15,14 +16,24 @@ const MESHES: [&str; 4] = [
     "encased_internal_5",
 ];
 
-/// Steps a fresh instance 400 × 1 ms at rated input speed and torque (prescribed speed, the
-/// statistics from 0.3 s); returns per mesh (max of mesh_force_max over the last 100 steps, min
-/// of mesh_force_min, mesh_force_rms at the end) and the dynamic deviations.
-fn settled(mesh_model: i32) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
-    let mut inst = new_instance(&format!("mesh-model-{mesh_model}"));
+/// Steps a fresh instance 400 × 1 ms at rated input speed and torque, ahead or astern (both
+/// negative: the coast flank loaded), prescribed speed, the statistics from 0.3 s; returns per
+/// mesh (max of mesh_force_max over the last 100 steps, min of mesh_force_min, mesh_force_rms at
+/// the end) and the dynamic deviations.
+fn settled(mesh_model: i32, astern: bool) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
+    let mut inst = new_instance(&format!("mesh-model-{mesh_model}-astern-{astern}"));
     inst.set_integer(&[vr("mesh_model")], &[mesh_model])
         .unwrap();
     set(&mut inst, "statistics_start_time", 0.3).unwrap();
+    if astern {
+        let gb = edgt::model::Gearbox::reference();
+        let rated = edgt::fmi2::gearbox::variables::rated_input_torque(&gb);
+        let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+        let speed = edgt::fmi2::gearbox::variables::rated_input_speed(&gb);
+        set(&mut inst, "initial_speed", -speed).unwrap();
+        set(&mut inst, "input_torque", -rated).unwrap();
+        set(&mut inst, "load_torque", -ratio * rated).unwrap();
+    }
     init(&mut inst);
     let h = 1e-3;
     let mut t = 0.0;
@@ -60,8 +71,20 @@ fn settled(mesh_model: i32) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
 /// window of 100 ms sees most but not all of the quasi-periodic torus the steady state covers).
 #[test]
 fn averaged_envelopes_follow_the_resolved_model() {
-    let (resolved, dev_r, wall_r) = settled(0);
-    let (averaged, dev_a, wall_a) = settled(1);
+    envelopes_follow_the_resolved_model(false);
+}
+
+/// The same astern (rated speed and torque reversed, the coast flank loaded): the harmonic
+/// balance carries the backlash, so the averaged FMU's envelopes have the mesh dynamics there
+/// too (expected values: the resolved FMU astern).
+#[test]
+fn astern_averaged_envelopes_follow_the_resolved_model() {
+    envelopes_follow_the_resolved_model(true);
+}
+
+fn envelopes_follow_the_resolved_model(astern: bool) {
+    let (resolved, dev_r, wall_r) = settled(0, astern);
+    let (averaged, dev_a, wall_a) = settled(1, astern);
     eprintln!("wall: resolved {wall_r:.3} s, averaged {wall_a:.3} s for 0.4 simulated s");
     for ((r, a), m) in resolved.iter().zip(&averaged).zip(MESHES) {
         let span = r[0] - r[1];
@@ -94,21 +117,16 @@ fn averaged_envelopes_follow_the_resolved_model() {
     }
 }
 
-/// Astern there is no harmonic-balance steady state (it assumes forward drive): the first step
-/// ends with fmi2Warning and a logged message naming mesh_model, later steps with fmi2OK, and
-/// every output stays finite.
+/// At a standstill there is no harmonic-balance steady state (no mesh frequency): the first
+/// step ends with fmi2Warning and a logged message naming mesh_model, later steps with fmi2OK,
+/// and every output stays finite.
 #[test]
-fn astern_the_averaged_fmu_warns_once() {
+fn at_a_standstill_the_averaged_fmu_warns_once() {
     init_log();
-    let name = "averaged-astern";
+    let name = "averaged-standstill";
     let mut inst = new_instance(name);
     inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
-    let rated =
-        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
-    set(&mut inst, "initial_speed", -314.159).unwrap();
-    set(&mut inst, "input_torque", -rated).unwrap();
-    let ratio = edgt::model::kinematics::Ratios::new(&edgt::model::Gearbox::reference()).overall;
-    set(&mut inst, "load_torque", -ratio * rated).unwrap();
+    set(&mut inst, "initial_speed", 0.0).unwrap();
     init(&mut inst);
     let first = inst.do_step(0.0, 1e-3, true).unwrap();
     assert!(matches!(first, fmi::fmi2::Fmi2Res::Warning), "{first:?}");
@@ -168,43 +186,76 @@ fn averaged_state_round_trip_continues_bit_identically() {
     assert_eq!(bits(&continue_from(&mut other, &mut t)), bits(&a));
 }
 
-/// The warning comes again after a later loss: from rest (no steady state) it warns, once
-/// running ahead the envelope returns, and an astern torque warns again — once the averaged
-/// model is back in its linear stretch (through the reversal it runs resolved and needs no
-/// envelope: the teeth cross the backlash and strike, §16.8).
+/// The last step's envelope of a differential mesh less a thousandth of its force [N]: the
+/// averaged model's envelope is the mean force plus the steady state's excursions (without a
+/// steady state only the mean force's change within the step).
+fn envelope_spread(inst: &mut fmi::fmi2::instance::InstanceCS) -> f64 {
+    let m = "differential_external_1";
+    let spread =
+        get(inst, &format!("mesh_force_max_{m}")) - get(inst, &format!("mesh_force_min_{m}"));
+    let force = get(inst, &format!("mesh_force_{m}")).abs();
+    eprintln!("envelope spread {spread} N at a mean force of {force} N");
+    spread - 1e-3 * force
+}
+
+/// Steps `steps` × 1 ms from `t`; returns the number of steps that ended with fmi2Warning.
+fn warnings_over(inst: &mut fmi::fmi2::instance::InstanceCS, t: &mut f64, steps: usize) -> usize {
+    let mut warnings = 0;
+    for _ in 0..steps {
+        let r = inst.do_step(*t, 1e-3, true).unwrap();
+        warnings += usize::from(matches!(r, fmi::fmi2::Fmi2Res::Warning));
+        *t += 1e-3;
+    }
+    warnings
+}
+
+/// From rest there is no steady state and the averaged FMU warns once; once the train turns
+/// (free speed, rated torque, no load) the envelope returns without another warning.
 #[test]
-fn a_later_loss_of_the_steady_state_warns_again() {
-    let rated =
-        edgt::fmi2::gearbox::variables::rated_input_torque(&edgt::model::Gearbox::reference());
-    let mut inst = new_instance("averaged-warn-again");
-    inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
+fn from_rest_the_warning_comes_once_and_the_envelope_returns() {
+    let mut inst = new_instance("averaged-from-rest");
+    inst.set_integer(&[vr("mesh_model"), vr("speed_mode")], &[1, 1])
+        .unwrap();
     set(&mut inst, "initial_speed", 0.0).unwrap();
+    set(&mut inst, "input_inertia", 20.0).unwrap();
+    set(&mut inst, "output_inertia", 5000.0).unwrap();
+    set(&mut inst, "load_torque", 0.0).unwrap();
     init(&mut inst);
-    let warning = |r: fmi::fmi2::Fmi2Res| matches!(r, fmi::fmi2::Fmi2Res::Warning);
-    assert!(warning(inst.do_step(0.0, 1e-3, true).unwrap()), "from rest");
-    let mut inst = new_instance("averaged-warn-again-2");
+    let mut t = 0.0;
+    assert_eq!(warnings_over(&mut inst, &mut t, 1), 1, "from rest");
+    assert_eq!(
+        warnings_over(&mut inst, &mut t, 200),
+        0,
+        "turning: the envelope returns"
+    );
+    assert!(get(&mut inst, "input_speed") > 0.0);
+    assert!(
+        envelope_spread(&mut inst) > 0.0,
+        "the envelope's mesh dynamics"
+    );
+}
+
+/// A reversed torque at speed (prescribed, rated) loads the coast flank: the harmonic balance
+/// takes either flank, so after the reversal's resolved stretch (the teeth cross the backlash
+/// and strike, §16.8) the averaged FMU has an envelope again, without a warning.
+#[test]
+fn a_reversed_torque_keeps_the_envelope() {
+    let gb = edgt::model::Gearbox::reference();
+    let rated = edgt::fmi2::gearbox::variables::rated_input_torque(&gb);
+    let mut inst = new_instance("averaged-reversed-torque");
     inst.set_integer(&[vr("mesh_model")], &[1]).unwrap();
     init(&mut inst);
     let mut t = 0.0;
-    let mut run = |inst: &mut fmi::fmi2::instance::InstanceCS, steps: usize| {
-        let mut warnings = 0;
-        for _ in 0..steps {
-            warnings += usize::from(warning(inst.do_step(t, 1e-3, true).unwrap()));
-            t += 1e-3;
-        }
-        warnings
-    };
-    assert_eq!(run(&mut inst, 20), 0, "rated ahead");
-    set(&mut inst, "input_torque", -rated).unwrap();
-    assert_eq!(run(&mut inst, 150), 1, "one warning for the astern torque");
-    set(&mut inst, "input_torque", rated).unwrap();
-    assert_eq!(run(&mut inst, 150), 0, "ahead again: the envelope returns");
+    assert_eq!(warnings_over(&mut inst, &mut t, 20), 0, "rated ahead");
+    assert!(envelope_spread(&mut inst) > 0.0, "drive flank");
     set(&mut inst, "input_torque", -rated).unwrap();
     assert_eq!(
-        run(&mut inst, 400),
-        1,
-        "and again after the envelope returned"
+        warnings_over(&mut inst, &mut t, 400),
+        0,
+        "the coast flank loaded"
     );
+    assert!(get(&mut inst, "mesh_force_differential_external_1") < 0.0);
+    assert!(envelope_spread(&mut inst) > 0.0, "coast flank");
 }
 
 /// The averaged model never reports a contact-free envelope: through a torque ramp from rated

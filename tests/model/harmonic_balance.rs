@@ -415,6 +415,63 @@ mod independent {
             Err(HarmonicError::Tolerance { .. })
         ));
     }
+
+    /// Mirror symmetry (as the time integration's `drivetrain::astern_is_the_mirror_image_of_ahead`):
+    /// reflecting the plane turns the train the other way and loads the coast flank of every
+    /// symmetric tooth, so the astern steady state's mesh forces are minus the ahead ones of the
+    /// mirrored planet: mean and extremes negated and swapped, RMS values equal. The astern
+    /// solve carries the backlash as a constant error (−gap) and the mirrored phases; the
+    /// ahead solve has neither, so the two share no input but the gearbox.
+    #[test]
+    fn astern_steady_state_is_the_mirror_image_of_ahead() {
+        for support in [PlanetSupport::Journal, PlanetSupport::Spring] {
+            for rpm in [500.0, 3000.0, 6000.0] {
+                let gb = Gearbox::reference();
+                let config = ModelConfig {
+                    planet_support: support,
+                    ..ModelConfig::default()
+                };
+                let stats = |rpm: f64| {
+                    let op = OperatingPoint::from_power(&gb, rpm, 1.0e6);
+                    let sys = assemble(&gb, &config, &op).unwrap();
+                    harmonic::solve(&sys, HarmonicOrders::default())
+                        .unwrap()
+                        .mesh_stats(&sys)
+                };
+                let (ahead, astern) = (stats(rpm), stats(-rpm));
+                // Mesh index of (stage, planet i, kind) and of its mirror planet (N − i) mod N.
+                let (n1, n2) = (
+                    gb.differential.planets as usize,
+                    gb.encased.planets as usize,
+                );
+                let mirror = |j: usize| {
+                    let (offset, n, local) = if j < 2 * n1 {
+                        (0, n1, j)
+                    } else {
+                        (2 * n1, n2, j - 2 * n1)
+                    };
+                    offset + 2 * ((n - local / 2) % n) + local % 2
+                };
+                for (j, a) in ahead.iter().enumerate() {
+                    let b = &astern[mirror(j)];
+                    let scale = a.mean.abs();
+                    for (x, y, what) in [
+                        (a.mean, -b.mean, "mean"),
+                        (a.max, -b.min, "max"),
+                        (a.min, -b.max, "min"),
+                        (a.rms, b.rms, "rms"),
+                        (a.rms_dynamic, b.rms_dynamic, "dynamic rms"),
+                    ] {
+                        assert!(
+                            (x - y).abs() <= 1e-8 * scale,
+                            "{support:?} {rpm} r/min {}: {what} ahead {x}, mirrored astern {y}",
+                            a.name
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
 
 mod structure {

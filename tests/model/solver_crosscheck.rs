@@ -96,3 +96,62 @@ fn unstable_set_is_flagged_before_harmonic_balance() {
     .unwrap();
     assert!(modes::analyse(&sys).unwrap().unstable);
 }
+
+/// Astern: the coast flank loaded (negative speed and torque), the backlash entering the
+/// harmonic balance as a constant error of −gap. Same contract as ahead, against the time
+/// integration of the same astern point (which carries the gap in its mesh law, `galpha`).
+fn crosscheck_astern(support: PlanetSupport, rpm: f64) {
+    let gb = Gearbox::reference();
+    let op = OperatingPoint::from_power(&gb, -rpm, 1.0e6);
+    assert!(op.input_torque < 0.0);
+    let config = ModelConfig {
+        planet_support: support,
+        ..ModelConfig::default()
+    };
+    let sys = assemble(&gb, &config, &op).unwrap();
+    assert!(sys.meshes.iter().all(|m| m.flank < 0.0 && m.gap > 0.0));
+    let hb = harmonic::solve(&sys, HarmonicOrders::default())
+        .unwrap()
+        .mesh_stats(&sys);
+    let ti = common::settled_statistics(&gb, &config, &op, &sys);
+    for (a, b) in hb.iter().zip(&ti) {
+        eprintln!(
+            "{support:?} -{rpm} {}: mean {:.1} / {:.1}, rms_dyn {:.2} / {:.2}, max {:.1} / {:.1}, min {:.1} / {:.1}",
+            a.name, a.mean, b.mean, a.rms_dynamic, b.rms_dynamic, a.max, b.max, a.min, b.min
+        );
+    }
+    for (a, b) in hb.iter().zip(&ti) {
+        assert_eq!(a.name, b.name);
+        assert!(
+            a.mean < 0.0 && a.max < 0.0,
+            "{}: the coast flank stays loaded",
+            a.name
+        );
+        let rms = (a.rms - b.rms).abs() / b.rms;
+        let dynamic = (a.rms_dynamic - b.rms_dynamic).abs() / b.rms_dynamic;
+        assert!(
+            rms < 0.01,
+            "{support:?} -{rpm} {}: rms {} vs {}",
+            a.name,
+            a.rms,
+            b.rms
+        );
+        assert!(
+            dynamic < 0.02,
+            "{support:?} -{rpm} {}: dynamic rms {} (HB) vs {} (time integration)",
+            a.name,
+            a.rms_dynamic,
+            b.rms_dynamic
+        );
+    }
+}
+
+#[test]
+fn journal_3000_astern() {
+    crosscheck_astern(PlanetSupport::Journal, 3000.0);
+}
+
+#[test]
+fn spring_500_astern() {
+    crosscheck_astern(PlanetSupport::Spring, 500.0);
+}

@@ -107,6 +107,12 @@ pub fn solve_contact(
             oversampling: options.oversampling,
         });
     }
+    // The contact law's flank pair is written for the drive flank loaded.
+    if let Some(mesh) = sys.meshes.iter().find(|m| m.flank < 0.0) {
+        return Err(HarmonicError::NotForwardDrive {
+            mesh: mesh.name.clone(),
+        });
+    }
     let t0 = Instant::now();
     let linear_options = SolverOptions::default();
     let pr = Problem::new(sys, orders, &linear_options)?;

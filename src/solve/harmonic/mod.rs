@@ -13,8 +13,11 @@
 //! κ_js = k0_j (a_s − i b_s)/2 · e^{−i2πsγ_j} (s > 0),  κ_{j,−s} = conj(κ_js)
 //! ```
 //! with blocks outside the box taken as zero. F_pq holds the static F at (0,0) and the exact
-//! Fourier coefficients of F_e = −Σ_j w_j [k_j e_j + c_j e_j'] (k_j e_j is the product of the
-//! stiffness series and a first harmonic: orders 0..S+1, truncated to the box). The (0,0) block
+//! Fourier coefficients of F_e = −Σ_j w_j [k_j (e_j − g_j) + c_j e_j'] (k_j e_j is the product of
+//! the stiffness series and a first harmonic: orders 0..S+1, truncated to the box). g_j is the
+//! loaded flank's gap at q = 0: zero on the drive flank, the backlash on the coast flank (a
+//! negative input torque, astern), whose meshes carry the mirrored phases and line of action
+//! (`model::Mesh::flank`); k_j g_j holds the coast flank a backlash away. The (0,0) block
 //! is singular along the rigid-body rotation r; it carries the constraint (M r)ᵀ X_00 = 0
 //! (decision 6, as `model::statics`). The mesh forces do not see that component (w_jᵀ r = 0).
 //!
@@ -51,7 +54,8 @@
 //! refinement runs until it is below the tolerance (1e-10 by default).
 //!
 //! # Metrics (decision 10)
-//! The reported force of mesh j is F_j = cosβ_b,j [k_j (w_jᵀq + e_j) + c_j (w_jᵀq' + e_j')], the
+//! The reported force of mesh j is F_j = ±cosβ_b,j [k_j (w_jᵀq + e_j − g_j) + c_j (w_jᵀq' + e_j')]
+//! (negative on the coast flank), the
 //! full product of the truncated spectra: for a differential mesh its spectrum has orders
 //! |p| ≤ P+S+1, |q| ≤ Q (encased: |p| ≤ P, |q| ≤ Q+S+1). Mean, RMS, dynamic RMS and the mean
 //! square deviation about F_s are exact time averages by Parseval; max, min and the mean absolute
@@ -162,10 +166,10 @@ pub enum HarmonicError {
     /// The system has no mesh in one stage (`stage`: "differential", "encased").
     #[error("the system has no {stage}-stage meshes: the two-frequency basis needs both")]
     NoStageMeshes { stage: &'static str },
-    /// A mesh on its coast flank (negative input torque).
+    /// A mesh on its coast flank (negative input torque) in the solve with tooth contact.
     #[error(
-        "mesh {mesh}: the harmonic balance assumes forward drive (the drive flank loaded, a positive \
-         input torque)"
+        "mesh {mesh}: the harmonic balance with tooth contact assumes forward drive (the drive \
+         flank loaded, a positive input torque); the linear one takes either flank"
     )]
     NotForwardDrive { mesh: String },
     /// A mesh frequency that is not finite and positive.

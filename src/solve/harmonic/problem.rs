@@ -76,7 +76,11 @@ pub(super) struct MeshData {
     pub(super) damping: f64,
     /// ê: e_j(t) = ê e^{iω t} + conj.
     pub(super) error: C,
-    pub(super) cos_base_helix: f64,
+    /// Normal-plane gap of the loaded flank at q = 0 [m] (the backlash on the coast flank):
+    /// the deflection is wᵀq + e − gap, so the gap acts as a constant error of −gap.
+    pub(super) gap: f64,
+    /// Reported force per normal force: flank · cosβ_b (negative on the coast flank).
+    pub(super) report_scale: f64,
 }
 
 impl MeshData {
@@ -141,11 +145,6 @@ impl Problem {
         }
         let mut omega = [f64::NAN; 2];
         for mesh in &sys.meshes {
-            if mesh.flank < 0.0 {
-                return Err(HarmonicError::NotForwardDrive {
-                    mesh: mesh.name.clone(),
-                });
-            }
             let st = stage_index(mesh.stage);
             let w = 2.0 * PI * mesh.frequency_hz;
             if !(w.is_finite() && w > 0.0) {
@@ -202,7 +201,8 @@ impl Problem {
                     kappa,
                     damping: mesh.damping,
                     error,
-                    cos_base_helix: mesh.cos_base_helix,
+                    gap: mesh.gap,
+                    report_scale: mesh.report_scale(),
                 }
             })
             .collect();
@@ -223,6 +223,7 @@ impl Problem {
                 || !md.error.re.is_finite()
                 || !md.error.im.is_finite()
                 || !md.damping.is_finite()
+                || !md.gap.is_finite()
         }) {
             return Err(HarmonicError::MeshDataNotFinite);
         }
@@ -251,10 +252,11 @@ impl Problem {
             };
             let e1 = md.error;
             let wom = omega[md.stage];
-            // Orders o = 0..=S+1 of k e + c e' (the negative ones are the conjugates).
+            // Orders o = 0..=S+1 of k (e − gap) + c e' (the negative ones are the conjugates).
             for o in 0..=(harmonics + 1).min(order_max) {
                 let oi = o as i32;
-                let mut c = md.kappa_signed(oi - 1) * e1 + md.kappa_signed(oi + 1) * e1.conj();
+                let mut c = md.kappa_signed(oi - 1) * e1 + md.kappa_signed(oi + 1) * e1.conj()
+                    - md.kappa_signed(oi) * md.gap;
                 if o == 1 {
                     c += C::new(0.0, md.damping * wom) * e1;
                 }

@@ -152,7 +152,8 @@ impl SteadyState {
     }
 
     /// Reported (transverse) mesh force of mesh j at time t,
-    /// cosβ_b·[k_j(t)(w_jᵀq + e_j) + c_j(w_jᵀq' + e_j')], with k_j and e_j from the mesh itself.
+    /// flank·cosβ_b·[k_j(t)(w_jᵀq + e_j − gap_j) + c_j(w_jᵀq' + e_j')], with k_j, e_j and the
+    /// gap (the backlash on the coast flank) from the mesh itself.
     /// With tooth contact (`solve_contact`) it is cosβ_b·(N_d − N_c), the two flanks' forces by
     /// the contact law.
     pub fn mesh_force(&self, sys: &System, j: usize, t: f64) -> f64 {
@@ -173,7 +174,7 @@ impl SteadyState {
         let angle = mesh.angle(t);
         let k = mesh.k0 * mesh.relative_stiffness(angle);
         let (e, ev) = mesh.error(angle, 2.0 * PI * mesh.frequency_hz);
-        mesh.cos_base_helix * (k * (d + e) + mesh.damping * (dv + ev))
+        mesh.report_scale() * (k * (d + e - mesh.gap) + mesh.damping * (dv + ev))
     }
 
     /// 2-D spectrum of the reported force of mesh j (the full product, decision 10): orders
@@ -207,7 +208,9 @@ impl SteadyState {
             for b in -(smax as i32)..=smax as i32 {
                 let (p, q) = if md.stage == 0 { (a, b) } else { (b, a) };
                 let mut v = self.delta[g.index(p, q) * self.m + j];
-                if b == 0 && a == 1 {
+                if b == 0 && a == 0 {
+                    v -= md.gap;
+                } else if b == 0 && a == 1 {
                     v += md.error;
                 } else if b == 0 && a == -1 {
                     v += md.error.conj();
@@ -233,7 +236,7 @@ impl SteadyState {
                         * u[(a + fmax as i32) as usize * ns + bi];
                 }
                 let i = out.idx(p, q).expect("inside the force box");
-                out.coeffs[i] = acc * md.cos_base_helix;
+                out.coeffs[i] = acc * md.report_scale;
             }
         }
         out

@@ -33,11 +33,12 @@ impl Simulator {
     }
 
     /// The averaged model's knowledge of the mesh dynamics it does not simulate: per mesh, how
-    /// far the steady state's force dips below its mean [N] (the harmonic balance's excursion;
-    /// empty: none known). A mean force closer to zero than that starts a resolved stretch too.
-    pub fn set_dynamic_excursions(&mut self, below: &[f64]) {
+    /// far the steady state's force swings from its mean towards zero [N]
+    /// (`Envelope::excursions_towards_zero`; empty: none known). A mean force closer to zero
+    /// than that starts a resolved stretch too.
+    pub fn set_dynamic_excursions(&mut self, towards_zero: &[f64]) {
         self.excursions.clear();
-        self.excursions.extend(below.iter().map(|x| x.abs()));
+        self.excursions.extend(towards_zero.iter().map(|x| x.abs()));
     }
 
     /// Whether this step's mesh forces carry the mesh dynamics and the contact (the resolved

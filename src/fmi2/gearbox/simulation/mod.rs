@@ -493,13 +493,11 @@ impl Slave {
             }
         }
         if averaged {
-            // The steady state's dips below the mean: a mean force closer to zero than that
+            // The steady state's swings towards zero: a mean force closer to zero than that
             // makes the averaged model run resolved. Not in a resolved stretch (its envelope is
             // of the point before it; the stretch's own dynamics decide when it ends).
             let below: Vec<f64> = match run.envelope.current() {
-                Some(env) if !run.stepper.sim().resolving() => {
-                    env.meshes.iter().map(|m| m.below).collect()
-                }
+                Some(env) if !run.stepper.sim().resolving() => env.excursions_towards_zero(),
                 _ => Vec::new(),
             };
             run.stepper.sim_mut().set_dynamic_excursions(&below);
