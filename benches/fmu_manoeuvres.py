@@ -4,6 +4,7 @@ load step, propeller emergence, crash stop to astern), both mesh models, and the
 and restoring an FMU state. Prints figures, asserts nothing.
 
     .venv/bin/python benches/fmu_manoeuvres.py out/EncasedDifferentialGearbox.fmu [SECONDS]
+        [--baseline OTHER.fmu]
 
 The master: a proportional-integral governor on the input speed (full torque at 5 % error, the
 integral's time constant 2 s, limited to +-rated, the integral held while the limit acts) and a
@@ -11,7 +12,9 @@ propeller Q = k w|w| on the step-mean output speed, with the README's shaft line
 kg m^2). Each averaged manoeuvre runs SECONDS (default 10) simulated seconds, the resolved one
 a tenth of that (its rate per simulated second is the baseline). "master" is the same loop's
 getReal/setReal calls without the doStep, timed apart, so "doStep" is the FMU's share with
-fmpy's call into it.
+fmpy's call into it. With --baseline, the averaged model of another build of the FMU (e.g. the
+previous commit's, packaged the same way) runs the same manoeuvres in the same run, and its
+us/doStep and the ratio are printed beside.
 """
 
 import os
@@ -105,13 +108,23 @@ def state_cost(path, md, directory, mesh_model, repeats=50):
 
 
 def main():
-    path = sys.argv[1]
-    seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 10.0
+    args = sys.argv[1:]
+    baseline = None
+    if "--baseline" in args:
+        i = args.index("--baseline")
+        baseline = args[i + 1]
+        del args[i : i + 2]
+    path = args[0]
+    seconds = float(args[1]) if len(args) > 1 else 10.0
     md = read_model_description(path)
     directory = extract(path)
+    other = None
+    if baseline is not None:
+        other = (baseline, read_model_description(baseline), extract(baseline))
     print(
         f"{'manoeuvre':<11} {'model':<9} {'sim [s]':>8} {'CPU [s]':>8} {'sim s/s':>8} "
         f"{'us/doStep':>10} {'master us':>10} {'vs resolved':>12}"
+        + (f" {'baseline us':>12} {'vs baseline':>12}" if other else "")
     )
     for m in MANOEUVRES:
         figures = {}
@@ -124,11 +137,16 @@ def main():
         base = figures["resolved"][0] / figures["resolved"][1]
         for model, (duration, cpu, stepping, steps) in figures.items():
             rate = duration / cpu
-            print(
+            line = (
                 f"{m[0]:<11} {model:<9} {duration:>8.1f} {cpu:>8.3f} {rate:>8.1f} "
                 f"{stepping / steps * 1e6:>10.1f} {(cpu - stepping) / steps * 1e6:>10.1f} "
                 f"{rate / base:>12.2f}"
             )
+            if other and model == "averaged":
+                _, b_stepping, b_steps = run(*other, 1, m, duration)
+                ours, theirs = stepping / steps, b_stepping / b_steps
+                line += f" {theirs * 1e6:>12.1f} {theirs / ours:>12.2f}"
+            print(line)
     for model, mesh_model in (("resolved", 0), ("averaged", 1)):
         cost = state_cost(path, md, directory, mesh_model)
         print(f"FMU state get + set, {model}: {cost * 1e3:.2f} ms")

@@ -2,10 +2,19 @@
 //! harmonic-balance steady state at an operating point: per mesh the dynamic mean square and
 //! how far the force rises above and falls below its mean. The averaged model adds these to its
 //! own (mean) forces, so envelopes and RMS values still see the mesh dynamics.
+//!
+//! The model is linear at given films: the steady state under the input torque T_D and the load
+//! torque T_L is that of a base point plus (T_D − T_D0) and (T_L − T_L0) times the responses to
+//! a unit input and a unit load torque (`EnvelopeBasis`, one harmonic balance with two extra
+//! right-hand sides). The cache solves a new basis when the speed moves by `SPEED_TOLERANCE` or
+//! the input torque by `FILM_BAND` (the films and the losses are the base point's in between)
+//! and only recombines the spectra in between: exact in the load torque, and in the input
+//! torque to the films' change (`tests/model/envelope.rs` bounds it).
 
-use crate::model::{Gearbox, ModelConfig, OperatingPoint, assemble, modes};
-use crate::solve::harmonic::{self, HarmonicOrders};
+use crate::model::{Gearbox, ModelConfig, OperatingPoint, System, assemble, modes};
+use crate::solve::harmonic::{self, HarmonicOrders, Spectrum};
 use crate::solve::metrics::MeshStats;
+use nalgebra::DVector;
 use thiserror::Error;
 
 /// One mesh's dynamic part at the steady state.
@@ -37,11 +46,34 @@ pub enum EnvelopeError {
     Harmonic(#[from] crate::solve::harmonic::HarmonicError),
 }
 
-/// Relative speed and torque changes within which an envelope stands for a new point (relative
-/// to at least a tenth of the rated speed and torque, so that a run through a standstill does
-/// not recompute at every step).
+/// Relative speed change within which a basis stands for a new point (relative to at least a
+/// tenth of the rated speed, so that a run through a standstill does not recompute at every
+/// step): the tolerance a run starts with. It then follows the envelope (error control, as a
+/// step size): after each new basis it is scaled by `CHANGE_TARGET` over the envelope's change
+/// from the previous basis (by at most 2 either way) within `MIN_SPEED_TOLERANCE` and
+/// `MAX_SPEED_TOLERANCE`, so resonance passages refresh finely and flat stretches coarsely.
 pub const SPEED_TOLERANCE: f64 = 0.01;
+pub const MIN_SPEED_TOLERANCE: f64 = 0.005;
+pub const MAX_SPEED_TOLERANCE: f64 = 0.04;
+/// The envelope's change between consecutive bases that the tolerance aims at: the largest
+/// change of a dynamic RMS or an excursion, relative to the largest span (above − below).
+pub const CHANGE_TARGET: f64 = 0.05;
+/// A speed that stays within `SETTLE_BAND` (relative, with the same floor) for `SETTLE_TIME`
+/// has settled: its basis is then solved at most `SETTLED_TOLERANCE` away from it, whatever
+/// the tolerance has grown to, so the envelope of steady running is the steady state's there.
+pub const SETTLE_BAND: f64 = 0.002;
+pub const SETTLE_TIME: f64 = 0.2;
+pub const SETTLED_TOLERANCE: f64 = 0.0025;
+/// Relative change of the input torque and of the load torque (each relative to at least a
+/// tenth of its rated value) within which an envelope stands; beyond either the basis's spectra
+/// are recombined. The load torque acts on the mesh dynamics only through the mean loads of the
+/// train's acceleration (at 3000 r/min its whole range, balanced to none, moves a dynamic RMS by
+/// 8.5 %), hence its wider tolerance.
 pub const TORQUE_TOLERANCE: f64 = 0.02;
+pub const LOAD_TORQUE_TOLERANCE: f64 = 0.1;
+/// Relative input-torque change (with the same floor) within which a basis's films and losses
+/// stand for the point's: beyond it, or where the loaded flank changes, a new basis is solved.
+pub const FILM_BAND: f64 = 0.25;
 
 impl Envelope {
     /// The steady-state envelopes at `op` (harmonic balance at the default orders).
@@ -75,6 +107,122 @@ impl Envelope {
     }
 }
 
+/// The steady state's mesh-force spectra at a base point and, once a torque change asks for
+/// them, their responses to a unit input torque and a unit load torque at the base point's films
+/// and losses: the envelope at other torques of the same speed is their combination
+/// (`envelope`).
+#[derive(Debug, Clone)]
+pub struct EnvelopeBasis {
+    base: OperatingPoint,
+    /// The system assembled at the base point (for the responses).
+    system: System,
+    /// Per mesh at the base point.
+    spectra: Vec<Spectrum>,
+    /// Per mesh: [per N·m of input torque, per N·m of load torque] (solved on first need).
+    responses: Option<Vec<[Spectrum; 2]>>,
+}
+
+impl EnvelopeBasis {
+    /// The basis at `op` (harmonic balance at the default orders, for a stable averaged system
+    /// only).
+    pub fn at(
+        gb: &Gearbox,
+        config: &ModelConfig,
+        op: &OperatingPoint,
+    ) -> Result<EnvelopeBasis, EnvelopeError> {
+        let system = assemble(gb, config, op)?;
+        let steady = harmonic::solve(&system, HarmonicOrders::default());
+        let roots = steady.as_ref().ok().and_then(|ss| ss.mean_system_roots());
+        let st = modes::stability_reusing(&system, roots)?;
+        if st.unstable {
+            return Err(EnvelopeError::Unstable {
+                growth: st.max_relative_growth,
+            });
+        }
+        let steady = steady?;
+        let spectra = (0..system.meshes.len())
+            .map(|j| steady.mesh_force_spectrum(j))
+            .collect();
+        Ok(EnvelopeBasis {
+            base: *op,
+            system,
+            spectra,
+            responses: None,
+        })
+    }
+
+    /// The operating point the basis was solved at.
+    pub fn base(&self) -> OperatingPoint {
+        self.base
+    }
+
+    /// The envelope at the base speed and the given torques (at the base point's own torques
+    /// `Envelope::at` of that point, to round-off); elsewhere the torque responses are solved
+    /// first if they are not yet.
+    pub fn envelope(
+        &mut self,
+        input_torque: f64,
+        load_torque: f64,
+    ) -> Result<Envelope, EnvelopeError> {
+        let (dd, dl) = (
+            input_torque - self.base.input_torque,
+            load_torque - self.base.load_torque,
+        );
+        if (dd != 0.0 || dl != 0.0) && self.responses.is_none() {
+            self.responses = Some(self.torque_responses()?);
+        }
+        let meshes = self
+            .spectra
+            .iter()
+            .enumerate()
+            .map(|(j, own)| {
+                let sp = match &self.responses {
+                    Some(r) => {
+                        let [per_input, per_load] = &r[j];
+                        Spectrum::combination(own, &[(per_input, dd), (per_load, dl)])
+                    }
+                    None => own.clone(),
+                };
+                let (max, min) = sp.extremes();
+                let mean = sp.mean();
+                MeshEnvelope {
+                    dynamic_mean_square: sp.dynamic_mean_square().max(0.0),
+                    above: (max - mean).max(0.0),
+                    below: (min - mean).min(0.0),
+                }
+            })
+            .collect();
+        Ok(Envelope {
+            point: OperatingPoint {
+                input_torque,
+                load_torque,
+                ..self.base
+            },
+            meshes,
+        })
+    }
+
+    /// Per mesh the force spectra per N·m of input and of load torque: the torques enter the
+    /// force vector as in `assemble`, +T_D on the sun's rotation, −T_L on the carrier's.
+    fn torque_responses(&self) -> Result<Vec<[Spectrum; 2]>, EnvelopeError> {
+        let sys = &self.system;
+        let theta = crate::model::dofs::THETA;
+        let mut input = DVector::zeros(sys.dof());
+        input[sys.layout.sun1 + theta] = 1.0;
+        let mut load = DVector::zeros(sys.dof());
+        load[sys.layout.carrier + theta] = -1.0;
+        let unit = harmonic::solve_load_responses(sys, HarmonicOrders::default(), &[input, load])?;
+        Ok((0..sys.meshes.len())
+            .map(|j| {
+                [
+                    unit[0].mesh_force_spectrum(j),
+                    unit[1].mesh_force_spectrum(j),
+                ]
+            })
+            .collect())
+    }
+}
+
 /// Mesh-force statistics of the harmonic-balance steady state at `op` (default orders), for a
 /// stable averaged system only.
 pub fn steady_statistics(
@@ -94,34 +242,125 @@ pub fn steady_statistics(
     Ok(steady?.mesh_stats(&sys))
 }
 
-/// The envelope of the last operating point tried, refreshed when the point moves beyond the
-/// tolerances (a failed attempt is remembered too, so it is not repeated at every step).
+/// The envelope in use: a basis solved at the last base point tried and the envelope
+/// recombined from it at the last torques, refreshed when the point moves beyond the tolerances
+/// (a failed attempt is remembered too, so it is not repeated at every step).
 #[derive(Debug, Clone, Default)]
 pub struct EnvelopeCache {
+    /// The base point of the last basis tried.
     attempted: Option<OperatingPoint>,
+    /// Its basis (none where it failed, and after `restore` until a recombination needs it).
+    basis: Option<EnvelopeBasis>,
     envelope: Option<Envelope>,
+    /// The state of the refresh rule (what a saved state records besides the envelope).
+    rule: RefreshRule,
+}
+
+/// The adaptive part of the refresh rule: the present speed tolerance, the envelope at the
+/// last basis's own torques (the reference of the next tolerance update), and where and when
+/// the speed last left the settling band.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefreshRule {
+    pub speed_tolerance: f64,
+    pub at_base: Option<Vec<MeshEnvelope>>,
+    /// (input speed [rad/s], time [s]).
+    pub anchor: Option<(f64, f64)>,
+}
+
+impl Default for RefreshRule {
+    fn default() -> Self {
+        RefreshRule {
+            speed_tolerance: SPEED_TOLERANCE,
+            at_base: None,
+            anchor: None,
+        }
+    }
 }
 
 impl EnvelopeCache {
-    /// Brings the cache to `op` unless the last attempt stands for it; the error of a new
-    /// failed attempt is returned (the cache then holds no envelope).
+    /// Brings the cache to `op` at time `time`: a new basis where the speed has moved beyond
+    /// the tolerance (or settled away from the basis), the loaded flank or the films' band has
+    /// changed (the error of a new failed attempt is returned; the cache then holds no
+    /// envelope), a recombination where only the torques have moved beyond their tolerance.
     pub fn refresh(
         &mut self,
         gb: &Gearbox,
         config: &ModelConfig,
         op: &OperatingPoint,
+        time: f64,
         rated: Rated,
     ) -> Option<EnvelopeError> {
-        if self
-            .attempted
-            .is_some_and(|p| covers(&p, op.input_speed, op.input_torque, rated))
-        {
+        let scale = |speed: f64| speed.abs().max(0.1 * rated.input_speed.abs());
+        let rule = &mut self.rule;
+        match rule.anchor {
+            Some((speed, _)) if (op.input_speed - speed).abs() <= SETTLE_BAND * scale(speed) => {}
+            _ => rule.anchor = Some((op.input_speed, time)),
+        }
+        let settled = rule
+            .anchor
+            .is_some_and(|(_, since)| time - since >= SETTLE_TIME);
+        let base_stands = self.attempted.is_some_and(|base| {
+            basis_covers(&base, op, rated, rule.speed_tolerance)
+                && !(settled
+                    && (op.input_speed - base.input_speed).abs()
+                        > SETTLED_TOLERANCE * scale(base.input_speed))
+        });
+        if !base_stands {
+            let previous = self.attempted.replace(*op);
+            self.envelope = None;
+            self.basis = None;
+            return match EnvelopeBasis::at(gb, config, op)
+                .and_then(|mut b| Ok((b.envelope(op.input_torque, op.load_torque)?, b)))
+            {
+                Ok((envelope, basis)) => {
+                    let same_flank = previous.is_some_and(|p| {
+                        crate::model::system::loaded_flank(p.input_torque)
+                            == crate::model::system::loaded_flank(op.input_torque)
+                    });
+                    if let Some(before) = rule.at_base.as_ref().filter(|_| same_flank) {
+                        let change = envelope_change(before, &envelope.meshes);
+                        let factor = if change > 0.0 {
+                            (CHANGE_TARGET / change).clamp(0.5, 2.0)
+                        } else {
+                            2.0
+                        };
+                        rule.speed_tolerance = (rule.speed_tolerance * factor)
+                            .clamp(MIN_SPEED_TOLERANCE, MAX_SPEED_TOLERANCE);
+                    }
+                    rule.at_base = Some(envelope.meshes.clone());
+                    self.envelope = Some(envelope);
+                    self.basis = Some(basis);
+                    None
+                }
+                Err(e) => {
+                    rule.at_base = None;
+                    Some(e)
+                }
+            };
+        }
+        let Some(current) = &self.envelope else {
+            // The base point failed: nothing to recombine.
+            return None;
+        };
+        if torques_covered(&current.point, op, rated) {
             return None;
         }
-        self.attempted = Some(*op);
-        match Envelope::at(gb, config, op) {
-            Ok(e) => {
-                self.envelope = Some(e);
+        if self.basis.is_none() {
+            // Restored from a saved state: the same basis again (a deterministic solve at the
+            // recorded base point).
+            let base = self.attempted.expect("a basis was attempted");
+            match EnvelopeBasis::at(gb, config, &base) {
+                Ok(basis) => self.basis = Some(basis),
+                Err(e) => {
+                    self.envelope = None;
+                    return Some(e);
+                }
+            }
+        }
+        let basis = self.basis.as_mut().expect("solved above");
+        match basis.envelope(op.input_torque, op.load_torque) {
+            Ok(envelope) => {
+                self.envelope = Some(envelope);
                 None
             }
             Err(e) => {
@@ -135,29 +374,88 @@ impl EnvelopeCache {
         self.envelope.as_ref()
     }
 
-    /// The operating point of the last attempt (what a saved state records).
+    /// The base point of the last basis tried (what a saved state records with the envelope).
     pub fn attempted(&self) -> Option<OperatingPoint> {
         self.attempted
     }
 
-    /// Sets the cache to a recorded attempt and the envelope found there (none: it failed), so
-    /// that a restored state continues with the same envelope as the run it was saved from.
-    pub fn restore(&mut self, attempted: OperatingPoint, envelope: Option<Envelope>) {
+    /// The refresh rule's state (what a saved state records with the envelope).
+    pub fn rule(&self) -> &RefreshRule {
+        &self.rule
+    }
+
+    /// Sets the cache to a recorded base point, the envelope in use (none: the base point
+    /// failed) and the refresh rule's state, so that a restored state continues with the same
+    /// envelopes as the run it was saved from; the basis is solved again only if a later torque
+    /// change needs it.
+    pub fn restore(
+        &mut self,
+        attempted: OperatingPoint,
+        envelope: Option<Envelope>,
+        rule: RefreshRule,
+    ) {
         self.attempted = Some(attempted);
+        self.basis = None;
         self.envelope = envelope;
+        self.rule = rule;
     }
 }
 
-/// Rated input speed [rad/s] and torque [N·m]: the floors of the refresh tolerances.
+/// The largest change of a dynamic RMS or an excursion between two envelopes of the same
+/// meshes, relative to the largest span (above − below) of either (0 where both are empty).
+fn envelope_change(a: &[MeshEnvelope], b: &[MeshEnvelope]) -> f64 {
+    let span = a
+        .iter()
+        .chain(b)
+        .map(|m| m.above - m.below)
+        .fold(0.0_f64, f64::max);
+    if !(span > 0.0) {
+        return 0.0;
+    }
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let rms = (x.dynamic_mean_square.sqrt() - y.dynamic_mean_square.sqrt()).abs();
+            rms.max((x.above - y.above).abs())
+                .max((x.below - y.below).abs())
+        })
+        .fold(0.0_f64, f64::max)
+        / span
+}
+
+/// Rated input speed [rad/s] and torques [N·m]: the floors of the refresh tolerances.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rated {
     pub input_speed: f64,
     pub input_torque: f64,
+    /// The load torque balancing the rated input torque (the overall ratio times it) [N·m].
+    pub load_torque: f64,
 }
 
-fn covers(p: &OperatingPoint, input_speed: f64, input_torque: f64, rated: Rated) -> bool {
-    (input_speed - p.input_speed).abs()
-        <= SPEED_TOLERANCE * p.input_speed.abs().max(0.1 * rated.input_speed.abs())
-        && (input_torque - p.input_torque).abs()
-            <= TORQUE_TOLERANCE * p.input_torque.abs().max(0.1 * rated.input_torque.abs())
+/// Whether a basis solved at `base` stands for `op`: the speed within the relative
+/// `speed_tolerance`, the input torque on the same flank and within `FILM_BAND` (relative to at
+/// least a tenth of the rated speed and torque).
+fn basis_covers(
+    base: &OperatingPoint,
+    op: &OperatingPoint,
+    rated: Rated,
+    speed_tolerance: f64,
+) -> bool {
+    (op.input_speed - base.input_speed).abs()
+        <= speed_tolerance * base.input_speed.abs().max(0.1 * rated.input_speed.abs())
+        && crate::model::system::loaded_flank(op.input_torque)
+            == crate::model::system::loaded_flank(base.input_torque)
+        && (op.input_torque - base.input_torque).abs()
+            <= FILM_BAND * base.input_torque.abs().max(0.1 * rated.input_torque.abs())
+}
+
+/// Whether an envelope recombined at `p` stands for the torques of `op`: the input torque within
+/// `TORQUE_TOLERANCE`, the load torque within `LOAD_TORQUE_TOLERANCE` of its value at `p`, each
+/// relative to at least a tenth of its rated value.
+fn torques_covered(p: &OperatingPoint, op: &OperatingPoint, rated: Rated) -> bool {
+    let load_floor = 0.1 * rated.load_torque.abs();
+    (op.input_torque - p.input_torque).abs()
+        <= TORQUE_TOLERANCE * p.input_torque.abs().max(0.1 * rated.input_torque.abs())
+        && (op.load_torque - p.load_torque).abs()
+            <= LOAD_TORQUE_TOLERANCE * p.load_torque.abs().max(load_floor)
 }

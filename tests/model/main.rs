@@ -12,6 +12,7 @@ mod contact;
 mod contact_steady;
 mod design_outputs;
 mod drivetrain;
+mod envelope;
 mod harmonic_balance;
 mod integrator;
 mod literature_bearing;

@@ -659,11 +659,12 @@ static BLOCKS: &[(Over, &[Spec])] = &[
              steps of a few microseconds), 1 = averaged (mean mesh stiffness without mesh-frequency \
              excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, \
              hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the \
-             dynamic part of the harmonic-balance steady state at the current speed and torque \
-             (recomputed after 1 % speed or 2 % torque changes): mesh_force_max_/min_ are the mean \
+             dynamic part of the harmonic-balance steady state at the current speed and torques \
+             (solved again after a speed change of 0.5-4 %, by the envelope's own change, and \
+             recombined after a torque change): mesh_force_max_/min_ are the mean \
              force plus the steady state's whole excursion (not only that of the last step), \
              load_sharing_instantaneous_* is that of the mean forces; where there is no steady state (standstill, \
-             astern, an unstable point) a warning says so and they carry no mesh dynamics. Where a mesh \
+             an unstable point) a warning says so and they carry no mesh dynamics. Where a mesh \
              may leave its flank (a reversal, low load, rattle) the averaged model runs resolved, with \
              tooth contact, until every mesh is back on its flank. See documentation/model.md.",
             (In(0.0), In(1.0)),

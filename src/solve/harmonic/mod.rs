@@ -85,6 +85,7 @@ pub use contact::{ContactOptions, solve_contact};
 pub use spectrum::Spectrum;
 
 use crate::model::System;
+use nalgebra::DVector;
 use num_complex::Complex64;
 use problem::{Grid, MeshData, Problem};
 
@@ -163,6 +164,11 @@ pub enum HarmonicError {
     },
     #[error("the system has no meshes")]
     NoMeshes,
+    /// A static load of `solve_load_responses` that is not a finite vector of the DOFs.
+    #[error(
+        "a static load has {entries} entries or a value that is not finite; the system has {dofs} DOFs"
+    )]
+    LoadSize { entries: usize, dofs: usize },
     /// The system has no mesh in one stage (`stage`: "differential", "encased").
     #[error("the system has no {stage}-stage meshes: the two-frequency basis needs both")]
     NoStageMeshes { stage: &'static str },
@@ -288,19 +294,52 @@ pub fn solve_with(
     orders: HarmonicOrders,
     options: &SolverOptions,
 ) -> Result<SteadyState, HarmonicError> {
+    let mut states = solve_many(sys, orders, options, &[], true)?;
+    Ok(states.remove(0))
+}
+
+/// The responses of `sys` (default options) to static loads: each a generalized force of the
+/// mean (0,0) block, solved from one set of block inverses without the transmission errors and
+/// the gaps. The model being linear, the steady state under the force F + Σ a_i f_i is that of
+/// F (`solve`) plus Σ a_i times the i-th response (their spectra, mesh forces and coefficients
+/// add); the responses' mesh forces are the homogeneous k(t)(wᵀq) + c(wᵀq').
+pub fn solve_load_responses(
+    sys: &System,
+    orders: HarmonicOrders,
+    loads: &[DVector<f64>],
+) -> Result<Vec<SteadyState>, HarmonicError> {
+    if let Some(load) = loads
+        .iter()
+        .find(|l| l.len() != sys.dof() || l.iter().any(|x| !x.is_finite()))
+    {
+        return Err(HarmonicError::LoadSize {
+            entries: load.len(),
+            dofs: sys.dof(),
+        });
+    }
+    solve_many(sys, orders, &SolverOptions::default(), loads, false)
+}
+
+fn solve_many(
+    sys: &System,
+    orders: HarmonicOrders,
+    options: &SolverOptions,
+    loads: &[DVector<f64>],
+    own: bool,
+) -> Result<Vec<SteadyState>, HarmonicError> {
     let problem = Problem::new(sys, orders, options)?;
     let rigid_ok = problem.rigid_body_conditions_hold(sys);
     match options.block_solver {
-        BlockSolver::Direct => problem.run(sys, BlockSolver::Direct),
+        BlockSolver::Direct => problem.run_with_loads(sys, BlockSolver::Direct, loads, own),
         BlockSolver::Modal => {
             if !rigid_ok {
                 return Err(HarmonicError::ModalNotApplicable);
             }
-            problem.run(sys, BlockSolver::Modal)
+            problem.run_with_loads(sys, BlockSolver::Modal, loads, own)
         }
         BlockSolver::Auto => {
             if rigid_ok {
-                match problem.run(sys, BlockSolver::Modal) {
+                match problem.run_with_loads(sys, BlockSolver::Modal, loads, own) {
                     Ok(s) => return Ok(s),
                     // Only a modal path that does not converge falls back to the direct one; a
                     // singular block is a property of the system, not of the path.
@@ -308,7 +347,7 @@ pub fn solve_with(
                     Err(e) => return Err(e),
                 }
             }
-            problem.run(sys, BlockSolver::Direct)
+            problem.run_with_loads(sys, BlockSolver::Direct, loads, own)
         }
     }
 }

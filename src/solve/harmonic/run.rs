@@ -5,40 +5,90 @@
 use super::blocks::{Blocks, Direct, Modal};
 use super::cmat::{CMat, mul_real_left, weighted_norm_cmat};
 use super::gmres::{Reduced, Split, Workspace};
-use super::problem::Problem;
+use super::problem::{MeshData, Problem};
 use super::{BlockSolver, C, HarmonicError, SolveTimings, SteadyState, ZERO};
 use crate::model::System;
+use nalgebra::DVector;
 use std::time::Instant;
 
 impl Problem {
-    pub(super) fn run(
+    /// The steady state of the problem's own right-hand side (if `own`), then the responses to `loads`
+    /// (static generalized forces on the (0,0) block, solved without the transmission errors
+    /// and gaps: the homogeneous parts that the linear model adds to the first), all from one
+    /// set of block inverses and mesh receptances.
+    pub(super) fn run_with_loads(
         &self,
         sys: &System,
         path: BlockSolver,
-    ) -> Result<SteadyState, HarmonicError> {
+        loads: &[DVector<f64>],
+        own: bool,
+    ) -> Result<Vec<SteadyState>, HarmonicError> {
         let t0 = Instant::now();
         let blocks = match path {
             BlockSolver::Modal => Blocks::Modal(Box::new(Modal::new(sys, self)?)),
             _ => Blocks::Direct(Direct::new(sys, self)?),
         };
         let h = blocks.receptance(self)?;
+        let setup = t0.elapsed().as_secs_f64();
+        let op = Reduced::new(self.grid, self.harmonics, &self.meshes, &h);
+        let mut ws = Workspace::new(
+            self.grid.nh() * self.m,
+            self.options.restart,
+            self.grid.nb * self.m,
+            self.m,
+        );
+        let homogeneous: Vec<MeshData> = self
+            .meshes
+            .iter()
+            .map(|md| MeshData {
+                error: ZERO,
+                gap: 0.0,
+                ..md.clone()
+            })
+            .collect();
+        let mut states = Vec::with_capacity(1 + loads.len());
+        if own {
+            let state = self.solve_force(sys, path, &blocks, &op, &mut ws, &self.force, setup)?;
+            states.push(state);
+        }
+        for load in loads {
+            let mut force = CMat::zeros(self.n, self.grid.nh());
+            for i in 0..self.n {
+                force.re[(i, 0)] = load[i];
+            }
+            let mut state = self.solve_force(sys, path, &blocks, &op, &mut ws, &force, 0.0)?;
+            state.meshes.clone_from(&homogeneous);
+            states.push(state);
+        }
+        Ok(states)
+    }
+
+    /// GMRES on the reduced system and iterative refinement for one right-hand side `force`.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_force(
+        &self,
+        sys: &System,
+        path: BlockSolver,
+        blocks: &Blocks,
+        op: &Reduced,
+        ws: &mut Workspace,
+        force: &CMat,
+        setup: f64,
+    ) -> Result<SteadyState, HarmonicError> {
         let mut timings = SolveTimings {
-            setup: t0.elapsed().as_secs_f64(),
+            setup,
             ..SolveTimings::default()
         };
-
         let (n, m) = (self.n, self.m);
         let nh = self.grid.nh();
-        let op = Reduced::new(self.grid, self.harmonics, &self.meshes, &h);
-        let mut ws = Workspace::new(nh * m, self.options.restart, self.grid.nb * m, m);
         let weights: Vec<f64> = (0..nh * m).map(|i| if i < m { 1.0 } else { 2.0 }).collect();
-        let fnorm = weighted_norm_cmat(&self.force);
+        let fnorm = weighted_norm_cmat(force);
         if fnorm == 0.0 {
             return Ok(self.finish(CMat::zeros(n, nh), 0, 0.0, path, timings, blocks.roots()));
         }
 
         let mut x = CMat::zeros(n, nh);
-        let mut rhs = self.force.clone();
+        let mut rhs = force.clone();
         let mut iterations = 0;
         let mut rel = f64::INFINITY;
         const PASSES: usize = 4;
@@ -68,7 +118,7 @@ impl Problem {
             let mut delta = vec![ZERO; nh * m];
             let remaining = self.options.max_iterations.saturating_sub(iterations);
             let out = ws.gmres(
-                &op,
+                op,
                 &g,
                 &mut delta,
                 &weights,
@@ -98,7 +148,7 @@ impl Problem {
             let dx = blocks.solve(&r2, self);
             x.re += &dx.re;
             x.im += &dx.im;
-            let (resid, rnorm) = self.residual(sys, &x, &mut ws.full);
+            let (resid, rnorm) = self.residual(sys, force, &x, &mut ws.full);
             rel = rnorm / fnorm;
             timings.recovery += t3.elapsed().as_secs_f64();
             if rel <= self.options.tolerance {
@@ -117,7 +167,7 @@ impl Problem {
 
     /// Full-space residual R = F − 𝒜X on the half box (the (0,0) block with the best constraint
     /// force along M r removed) and its norm over the whole box.
-    fn residual(&self, sys: &System, x: &CMat, full: &mut Split) -> (CMat, f64) {
+    fn residual(&self, sys: &System, force: &CMat, x: &CMat, full: &mut Split) -> (CMat, f64) {
         let (n, m) = (self.n, self.m);
         let nh = self.grid.nh();
         let kx = mul_real_left(&sys.stiffness, x);
@@ -133,7 +183,7 @@ impl Problem {
         let op_c = Reduced::new(self.grid, self.harmonics, &self.meshes, &[]);
         let y = op_c.coupling_cmat(&dv, full);
         let wy = mul_real_left(&self.w, &y);
-        let mut r = self.force.clone();
+        let mut r = force.clone();
         for hh in 0..nh {
             let om = self.omegas[hh];
             for i in 0..n {

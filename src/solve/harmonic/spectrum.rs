@@ -55,6 +55,33 @@ impl Spectrum {
         self.coeffs.iter().map(|c| c.norm_sqr()).sum()
     }
 
+    /// Σ a_i s_i of spectra of the same orders (terms with a_i = 0 are left out, so that a
+    /// combination with a single non-zero term reproduces it exactly). Panics on spectra of
+    /// different orders (a programming error: they come from one solve).
+    pub fn combination(first: &Spectrum, terms: &[(&Spectrum, f64)]) -> Spectrum {
+        let mut out = first.clone();
+        for (sp, a) in terms {
+            assert!(
+                sp.p_max == first.p_max && sp.q_max == first.q_max,
+                "spectra of different orders"
+            );
+            if *a == 0.0 {
+                continue;
+            }
+            for (o, c) in out.coeffs.iter_mut().zip(&sp.coeffs) {
+                *o += c * *a;
+            }
+        }
+        out
+    }
+
+    /// Max and min of the signal on the torus grid of its orders (20 points per period of the
+    /// highest order in each direction, decision 10), as `SteadyState::mesh_stats` has them.
+    pub fn extremes(&self) -> (f64, f64) {
+        let (max, min, _) = TorusGrid::shared(self.p_max, self.q_max).extremes(self, 0.0);
+        (max, min)
+    }
+
     /// Time average of the square of the fluctuating part (Parseval without (0,0), summed
     /// directly: no cancellation against the mean).
     pub fn dynamic_mean_square(&self) -> f64 {

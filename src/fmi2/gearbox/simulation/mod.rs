@@ -464,14 +464,17 @@ impl Slave {
                 input_torque,
                 load_torque,
             };
+            let rated_torque = rated_input_torque(run.stepper.sim().gearbox());
             let rated = Rated {
                 input_speed: rated_input_speed(run.stepper.sim().gearbox()),
-                input_torque: rated_input_torque(run.stepper.sim().gearbox()),
+                input_torque: rated_torque,
+                load_torque: run.stepper.sim().system().ratios.overall * rated_torque,
             };
             let failed = run.envelope.refresh(
                 run.stepper.sim().gearbox(),
                 run.stepper.sim().config(),
                 &op,
+                run.stepper.sim().time(),
                 rated,
             );
             if run.envelope.current().is_some() {

@@ -2,7 +2,7 @@
 //! nothing changes if it does not fit).
 
 use super::*;
-use crate::solve::envelope::Envelope;
+use crate::solve::envelope::{Envelope, MAX_SPEED_TOLERANCE, MIN_SPEED_TOLERANCE, RefreshRule};
 
 /// What an FMU state holds of the model side.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, postcard_schema::Schema)]
@@ -15,16 +15,56 @@ pub struct Snapshot {
     /// Input derivatives for the next step: d(input_torque)/dt, d(load_torque)/dt [N·m/s].
     pub input_rates: [f64; 2],
     pub stats: Statistics,
-    /// Averaged mesh model: the operating point of the envelope in use (input speed, input and
-    /// load torque), whether its absence has been reported, and the envelope found there (per
-    /// mesh the dynamic mean square and the excursions above and below the mean; none where the
-    /// harmonic balance failed), so that a restored state need not solve it again.
+    /// Averaged mesh model: the steady-state envelope in use and the state of its refresh rule,
+    /// so that a restored state need not solve the harmonic balance again.
     pub envelope: Option<EnvelopeRecord>,
 }
 
-/// The operating point (input speed, input and load torque) of the envelope in use, whether its
-/// absence has been reported, and per mesh [dynamic mean square, above, below] of the envelope.
-pub type EnvelopeRecord = ([f64; 3], bool, Option<Vec<[f64; 3]>>);
+/// What a saved state holds of the averaged model's envelope cache.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, postcard_schema::Schema)]
+pub struct EnvelopeRecord {
+    /// The base point of the basis tried: input speed, input and load torque.
+    pub base: [f64; 3],
+    /// Whether the envelope's absence has been reported.
+    pub reported: bool,
+    /// The envelope in use (none where the harmonic balance failed): its point and per mesh
+    /// [dynamic mean square, above, below].
+    pub envelope: Option<([f64; 3], Vec<[f64; 3]>)>,
+    /// The refresh rule: the speed tolerance, the envelope at the base's own torques and the
+    /// settling anchor (input speed, time).
+    pub speed_tolerance: f64,
+    pub at_base: Option<Vec<[f64; 3]>>,
+    pub anchor: Option<[f64; 2]>,
+}
+
+fn mesh_rows(meshes: &[MeshEnvelope]) -> Vec<[f64; 3]> {
+    meshes
+        .iter()
+        .map(|m| [m.dynamic_mean_square, m.above, m.below])
+        .collect()
+}
+
+fn mesh_envelopes(rows: &[[f64; 3]]) -> Vec<MeshEnvelope> {
+    rows.iter()
+        .map(|&[dynamic_mean_square, above, below]| MeshEnvelope {
+            dynamic_mean_square,
+            above,
+            below,
+        })
+        .collect()
+}
+
+fn point(&[input_speed, input_torque, load_torque]: &[f64; 3]) -> OperatingPoint {
+    OperatingPoint {
+        input_speed,
+        input_torque,
+        load_torque,
+    }
+}
+
+fn triple(p: &OperatingPoint) -> [f64; 3] {
+    [p.input_speed, p.input_torque, p.load_torque]
+}
 
 impl Slave {
     pub fn snapshot(&self) -> Snapshot {
@@ -47,17 +87,17 @@ impl Slave {
                 .as_ref()
                 .filter(|_| !self.provisional)
                 .and_then(|r| {
-                    r.envelope.attempted().map(|p| {
-                        (
-                            [p.input_speed, p.input_torque, p.load_torque],
-                            r.envelope_missing_reported,
-                            r.envelope.current().map(|e| {
-                                e.meshes
-                                    .iter()
-                                    .map(|m| [m.dynamic_mean_square, m.above, m.below])
-                                    .collect()
-                            }),
-                        )
+                    let rule = r.envelope.rule();
+                    r.envelope.attempted().map(|base| EnvelopeRecord {
+                        base: triple(&base),
+                        reported: r.envelope_missing_reported,
+                        envelope: r
+                            .envelope
+                            .current()
+                            .map(|e| (triple(&e.point), mesh_rows(&e.meshes))),
+                        speed_tolerance: rule.speed_tolerance,
+                        at_base: rule.at_base.as_deref().map(mesh_rows),
+                        anchor: rule.anchor.map(|(speed, time)| [speed, time]),
                     })
                 }),
         }
@@ -98,9 +138,17 @@ impl Slave {
         numbers.extend(&stats.sum_sq);
         numbers.extend(&stats.deviation_sq);
         numbers.extend(&stats.sum);
-        if let Some((point, _, meshes)) = &s.envelope {
-            numbers.extend(point);
-            if let Some(meshes) = meshes {
+        if let Some(record) = &s.envelope {
+            numbers.extend(record.base);
+            numbers.push(record.speed_tolerance);
+            numbers.extend(record.anchor.iter().flatten());
+            let envelope = record.envelope.as_ref();
+            numbers.extend(envelope.iter().flat_map(|(at, _)| at));
+            for meshes in envelope
+                .map(|(_, meshes)| meshes)
+                .into_iter()
+                .chain(record.at_base.as_ref())
+            {
                 if meshes.len() != m {
                     return Err(SlaveError::Rejected(format!(
                         "the FMU state has a steady-state envelope of {} meshes, this model has {m}",
@@ -118,6 +166,14 @@ impl Slave {
                             .into(),
                     ));
                 }
+            }
+            let (low, high) = (MIN_SPEED_TOLERANCE, MAX_SPEED_TOLERANCE);
+            if !(low..=high).contains(&record.speed_tolerance) {
+                return Err(SlaveError::Rejected(format!(
+                    "the FMU state is not valid: its envelope's speed tolerance {} is outside \
+                     the allowed range [{low}, {high}]",
+                    number(record.speed_tolerance)
+                )));
             }
         }
         if let Some((_, offset, step, origin)) = &s.run {
@@ -152,27 +208,18 @@ impl Slave {
                 let mut run = self.finish_run(gearbox, sim, *offset)?;
                 run.stepper.record = step.clone();
                 run.angle_origin = *origin;
-                if let Some(([input_speed, input_torque, load_torque], reported, meshes)) =
-                    &s.envelope
-                {
-                    let point = OperatingPoint {
-                        input_speed: *input_speed,
-                        input_torque: *input_torque,
-                        load_torque: *load_torque,
-                    };
-                    let envelope = meshes.as_ref().map(|meshes| Envelope {
-                        point,
-                        meshes: meshes
-                            .iter()
-                            .map(|&[dynamic_mean_square, above, below]| MeshEnvelope {
-                                dynamic_mean_square,
-                                above,
-                                below,
-                            })
-                            .collect(),
+                if let Some(record) = &s.envelope {
+                    let envelope = record.envelope.as_ref().map(|(at, meshes)| Envelope {
+                        point: point(at),
+                        meshes: mesh_envelopes(meshes),
                     });
-                    run.envelope.restore(point, envelope);
-                    run.envelope_missing_reported = *reported;
+                    let rule = RefreshRule {
+                        speed_tolerance: record.speed_tolerance,
+                        at_base: record.at_base.as_deref().map(mesh_envelopes),
+                        anchor: record.anchor.map(|[speed, time]| (speed, time)),
+                    };
+                    run.envelope.restore(point(&record.base), envelope, rule);
+                    run.envelope_missing_reported = record.reported;
                 }
                 Some(run)
             }
