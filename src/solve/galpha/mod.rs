@@ -377,62 +377,90 @@ impl GeneralizedAlpha {
     }
 
     /// Inverts the constant part of the effective matrix for step h into the primary or the
-    /// scratch factorization.
+    /// scratch factorization (a split step's pieces each need their own: flat row-major arrays
+    /// and the meshes' sparse gradients, no dense matrix products).
     fn factorize(&mut self, h: f64, scratch: bool) {
         let al = self.alpha;
         let model = &self.model;
         let n = model.mass.len();
         let m = model.meshes.len();
-        let s_bar = DMatrix::from_diagonal(&model.mass) * (1.0 - al.am)
-            + &model.damping * ((1.0 - al.af) * al.gamma * h)
-            + &model.stiffness * ((1.0 - al.af) * al.beta * h * h);
-        // S̄ is dominated by the positive definite (1−α_m)M for small h and by the
-        // supports and meshes otherwise; LU with partial pivoting.
-        let s_inv = s_bar
-            .lu()
-            .try_inverse()
-            .unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
-        let dense = |entries: &[(usize, f64)], i: usize| {
-            entries
-                .iter()
-                .find(|(k, _)| *k == i)
-                .map(|(_, v)| *v)
-                .unwrap_or(0.0)
+        // S̄ = (1−α_m)M + (1−α_f)γh C + (1−α_f)βh² K, row by row. It is dominated by the
+        // positive definite (1−α_m)M for small h and by the supports and meshes otherwise.
+        let (cd, ck) = (
+            (1.0 - al.af) * al.gamma * h,
+            (1.0 - al.af) * al.beta * h * h,
+        );
+        let mut s_bar = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                s_bar[i * n + j] = cd * model.damping[(i, j)] + ck * model.stiffness[(i, j)];
+            }
+            s_bar[i * n + i] += (1.0 - al.am) * model.mass[i];
+        }
+        let s_inv = invert(s_bar, n).unwrap_or_else(|| vec![f64::NAN; n * n]);
+        // Z = S̄⁻¹ W and G = Wᵀ Z over the gradients' non-zero entries.
+        let times_inverse = |columns: &[&[(usize, f64)]]| {
+            let k = columns.len();
+            let mut z = vec![0.0; n * k];
+            for i in 0..n {
+                let row = &s_inv[i * n..(i + 1) * n];
+                for (j, w) in columns.iter().enumerate() {
+                    z[i * k + j] = w.iter().map(|&(c, v)| row[c] * v).sum();
+                }
+            }
+            z
         };
-        let w = DMatrix::from_fn(n, m, |i, j| dense(&model.meshes[j].w, i));
-        let z = &s_inv * &w;
-        let g = w.transpose() * &z;
+        let gram = |rows: &[&[(usize, f64)]], z: &[f64], k: usize| {
+            let mut g = vec![0.0; rows.len() * k];
+            for (r, w) in rows.iter().enumerate() {
+                for c in 0..k {
+                    g[r * k + c] = w.iter().map(|&(i, v)| v * z[i * k + c]).sum();
+                }
+            }
+            g
+        };
+        let loaded: Vec<&[(usize, f64)]> = model.meshes.iter().map(|mm| &mm.w[..]).collect();
+        let z = times_inverse(&loaded);
+        let g_rows = gram(&loaded, &z, m);
+        let contact = self.contact.enabled().then(|| {
+            let other: Vec<&[(usize, f64)]> = model
+                .meshes
+                .iter()
+                .map(|mm| mm.other.as_ref().map_or(&[][..], |o| &o.w[..]))
+                .collect();
+            let z_other = times_inverse(&other);
+            // Gram matrix of [W W_o] against S̄⁻¹, 2m × 2m: [WᵀZ, WᵀZ_o; W_oᵀZ, W_oᵀZ_o].
+            let blocks = [
+                g_rows.clone(),
+                gram(&loaded, &z_other, m),
+                gram(&other, &z, m),
+                gram(&other, &z_other, m),
+            ];
+            let mut all = vec![0.0; 4 * m * m];
+            for (b, block) in blocks.iter().enumerate() {
+                let (r0, c0) = ((b / 2) * m, (b % 2) * m);
+                for r in 0..m {
+                    all[(r0 + r) * 2 * m + c0..(r0 + r) * 2 * m + c0 + m]
+                        .copy_from_slice(&block[r * m..(r + 1) * m]);
+                }
+            }
+            (z_other, all)
+        });
         let fac = if scratch {
             &mut self.scratch
         } else {
             &mut self.primary
         };
-        fac.s_inv = row_major(&s_inv);
-        fac.z = row_major(&z);
-        fac.g_rows = row_major(&g);
-        fac.g_norm = fac
-            .g_rows
+        fac.g_norm = g_rows
             .chunks_exact(m.max(1))
             .map(|row| row.iter().map(|x| x.abs()).sum::<f64>())
             .fold(0.0, f64::max);
-        if self.contact.enabled() {
-            let w_other = DMatrix::from_fn(n, m, |i, j| {
-                model.meshes[j]
-                    .other
-                    .as_ref()
-                    .map_or(0.0, |o| dense(&o.w, i))
-            });
-            let z_other = &s_inv * &w_other;
-            let mut all = DMatrix::zeros(2 * m, 2 * m);
-            all.view_mut((0, 0), (m, m)).copy_from(&g);
-            all.view_mut((0, m), (m, m))
-                .copy_from(&(w.transpose() * &z_other));
-            all.view_mut((m, 0), (m, m))
-                .copy_from(&(w_other.transpose() * &z));
-            all.view_mut((m, m), (m, m))
-                .copy_from(&(w_other.transpose() * &z_other));
-            fac.z_other = row_major(&z_other);
-            fac.g_all = row_major(&all);
+        fac.s_inv = s_inv;
+        fac.z = z;
+        fac.g_rows = g_rows;
+        if let Some((z_other, all)) = contact {
+            fac.z_other = z_other;
+            fac.g_all = all;
         }
         fac.h = h;
     }
@@ -622,9 +650,48 @@ fn weigh(
     }
 }
 
-/// The entries of a matrix row by row.
-fn row_major(a: &DMatrix<f64>) -> Vec<f64> {
-    a.transpose().as_slice().to_vec()
+/// The inverse of the n × n row-major matrix `a` by Gauss–Jordan elimination with partial
+/// pivoting; None where a pivot vanishes or is not finite.
+fn invert(mut a: Vec<f64>, n: usize) -> Option<Vec<f64>> {
+    let mut inv = vec![0.0; n * n];
+    for i in 0..n {
+        inv[i * n + i] = 1.0;
+    }
+    let mut pivot_a = vec![0.0; n];
+    let mut pivot_inv = vec![0.0; n];
+    for col in 0..n {
+        let p = (col..n).max_by(|&x, &y| a[x * n + col].abs().total_cmp(&a[y * n + col].abs()))?;
+        let pv = a[p * n + col];
+        if !(pv.is_finite() && pv != 0.0) {
+            return None;
+        }
+        if p != col {
+            for j in 0..n {
+                a.swap(p * n + j, col * n + j);
+                inv.swap(p * n + j, col * n + j);
+            }
+        }
+        let scale = 1.0 / pv;
+        for j in 0..n {
+            a[col * n + j] *= scale;
+            inv[col * n + j] *= scale;
+        }
+        pivot_a.copy_from_slice(&a[col * n..(col + 1) * n]);
+        pivot_inv.copy_from_slice(&inv[col * n..(col + 1) * n]);
+        for r in (0..n).filter(|&r| r != col) {
+            let f = a[r * n + col];
+            if f == 0.0 {
+                continue;
+            }
+            for (x, p) in a[r * n..(r + 1) * n].iter_mut().zip(&pivot_a) {
+                *x -= f * p;
+            }
+            for (x, p) in inv[r * n..(r + 1) * n].iter_mut().zip(&pivot_inv) {
+                *x -= f * p;
+            }
+        }
+    }
+    Some(inv)
 }
 
 /// x·y with four partial sums (independent chains the compiler can keep in vector registers).
