@@ -56,8 +56,11 @@ pub const SPEED_TOLERANCE: f64 = 0.01;
 pub const MIN_SPEED_TOLERANCE: f64 = 0.005;
 pub const MAX_SPEED_TOLERANCE: f64 = 0.04;
 /// The envelope's change between consecutive bases that the tolerance aims at: the largest
-/// change of a dynamic RMS or an excursion, relative to the largest span (above − below).
+/// change of a dynamic RMS or an excursion, relative to the largest span (above − below) or,
+/// if more, `SPAN_FLOOR` times the largest static mesh force (near a standstill the envelope is
+/// small beside the force it rides on, and its relative changes do not matter there).
 pub const CHANGE_TARGET: f64 = 0.05;
+pub const SPAN_FLOOR: f64 = 0.02;
 /// A speed that stays within `SETTLE_BAND` (relative, with the same floor) for `SETTLE_TIME`
 /// has settled: its basis is then solved at most `SETTLED_TOLERANCE` away from it, whatever
 /// the tolerance has grown to, so the envelope of steady running is the steady state's there.
@@ -154,6 +157,15 @@ impl EnvelopeBasis {
     /// The operating point the basis was solved at.
     pub fn base(&self) -> OperatingPoint {
         self.base
+    }
+
+    /// The largest static mesh force T/(N r_b) of the base point's meshes [N].
+    pub fn largest_static_force(&self) -> f64 {
+        self.system
+            .meshes
+            .iter()
+            .map(|m| m.static_force.abs())
+            .fold(0.0, f64::max)
     }
 
     /// The envelope at the base speed and the given torques (at the base point's own torques
@@ -318,7 +330,8 @@ impl EnvelopeCache {
                             == crate::model::system::loaded_flank(op.input_torque)
                     });
                     if let Some(before) = rule.at_base.as_ref().filter(|_| same_flank) {
-                        let change = envelope_change(before, &envelope.meshes);
+                        let floor = SPAN_FLOOR * basis.largest_static_force();
+                        let change = envelope_change(before, &envelope.meshes, floor);
                         let factor = if change > 0.0 {
                             (CHANGE_TARGET / change).clamp(0.5, 2.0)
                         } else {
@@ -402,13 +415,14 @@ impl EnvelopeCache {
 }
 
 /// The largest change of a dynamic RMS or an excursion between two envelopes of the same
-/// meshes, relative to the largest span (above − below) of either (0 where both are empty).
-fn envelope_change(a: &[MeshEnvelope], b: &[MeshEnvelope]) -> f64 {
+/// meshes, relative to the largest span (above − below) of either or `floor` if more (0 where
+/// both are empty and the floor is 0).
+fn envelope_change(a: &[MeshEnvelope], b: &[MeshEnvelope], floor: f64) -> f64 {
     let span = a
         .iter()
         .chain(b)
         .map(|m| m.above - m.below)
-        .fold(0.0_f64, f64::max);
+        .fold(floor, f64::max);
     if !(span > 0.0) {
         return 0.0;
     }

@@ -6,8 +6,20 @@
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport};
 use edgt::solve::envelope::{
     CHANGE_TARGET, Envelope, EnvelopeBasis, EnvelopeCache, FILM_BAND, MAX_SPEED_TOLERANCE,
-    MIN_SPEED_TOLERANCE, MeshEnvelope, Rated, SETTLE_TIME, SPEED_TOLERANCE,
+    MIN_SPEED_TOLERANCE, MeshEnvelope, Rated, SETTLE_TIME, SPAN_FLOOR, SPEED_TOLERANCE,
 };
+
+/// max |T/(N r_b)| over the stages at `op`, from the gearbox's own kinematics.
+fn largest_static_force(gb: &Gearbox, op: &OperatingPoint) -> f64 {
+    use edgt::model::kinematics::{StageGeometry, static_mesh_forces};
+    let (f1, f2) = static_mesh_forces(
+        gb,
+        &StageGeometry::new(&gb.differential).unwrap(),
+        &StageGeometry::new(&gb.encased).unwrap(),
+        op.input_torque,
+    );
+    f1.abs().max(f2.abs())
+}
 
 fn config(support: PlanetSupport, losses: bool) -> ModelConfig {
     ModelConfig {
@@ -227,12 +239,15 @@ fn the_speed_tolerance_follows_the_envelopes_change() {
         );
         let direct = Envelope::at(&gb, &cfg, &op).unwrap();
         if let Some(before) = &previous {
+            // The floor: SPAN_FLOOR times the largest static mesh force T/(N r_b), here the
+            // differential stage's (three planets) at the rated torque.
+            let floor = SPAN_FLOOR * largest_static_force(&gb, &op);
             let span = before
                 .meshes
                 .iter()
                 .chain(&direct.meshes)
                 .map(|m| m.above - m.below)
-                .fold(0.0_f64, f64::max);
+                .fold(floor, f64::max);
             let change = before
                 .meshes
                 .iter()
