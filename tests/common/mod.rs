@@ -110,3 +110,19 @@ pub fn settled_statistics(
     .unwrap();
     acc.finish(sys)
 }
+
+/// The mesh index of the mirror image of mesh `j` (meshes ordered by stage, planet, kind: sun
+/// then ring): reflecting the plane maps planet i of a stage of N to planet (N − i) mod N.
+pub fn mirror_mesh(gb: &edgt::model::Gearbox, j: usize) -> usize {
+    let (n1, n2) = (
+        gb.differential.planets as usize,
+        gb.encased.planets as usize,
+    );
+    let (offset, n, local) = if j < 2 * n1 {
+        (0, n1, j)
+    } else {
+        (2 * n1, n2, j - 2 * n1)
+    };
+    let (planet, kind) = (local / 2, local % 2);
+    offset + 2 * ((n - planet) % n) + kind
+}

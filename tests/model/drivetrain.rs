@@ -528,20 +528,7 @@ fn astern_is_the_mirror_image_of_ahead() {
     let (a, sys) = history(&ahead);
     let (b, _) = history(&astern);
     assert_eq!(a.len(), b.len());
-    // Mesh index of (stage, planet i, kind) and of its mirror planet (N − i) mod N.
-    let (n1, n2) = (
-        gb.differential.planets as usize,
-        gb.encased.planets as usize,
-    );
-    let mirror = |j: usize| {
-        let (offset, n, local) = if j < 2 * n1 {
-            (0, n1, j)
-        } else {
-            (2 * n1, n2, j - 2 * n1)
-        };
-        let (planet, kind) = (local / 2, local % 2);
-        offset + 2 * ((n - planet) % n) + kind
-    };
+    let mirror = |j: usize| crate::common::mirror_mesh(&gb, j);
     let scale = a.iter().flatten().fold(0.0_f64, |m, f| m.max(f.abs()));
     let mut worst = 0.0_f64;
     for (fa, fb) in a.iter().zip(&b) {

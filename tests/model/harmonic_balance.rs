@@ -439,21 +439,8 @@ mod independent {
                         .mesh_stats(&sys)
                 };
                 let (ahead, astern) = (stats(rpm), stats(-rpm));
-                // Mesh index of (stage, planet i, kind) and of its mirror planet (N − i) mod N.
-                let (n1, n2) = (
-                    gb.differential.planets as usize,
-                    gb.encased.planets as usize,
-                );
-                let mirror = |j: usize| {
-                    let (offset, n, local) = if j < 2 * n1 {
-                        (0, n1, j)
-                    } else {
-                        (2 * n1, n2, j - 2 * n1)
-                    };
-                    offset + 2 * ((n - local / 2) % n) + local % 2
-                };
                 for (j, a) in ahead.iter().enumerate() {
-                    let b = &astern[mirror(j)];
+                    let b = &astern[common::mirror_mesh(&gb, j)];
                     let scale = a.mean.abs();
                     for (x, y, what) in [
                         (a.mean, -b.mean, "mean"),
