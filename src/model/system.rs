@@ -407,6 +407,14 @@ impl System {
         self.layout.len()
     }
 
+    /// +1 where the loaded flank's mesh angle of the stage increases with time at the assembled
+    /// speed (the torque drives the rotation: ahead on the drive flank, astern on the coast
+    /// flank), −1 where it decreases (the torque brakes it), +1 at a standstill.
+    pub fn mesh_angle_direction(&self, stage: StageId) -> f64 {
+        let rate = self.mesh_angle_per_carrier_angle[stage.index()] * self.speeds.carrier;
+        if rate < 0.0 { -1.0 } else { 1.0 }
+    }
+
     /// Mesh indices of one stage and kind.
     pub fn mesh_group(&self, stage: StageId, kind: MeshKind) -> Vec<usize> {
         (0..self.meshes.len())

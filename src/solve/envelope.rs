@@ -5,11 +5,13 @@
 //!
 //! The model is linear at given films: the steady state under the input torque T_D and the load
 //! torque T_L is that of a base point plus (T_D − T_D0) and (T_L − T_L0) times the responses to
-//! a unit input and a unit load torque (`EnvelopeBasis`, one harmonic balance with two extra
-//! right-hand sides). The cache solves a new basis when the speed moves by `SPEED_TOLERANCE` or
-//! the input torque by `FILM_BAND` (the films and the losses are the base point's in between)
-//! and only recombines the spectra in between: exact in the load torque, and in the input
-//! torque to the films' change (`tests/model/envelope.rs` bounds it).
+//! a unit input and a unit load torque (`EnvelopeBasis`: the base point's harmonic balance, and
+//! on the first torque change one more solve with the two unit torques as right-hand sides).
+//! The cache solves a new basis when the speed moves beyond its tolerance (error-controlled,
+//! see `SPEED_TOLERANCE`), when a settled speed is away from the base, or when the input torque
+//! leaves the base's band `FILM_BAND` or changes flank (the films and the losses are the base
+//! point's in between), and otherwise only recombines the spectra: exact in the load torque,
+//! and in the input torque to the films' change (`tests/model/envelope.rs` bounds it).
 
 use crate::model::{Gearbox, ModelConfig, OperatingPoint, System, assemble, modes};
 use crate::solve::harmonic::{self, HarmonicOrders, Spectrum};
@@ -49,9 +51,11 @@ pub enum EnvelopeError {
 /// Relative speed change within which a basis stands for a new point (relative to at least a
 /// tenth of the rated speed, so that a run through a standstill does not recompute at every
 /// step): the tolerance a run starts with. It then follows the envelope (error control, as a
-/// step size): after each new basis it is scaled by `CHANGE_TARGET` over the envelope's change
-/// from the previous basis (by at most 2 either way) within `MIN_SPEED_TOLERANCE` and
-/// `MAX_SPEED_TOLERANCE`, so resonance passages refresh finely and flat stretches coarsely.
+/// step size): after each basis that the speed asked for it is the relative speed step taken
+/// times `CHANGE_TARGET` over the envelope's change from the previous basis, i.e. the step that
+/// would have changed it by the target (by at most 2 from the tolerance in use, within
+/// `MIN_SPEED_TOLERANCE` and `MAX_SPEED_TOLERANCE`), so resonance passages refresh finely and
+/// flat stretches coarsely.
 pub const SPEED_TOLERANCE: f64 = 0.01;
 pub const MIN_SPEED_TOLERANCE: f64 = 0.005;
 pub const MAX_SPEED_TOLERANCE: f64 = 0.04;
@@ -317,6 +321,13 @@ impl EnvelopeCache {
                     && (op.input_speed - base.input_speed).abs()
                         > SETTLED_TOLERANCE * scale(base.input_speed))
         });
+        // The relative speed step from the last base, where the speed (not the torque's band
+        // or flank, nor settling) asks for the new basis: the step the tolerance learns from.
+        let speed_step = self.attempted.and_then(|base| {
+            let step = (op.input_speed - base.input_speed).abs() / scale(base.input_speed);
+            let torque_stands = torque_in_band(&base, op, rated);
+            (step > rule.speed_tolerance && torque_stands).then_some(step)
+        });
         if !base_stands {
             let previous = self.attempted.replace(*op);
             self.envelope = None;
@@ -325,19 +336,22 @@ impl EnvelopeCache {
                 .and_then(|mut b| Ok((b.envelope(op.input_torque, op.load_torque)?, b)))
             {
                 Ok((envelope, basis)) => {
-                    let same_flank = previous.is_some_and(|p| {
-                        crate::model::system::loaded_flank(p.input_torque)
-                            == crate::model::system::loaded_flank(op.input_torque)
-                    });
-                    if let Some(before) = rule.at_base.as_ref().filter(|_| same_flank) {
+                    let learn = previous.and(speed_step);
+                    if let (Some(step), Some(before)) = (learn, rule.at_base.as_ref()) {
                         let floor = SPAN_FLOOR * basis.largest_static_force();
                         let change = envelope_change(before, &envelope.meshes, floor);
-                        let factor = if change > 0.0 {
-                            (CHANGE_TARGET / change).clamp(0.5, 2.0)
+                        // The step that would have changed it by the target, from the step
+                        // actually taken (more than the tolerance where the speed moved on
+                        // while no envelope was looked for, in a resolved stretch), by at most
+                        // 2 from the tolerance in use.
+                        let wanted = if change > 0.0 {
+                            step * CHANGE_TARGET / change
                         } else {
-                            2.0
+                            f64::INFINITY
                         };
-                        rule.speed_tolerance = (rule.speed_tolerance * factor)
+                        let tolerance = rule.speed_tolerance;
+                        rule.speed_tolerance = wanted
+                            .clamp(0.5 * tolerance, 2.0 * tolerance)
                             .clamp(MIN_SPEED_TOLERANCE, MAX_SPEED_TOLERANCE);
                     }
                     rule.at_base = Some(envelope.meshes.clone());
@@ -447,8 +461,8 @@ pub struct Rated {
 }
 
 /// Whether a basis solved at `base` stands for `op`: the speed within the relative
-/// `speed_tolerance`, the input torque on the same flank and within `FILM_BAND` (relative to at
-/// least a tenth of the rated speed and torque).
+/// `speed_tolerance` (relative to at least a tenth of the rated speed) and the input torque in
+/// the base's band (`torque_in_band`).
 fn basis_covers(
     base: &OperatingPoint,
     op: &OperatingPoint,
@@ -457,8 +471,14 @@ fn basis_covers(
 ) -> bool {
     (op.input_speed - base.input_speed).abs()
         <= speed_tolerance * base.input_speed.abs().max(0.1 * rated.input_speed.abs())
-        && crate::model::system::loaded_flank(op.input_torque)
-            == crate::model::system::loaded_flank(base.input_torque)
+        && torque_in_band(base, op, rated)
+}
+
+/// The input torque on the base's flank and within `FILM_BAND` of it (relative to at least a
+/// tenth of the rated torque): the base's films and losses stand.
+fn torque_in_band(base: &OperatingPoint, op: &OperatingPoint, rated: Rated) -> bool {
+    crate::model::system::loaded_flank(op.input_torque)
+        == crate::model::system::loaded_flank(base.input_torque)
         && (op.input_torque - base.input_torque).abs()
             <= FILM_BAND * base.input_torque.abs().max(0.1 * rated.input_torque.abs())
 }

@@ -20,20 +20,20 @@ const MESHES: [&str; 4] = [
 /// negative: the coast flank loaded), prescribed speed, the statistics from 0.3 s; returns per
 /// mesh (max of mesh_force_max over the last 100 steps, min of mesh_force_min, mesh_force_rms at
 /// the end) and the dynamic deviations.
-fn settled(mesh_model: i32, astern: bool) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
-    let mut inst = new_instance(&format!("mesh-model-{mesh_model}-astern-{astern}"));
+fn settled(mesh_model: i32, speed_sign: f64, torque_sign: f64) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
+    let mut inst = new_instance(&format!(
+        "mesh-model-{mesh_model}-{speed_sign}-{torque_sign}"
+    ));
     inst.set_integer(&[vr("mesh_model")], &[mesh_model])
         .unwrap();
     set(&mut inst, "statistics_start_time", 0.3).unwrap();
-    if astern {
-        let gb = edgt::model::Gearbox::reference();
-        let rated = edgt::fmi2::gearbox::variables::rated_input_torque(&gb);
-        let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
-        let speed = edgt::fmi2::gearbox::variables::rated_input_speed(&gb);
-        set(&mut inst, "initial_speed", -speed).unwrap();
-        set(&mut inst, "input_torque", -rated).unwrap();
-        set(&mut inst, "load_torque", -ratio * rated).unwrap();
-    }
+    let gb = edgt::model::Gearbox::reference();
+    let rated = edgt::fmi2::gearbox::variables::rated_input_torque(&gb);
+    let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
+    let speed = edgt::fmi2::gearbox::variables::rated_input_speed(&gb);
+    set(&mut inst, "initial_speed", speed_sign * speed).unwrap();
+    set(&mut inst, "input_torque", torque_sign * rated).unwrap();
+    set(&mut inst, "load_torque", torque_sign * ratio * rated).unwrap();
     init(&mut inst);
     let h = 1e-3;
     let mut t = 0.0;
@@ -71,7 +71,7 @@ fn settled(mesh_model: i32, astern: bool) -> (Vec<[f64; 3]>, Vec<f64>, f64) {
 /// window of 100 ms sees most but not all of the quasi-periodic torus the steady state covers).
 #[test]
 fn averaged_envelopes_follow_the_resolved_model() {
-    envelopes_follow_the_resolved_model(false);
+    envelopes_follow_the_resolved_model(1.0, 1.0);
 }
 
 /// The same astern (rated speed and torque reversed, the coast flank loaded): the harmonic
@@ -79,12 +79,20 @@ fn averaged_envelopes_follow_the_resolved_model() {
 /// too (expected values: the resolved FMU astern).
 #[test]
 fn astern_averaged_envelopes_follow_the_resolved_model() {
-    envelopes_follow_the_resolved_model(true);
+    envelopes_follow_the_resolved_model(-1.0, -1.0);
 }
 
-fn envelopes_follow_the_resolved_model(astern: bool) {
-    let (resolved, dev_r, wall_r) = settled(0, astern);
-    let (averaged, dev_a, wall_a) = settled(1, astern);
+/// And braking (rated speed ahead, the torque reversed: the coast flank loaded, its mesh angle
+/// running backwards, a negative mesh frequency in the harmonic balance; expected values: the
+/// resolved FMU at the same point).
+#[test]
+fn braking_averaged_envelopes_follow_the_resolved_model() {
+    envelopes_follow_the_resolved_model(1.0, -1.0);
+}
+
+fn envelopes_follow_the_resolved_model(speed_sign: f64, torque_sign: f64) {
+    let (resolved, dev_r, wall_r) = settled(0, speed_sign, torque_sign);
+    let (averaged, dev_a, wall_a) = settled(1, speed_sign, torque_sign);
     eprintln!("wall: resolved {wall_r:.3} s, averaged {wall_a:.3} s for 0.4 simulated s");
     for ((r, a), m) in resolved.iter().zip(&averaged).zip(MESHES) {
         let span = r[0] - r[1];

@@ -211,9 +211,10 @@ fn rated_floor(r: &OperatingPoint) -> Rated {
     }
 }
 
-/// The speed tolerance follows the envelope: after a new basis it is the old one times
-/// `CHANGE_TARGET` over the change from the previous basis's envelope (by at most 2 either way,
-/// within the limits), the change recomputed here from two direct solves.
+/// The speed tolerance follows the envelope: after a basis the speed asked for it is the speed
+/// step taken times `CHANGE_TARGET` over the change from the previous basis's envelope (by at
+/// most 2 from the tolerance in use, within the limits), the change recomputed here from two
+/// direct solves: a step control's rule, checked step by step.
 #[test]
 fn the_speed_tolerance_follows_the_envelopes_change() {
     let gb = Gearbox::reference();
@@ -222,6 +223,7 @@ fn the_speed_tolerance_follows_the_envelopes_change() {
     let mut cache = EnvelopeCache::default();
     let mut expected = SPEED_TOLERANCE;
     let mut previous: Option<Envelope> = None;
+    let mut last_speed = r.input_speed;
     for (k, factor) in [1.0, 1.011, 1.04, 1.09, 1.2].iter().enumerate() {
         let op = OperatingPoint {
             input_speed: factor * r.input_speed,
@@ -260,7 +262,9 @@ fn the_speed_tolerance_follows_the_envelopes_change() {
                 })
                 .fold(0.0_f64, f64::max)
                 / span;
-            expected = (expected * (CHANGE_TARGET / change).clamp(0.5, 2.0))
+            let step = (op.input_speed - last_speed).abs() / last_speed;
+            expected = (step * CHANGE_TARGET / change)
+                .clamp(0.5 * expected, 2.0 * expected)
                 .clamp(MIN_SPEED_TOLERANCE, MAX_SPEED_TOLERANCE);
             eprintln!("speed x{factor}: change {change:.4}, tolerance {expected:.4}");
         }
@@ -270,6 +274,7 @@ fn the_speed_tolerance_follows_the_envelopes_change() {
             "{tolerance} vs {expected}"
         );
         previous = Some(direct);
+        last_speed = op.input_speed;
     }
 }
 
@@ -309,4 +314,37 @@ fn a_settled_speed_gets_its_own_basis() {
         );
     }
     assert_eq!(cache.attempted(), Some(near), "settled: its own basis");
+}
+
+/// A cache restored from its record (base point, envelope, rule: what an FMU state holds)
+/// continues bit for bit: a torque change after the restore solves the same basis again and
+/// recombines it as the original cache does.
+#[test]
+fn a_restored_cache_recombines_as_the_original() {
+    let gb = Gearbox::reference();
+    let cfg = config(PlanetSupport::Journal, true);
+    let r = rated(&gb);
+    let mut original = EnvelopeCache::default();
+    assert!(
+        original
+            .refresh(&gb, &cfg, &r, 0.0, rated_floor(&r))
+            .is_none()
+    );
+    let mut restored = EnvelopeCache::default();
+    restored.restore(
+        original.attempted().unwrap(),
+        original.current().cloned(),
+        original.rule().clone(),
+    );
+    let later = shifted(&r, 0.05, -0.2);
+    for cache in [&mut original, &mut restored] {
+        assert!(
+            cache
+                .refresh(&gb, &cfg, &later, 1e-3, rated_floor(&r))
+                .is_none()
+        );
+        assert_eq!(cache.attempted(), Some(r), "recombined, not re-based");
+    }
+    assert_eq!(original.current(), restored.current());
+    assert_eq!(original.current().unwrap().point, later);
 }

@@ -155,3 +155,49 @@ fn journal_3000_astern() {
 fn spring_500_astern() {
     crosscheck_astern(PlanetSupport::Spring, 500.0);
 }
+
+/// Braking: the coast flank loaded at a positive speed (and the drive flank at a negative
+/// one): the loaded flank's mesh angle runs backwards in time. Same contract as ahead, against
+/// the time integration of the same point.
+fn crosscheck_reversed_sense(support: PlanetSupport, rpm: f64, torque_sign: f64) {
+    let gb = Gearbox::reference();
+    let mut op = OperatingPoint::from_power(&gb, rpm.abs(), 1.0e6);
+    op.input_speed *= rpm.signum();
+    op.input_torque *= torque_sign;
+    op.load_torque *= torque_sign;
+    let config = ModelConfig {
+        planet_support: support,
+        ..ModelConfig::default()
+    };
+    let sys = assemble(&gb, &config, &op).unwrap();
+    let hb = harmonic::solve(&sys, HarmonicOrders::default())
+        .unwrap()
+        .mesh_stats(&sys);
+    let ti = common::settled_statistics(&gb, &config, &op, &sys);
+    for (a, b) in hb.iter().zip(&ti).step_by(5) {
+        eprintln!(
+            "{support:?} {rpm} {torque_sign} {}: mean {:.1} / {:.1}, rms_dyn {:.2} / {:.2}, max {:.1} / {:.1}",
+            a.name, a.mean, b.mean, a.rms_dynamic, b.rms_dynamic, a.max, b.max
+        );
+    }
+    for (a, b) in hb.iter().zip(&ti) {
+        let dynamic = (a.rms_dynamic - b.rms_dynamic).abs() / b.rms_dynamic;
+        assert!(
+            dynamic < 0.02,
+            "{support:?} {rpm} {}: dynamic rms {} (HB) vs {} (time integration)",
+            a.name,
+            a.rms_dynamic,
+            b.rms_dynamic
+        );
+    }
+}
+
+#[test]
+fn journal_3000_braking() {
+    crosscheck_reversed_sense(PlanetSupport::Journal, 3000.0, -1.0);
+}
+
+#[test]
+fn journal_3000_drive_flank_astern() {
+    crosscheck_reversed_sense(PlanetSupport::Journal, -3000.0, 1.0);
+}

@@ -660,8 +660,9 @@ static BLOCKS: &[(Over, &[Spec])] = &[
              excitation, advanced exactly in internal steps of at most 1 ms: system-level co-simulation, \
              hundreds of times faster). In averaged mode the mesh-force envelopes and RMS values add the \
              dynamic part of the harmonic-balance steady state at the current speed and torques \
-             (solved again after a speed change of 0.5-4 %, by the envelope's own change, and \
-             recombined after a torque change): mesh_force_max_/min_ are the mean \
+             (solved again after a speed change of 0.5-4 % by the envelope's own change, where the \
+             speed settles, or where the input torque leaves a +-25 % band or reverses; recombined \
+             after smaller torque changes): mesh_force_max_/min_ are the mean \
              force plus the steady state's whole excursion (not only that of the last step), \
              load_sharing_instantaneous_* is that of the mean forces; where there is no steady state (standstill, \
              an unstable point) a warning says so and they carry no mesh dynamics. Where a mesh \

@@ -107,8 +107,12 @@ pub fn solve_contact(
             oversampling: options.oversampling,
         });
     }
-    // The contact law's flank pair is written for the drive flank loaded.
-    if let Some(mesh) = sys.meshes.iter().find(|m| m.flank < 0.0) {
+    // The contact law's flank pair is written for the drive flank loaded, turning ahead.
+    if let Some(mesh) = sys
+        .meshes
+        .iter()
+        .find(|m| m.flank < 0.0 || sys.mesh_angle_direction(m.stage) < 0.0)
+    {
         return Err(HarmonicError::NotForwardDrive {
             mesh: mesh.name.clone(),
         });

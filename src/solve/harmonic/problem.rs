@@ -153,9 +153,12 @@ impl Problem {
                     frequency_hz: mesh.frequency_hz,
                 });
             }
+            // The loaded flank's mesh angle runs backwards where the torque brakes the rotation
+            // (the coast flank ahead, the drive flank astern): ω < 0, the same series.
+            let w = w * sys.mesh_angle_direction(mesh.stage);
             if omega[st].is_nan() {
                 omega[st] = w;
-            } else if (omega[st] - w).abs() > 1e-12 * w {
+            } else if (omega[st] - w).abs() > 1e-12 * w.abs() {
                 return Err(HarmonicError::StageFrequency {
                     mesh: mesh.name.clone(),
                     frequency_hz: mesh.frequency_hz,

@@ -32,7 +32,8 @@ impl SteadyState {
         self.orders
     }
 
-    /// [ω1, ω2] [rad/s]: differential and encased mesh angular frequencies.
+    /// [ω1, ω2] [rad/s]: differential and encased mesh angular frequencies, negative where the
+    /// loaded flank's mesh angle runs backwards (`System::mesh_angle_direction`).
     pub fn omega(&self) -> [f64; 2] {
         self.omega
     }
@@ -171,10 +172,18 @@ impl SteadyState {
             }
             return mesh.cos_base_helix * force;
         }
-        let angle = mesh.angle(t);
+        // The mesh angle in the solve's sense (backwards where the torque brakes).
+        let sense = self.omega[self.meshes[j].stage].signum();
+        let angle = 2.0 * PI * (sense * mesh.frequency_hz * t - mesh.phase);
         let k = mesh.k0 * mesh.relative_stiffness(angle);
-        let (e, ev) = mesh.error(angle, 2.0 * PI * mesh.frequency_hz);
-        mesh.report_scale() * (k * (d + e - mesh.gap) + mesh.damping * (dv + ev))
+        // A load response (`solve_load_responses`) carries neither the error nor the gap.
+        let md = &self.meshes[j];
+        let (e, ev) = if md.error == ZERO {
+            (0.0, 0.0)
+        } else {
+            mesh.error(angle, sense * 2.0 * PI * mesh.frequency_hz)
+        };
+        mesh.report_scale() * (k * (d + e - md.gap) + mesh.damping * (dv + ev))
     }
 
     /// 2-D spectrum of the reported force of mesh j (the full product, decision 10): orders

@@ -3,7 +3,8 @@
 //! Where that fails — the torque's flank about to change, a mesh off its loaded flank, or a mean
 //! mesh force below its margin (the largest of a tenth of the stage's rated static force, twice
 //! the force the transmission error alone drives, k0·E, and 1.5 times the steady state's
-//! excursion below its mean where the caller knows it, `set_dynamic_excursions`) — it runs the
+//! excursion from its mean towards zero where the caller knows it, `set_dynamic_excursions`) —
+//! it runs the
 //! resolved model
 //! (mesh-frequency excitation and tooth contact, the resolved step rule) until every mesh is
 //! back on its flank with a larger margin and at least `MIN_RESOLVED` has passed. Nothing steps

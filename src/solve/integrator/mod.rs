@@ -392,7 +392,7 @@ pub struct Simulator {
     axisymmetric_steps: u64,
     complement_steps: u64,
     /// Per mesh, the force below which the averaged model runs resolved (`fidelity.rs`) [N],
-    /// and the steady state's excursion below the mean the caller has given.
+    /// and the steady state's excursion from the mean towards zero the caller has given.
     margins: Vec<f64>,
     excursions: Vec<f64>,
 }

@@ -2,6 +2,7 @@
 //! nothing changes if it does not fit).
 
 use super::*;
+use crate::model::system::loaded_flank;
 use crate::solve::envelope::{Envelope, MAX_SPEED_TOLERANCE, MIN_SPEED_TOLERANCE, RefreshRule};
 
 /// What an FMU state holds of the model side.
@@ -167,6 +168,16 @@ impl Slave {
                     ));
                 }
             }
+            // The envelope is the base's, recombined at other torques of its speed and flank.
+            if let Some((at, _)) = envelope
+                && (at[0] != record.base[0] || loaded_flank(at[1]) != loaded_flank(record.base[1]))
+            {
+                return Err(SlaveError::Rejected(
+                    "the FMU state is not valid: its steady-state envelope is not of its basis's \
+                     speed and flank"
+                        .into(),
+                ));
+            }
             let (low, high) = (MIN_SPEED_TOLERANCE, MAX_SPEED_TOLERANCE);
             if !(low..=high).contains(&record.speed_tolerance) {
                 return Err(SlaveError::Rejected(format!(
@@ -199,6 +210,16 @@ impl Slave {
                     .map_err(|e| {
                         SlaveError::Rejected(format!("the FMU state does not fit this model: {e}"))
                     })?;
+                if let Some([_, since]) = s.envelope.as_ref().and_then(|r| r.anchor)
+                    && since > state.time
+                {
+                    return Err(SlaveError::Rejected(format!(
+                        "the FMU state is not valid: its envelope's settling time {} s is after \
+                         the state's time {} s",
+                        number(since),
+                        number(state.time)
+                    )));
+                }
                 if step.force_max.len() != m || step.force_min.len() != m {
                     return Err(SlaveError::Rejected(format!(
                         "the FMU state has {} per-step mesh extremes, this model has {m} meshes",
