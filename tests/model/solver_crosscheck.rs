@@ -9,13 +9,29 @@ use edgt::model::{Gearbox, ModelConfig, OperatingPoint, PlanetSupport, assemble,
 use edgt::solve::harmonic::{self, HarmonicOrders};
 
 fn crosscheck(support: PlanetSupport, rpm: f64) {
+    crosscheck_at(support, rpm, 1.0);
+}
+
+/// The cross-check at |rpm| with the speed's sign of `rpm` and the torques' sign
+/// `torque_sign` (rated power), asserting the contract on every mesh and that its loaded flank
+/// stays loaded in the linear steady state.
+fn crosscheck_at(support: PlanetSupport, rpm: f64, torque_sign: f64) {
     let gb = Gearbox::reference();
-    let op = OperatingPoint::from_power(&gb, rpm, 1.0e6);
+    let mut op = OperatingPoint::from_power(&gb, rpm.abs(), 1.0e6);
+    op.input_speed *= rpm.signum();
+    op.input_torque *= torque_sign;
+    op.load_torque *= torque_sign;
     let config = ModelConfig {
         planet_support: support,
         ..ModelConfig::default()
     };
     let sys = assemble(&gb, &config, &op).unwrap();
+    // A negative torque loads the coast flank, a backlash away at q = 0.
+    assert!(
+        sys.meshes
+            .iter()
+            .all(|m| m.flank == torque_sign && (m.gap > 0.0) == (torque_sign < 0.0))
+    );
     let hb = harmonic::solve(&sys, HarmonicOrders::default())
         .unwrap()
         .mesh_stats(&sys);
@@ -27,25 +43,27 @@ fn crosscheck(support: PlanetSupport, rpm: f64) {
             .map(|(a, b)| (f(a) - f(b)).abs() / f(b))
             .fold(0.0, f64::max)
     };
+    let case = format!("{support:?} {rpm} r/min, torque sign {torque_sign}");
     eprintln!(
-        "{support:?} {rpm} r/min: worst relative difference rms {:.2e}, dynamic rms {:.2e}",
+        "{case}: worst relative difference rms {:.2e}, dynamic rms {:.2e}",
         worst(|s| s.rms),
         worst(|s| s.rms_dynamic)
     );
     for (a, b) in hb.iter().zip(&ti) {
         assert_eq!(a.name, b.name);
+        // The extreme towards zero keeps the flank's sign.
+        let towards_zero = if torque_sign < 0.0 { a.max } else { a.min };
+        assert!(
+            a.mean * torque_sign > 0.0 && towards_zero * torque_sign > 0.0,
+            "{case} {}: the loaded flank stays loaded",
+            a.name
+        );
         let rms = (a.rms - b.rms).abs() / b.rms;
         let dynamic = (a.rms_dynamic - b.rms_dynamic).abs() / b.rms_dynamic;
-        assert!(
-            rms < 0.01,
-            "{support:?} {rpm} {}: rms {} vs {}",
-            a.name,
-            a.rms,
-            b.rms
-        );
+        assert!(rms < 0.01, "{case} {}: rms {} vs {}", a.name, a.rms, b.rms);
         assert!(
             dynamic < 0.02,
-            "{support:?} {rpm} {}: dynamic rms {} (HB) vs {} (time integration)",
+            "{case} {}: dynamic rms {} (HB) vs {} (time integration)",
             a.name,
             a.rms_dynamic,
             b.rms_dynamic
@@ -97,107 +115,28 @@ fn unstable_set_is_flagged_before_harmonic_balance() {
     assert!(modes::analyse(&sys).unwrap().unstable);
 }
 
-/// Astern: the coast flank loaded (negative speed and torque), the backlash entering the
-/// harmonic balance as a constant error of −gap. Same contract as ahead, against the time
-/// integration of the same astern point (which carries the gap in its mesh law, `galpha`).
-fn crosscheck_astern(support: PlanetSupport, rpm: f64) {
-    let gb = Gearbox::reference();
-    let op = OperatingPoint::from_power(&gb, -rpm, 1.0e6);
-    assert!(op.input_torque < 0.0);
-    let config = ModelConfig {
-        planet_support: support,
-        ..ModelConfig::default()
-    };
-    let sys = assemble(&gb, &config, &op).unwrap();
-    assert!(sys.meshes.iter().all(|m| m.flank < 0.0 && m.gap > 0.0));
-    let hb = harmonic::solve(&sys, HarmonicOrders::default())
-        .unwrap()
-        .mesh_stats(&sys);
-    let ti = common::settled_statistics(&gb, &config, &op, &sys);
-    for (a, b) in hb.iter().zip(&ti) {
-        eprintln!(
-            "{support:?} -{rpm} {}: mean {:.1} / {:.1}, rms_dyn {:.2} / {:.2}, max {:.1} / {:.1}, min {:.1} / {:.1}",
-            a.name, a.mean, b.mean, a.rms_dynamic, b.rms_dynamic, a.max, b.max, a.min, b.min
-        );
-    }
-    for (a, b) in hb.iter().zip(&ti) {
-        assert_eq!(a.name, b.name);
-        assert!(
-            a.mean < 0.0 && a.max < 0.0,
-            "{}: the coast flank stays loaded",
-            a.name
-        );
-        let rms = (a.rms - b.rms).abs() / b.rms;
-        let dynamic = (a.rms_dynamic - b.rms_dynamic).abs() / b.rms_dynamic;
-        assert!(
-            rms < 0.01,
-            "{support:?} -{rpm} {}: rms {} vs {}",
-            a.name,
-            a.rms,
-            b.rms
-        );
-        assert!(
-            dynamic < 0.02,
-            "{support:?} -{rpm} {}: dynamic rms {} (HB) vs {} (time integration)",
-            a.name,
-            a.rms_dynamic,
-            b.rms_dynamic
-        );
-    }
-}
+// Astern: the coast flank loaded (negative speed and torque), the backlash entering the
+// harmonic balance as a constant error of −gap; braking: the coast flank at a positive speed
+// (and the drive flank at a negative one), the loaded flank's mesh angle running backwards
+// (negative mesh frequencies). Same contract as ahead, against the time integration of the same
+// point (which carries the gap in its mesh law, `galpha`).
 
 #[test]
 fn journal_3000_astern() {
-    crosscheck_astern(PlanetSupport::Journal, 3000.0);
+    crosscheck_at(PlanetSupport::Journal, -3000.0, -1.0);
 }
 
 #[test]
 fn spring_500_astern() {
-    crosscheck_astern(PlanetSupport::Spring, 500.0);
-}
-
-/// Braking: the coast flank loaded at a positive speed (and the drive flank at a negative
-/// one): the loaded flank's mesh angle runs backwards in time. Same contract as ahead, against
-/// the time integration of the same point.
-fn crosscheck_reversed_sense(support: PlanetSupport, rpm: f64, torque_sign: f64) {
-    let gb = Gearbox::reference();
-    let mut op = OperatingPoint::from_power(&gb, rpm.abs(), 1.0e6);
-    op.input_speed *= rpm.signum();
-    op.input_torque *= torque_sign;
-    op.load_torque *= torque_sign;
-    let config = ModelConfig {
-        planet_support: support,
-        ..ModelConfig::default()
-    };
-    let sys = assemble(&gb, &config, &op).unwrap();
-    let hb = harmonic::solve(&sys, HarmonicOrders::default())
-        .unwrap()
-        .mesh_stats(&sys);
-    let ti = common::settled_statistics(&gb, &config, &op, &sys);
-    for (a, b) in hb.iter().zip(&ti).step_by(5) {
-        eprintln!(
-            "{support:?} {rpm} {torque_sign} {}: mean {:.1} / {:.1}, rms_dyn {:.2} / {:.2}, max {:.1} / {:.1}",
-            a.name, a.mean, b.mean, a.rms_dynamic, b.rms_dynamic, a.max, b.max
-        );
-    }
-    for (a, b) in hb.iter().zip(&ti) {
-        let dynamic = (a.rms_dynamic - b.rms_dynamic).abs() / b.rms_dynamic;
-        assert!(
-            dynamic < 0.02,
-            "{support:?} {rpm} {}: dynamic rms {} (HB) vs {} (time integration)",
-            a.name,
-            a.rms_dynamic,
-            b.rms_dynamic
-        );
-    }
+    crosscheck_at(PlanetSupport::Spring, -500.0, -1.0);
 }
 
 #[test]
 fn journal_3000_braking() {
-    crosscheck_reversed_sense(PlanetSupport::Journal, 3000.0, -1.0);
+    crosscheck_at(PlanetSupport::Journal, 3000.0, -1.0);
 }
 
 #[test]
 fn journal_3000_drive_flank_astern() {
-    crosscheck_reversed_sense(PlanetSupport::Journal, -3000.0, 1.0);
+    crosscheck_at(PlanetSupport::Journal, -3000.0, 1.0);
 }
