@@ -137,16 +137,7 @@ impl EnvelopeBasis {
         config: &ModelConfig,
         op: &OperatingPoint,
     ) -> Result<EnvelopeBasis, EnvelopeError> {
-        let system = assemble(gb, config, op)?;
-        let steady = harmonic::solve(&system, HarmonicOrders::default());
-        let roots = steady.as_ref().ok().and_then(|ss| ss.mean_system_roots());
-        let st = modes::stability_reusing(&system, roots)?;
-        if st.unstable {
-            return Err(EnvelopeError::Unstable {
-                growth: st.max_relative_growth,
-            });
-        }
-        let steady = steady?;
+        let (system, steady) = stable_steady_state(gb, config, op)?;
         let spectra = (0..system.meshes.len())
             .map(|j| steady.mesh_force_spectrum(j))
             .collect();
@@ -246,6 +237,17 @@ pub fn steady_statistics(
     config: &ModelConfig,
     op: &OperatingPoint,
 ) -> Result<Vec<MeshStats>, EnvelopeError> {
+    let (sys, steady) = stable_steady_state(gb, config, op)?;
+    Ok(steady.mesh_stats(&sys))
+}
+
+/// The system assembled at `op` and its harmonic-balance steady state (default orders), for a
+/// stable averaged system only (the stability check reuses the solve's mean-system roots).
+fn stable_steady_state(
+    gb: &Gearbox,
+    config: &ModelConfig,
+    op: &OperatingPoint,
+) -> Result<(System, harmonic::SteadyState), EnvelopeError> {
     let sys = assemble(gb, config, op)?;
     let steady = harmonic::solve(&sys, HarmonicOrders::default());
     let roots = steady.as_ref().ok().and_then(|ss| ss.mean_system_roots());
@@ -255,7 +257,7 @@ pub fn steady_statistics(
             growth: st.max_relative_growth,
         });
     }
-    Ok(steady?.mesh_stats(&sys))
+    Ok((sys, steady?))
 }
 
 /// The envelope in use: a basis solved at the last base point tried and the envelope
