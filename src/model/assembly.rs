@@ -1060,6 +1060,47 @@ fn add_rotating_frame_terms(bld: &mut Builder, gb: &Gearbox, layout: &Layout, om
     }
 }
 
+/// The loss model of an assembled system renewed at carrier speed Ω and input torque T_D: the
+/// mesh friction coefficients and the planet films' eccentricities of that point (their static
+/// loads as `planet_bearing_loads` gives them, their spins at Ω), everything else the
+/// assembly's. What `assemble` builds at its own point, for the averaged model's axisymmetric
+/// step, whose reference assembly stays while the losses follow the moment.
+pub fn loss_model_at(
+    gb: &Gearbox,
+    sys: &System,
+    carrier_speed: f64,
+    input_torque: f64,
+) -> super::losses::LossModel {
+    let speeds = kinematics::speeds(gb, carrier_speed * sys.ratios.overall);
+    let loads = planet_bearing_loads(gb, &sys.geometry, input_torque, carrier_speed);
+    let planet_bearings: Vec<PlanetBearing> = sys
+        .planet_bearings
+        .iter()
+        .map(|pb| {
+            let spin = match pb.stage {
+                StageId::Differential => speeds.planet_relative,
+                StageId::Encased => speeds.star_planet,
+            };
+            PlanetBearing {
+                relative_speed: spin.abs(),
+                static_load: loads[pb.stage.index()],
+                ..pb.clone()
+            }
+        })
+        .collect();
+    super::losses::loss_model(
+        gb,
+        &super::losses::LossInputs {
+            layout: &sys.layout,
+            geometry: &sys.geometry,
+            speeds: &speeds,
+            rigid_body: &sys.rigid_body,
+            planet_bearings: &planet_bearings,
+            input_torque,
+        },
+    )
+}
+
 /// Static force a planet exerts on its pin, in planet (ζ radial, η tangential) coordinates [N],
 /// for the differential and the encased stage: the centrifugal force M_p·r_c·Ω² (differential
 /// planets only) and 2·F_s·cos α_t on the loaded flank (docs/model.md §8; its sign follows the

@@ -35,6 +35,14 @@ fn propeller_run(
     // The output shaft's rotation, the re-assembly transfers left out (the FMU's step-mean
     // speed): at a flank change the averaged model's transfer moves the shafts by the backlash.
     let output_angle = |sim: &Simulator| sim.shaft_angles()[1];
+    let torque_now = |sim: &Simulator| {
+        sim.system().output_torque_at(
+            sim.displacement().as_slice(),
+            sim.velocity().as_slice(),
+            sim.carrier_speed(),
+            sim.input_torque(),
+        )
+    };
     let mut omega = sim.carrier_speed();
     let mut out = Vec::with_capacity(steps);
     for _ in 0..steps {
@@ -42,15 +50,28 @@ fn propeller_run(
             .unwrap();
         let phi = output_angle(sim);
         let m = sim.system().meshes.len();
-        let (mut n, mut torque, mut forces) = (0.0, 0.0, vec![0.0; m]);
+        let (mut n, mut forces) = (0.0, vec![0.0; m]);
+        // The output torque's time mean over the step by the trapezoidal rule over the internal
+        // steps, from the value at the step's start: the two models step at different
+        // intervals (the averaged model ten times per coupling step, the resolved one hundreds),
+        // and a mean of the step-end values alone lags by half an internal step — 0.05 ms,
+        // which against the 45 Hz torsional swing of a run-up reads as 0.25 % of the peak.
+        let t0 = sim.time();
+        let mut last = (t0, torque_now(sim));
+        let mut torque = 0.0;
         // Ten pieces per coupling step, so that the averaged model (one internal step per
         // piece) is sampled often enough for a step mean; the torques stay those of the step.
         for _ in 0..10 {
             sim.advance(dt / 10.0, |v| {
                 n += 1.0;
-                torque += v
-                    .system
-                    .output_torque(v.displacement.as_slice(), v.velocity.as_slice());
+                let x = v.system.output_torque_at(
+                    v.displacement.as_slice(),
+                    v.velocity.as_slice(),
+                    v.carrier_speed,
+                    v.input_torque,
+                );
+                torque += 0.5 * (x + last.1) * (v.time - last.0);
+                last = (v.time, x);
                 for (s, f) in forces.iter_mut().zip(v.mesh_forces) {
                     *s += f;
                 }
@@ -59,7 +80,7 @@ fn propeller_run(
         }
         omega = (output_angle(sim) - phi) / dt;
         forces.iter_mut().for_each(|f| *f /= n);
-        out.push((omega, torque / n, forces));
+        out.push((omega, torque / (sim.time() - t0), forces));
     }
     out
 }
@@ -197,45 +218,44 @@ mod resolved {
 
     /// Three drivetrain scenarios with a propeller coupled every 1 ms (shaft-line inertias
     /// 20 / 400 kg·m²): a +10 % engine-torque step from 90 % speed, a run-up from 60 % speed,
-    /// and an engine reversal, with journal bearings and with spring supports. Averaged against
-    /// resolved: the step-mean output-shaft speed within 0.2 % and the mean mesh forces over
-    /// the last 100 ms within 0.5 % (the resolved forces carry the mesh-frequency ripple, which
-    /// the window averages out) everywhere (through the reversal the averaged model runs
-    /// resolved where the teeth cross the backlash and strike: speed 3.2e-4, forces 4.6e-4 with
-    /// journals); the step-mean output torque within 0.2 % of its peak in the torque step
-    /// and, with springs, the run-up. Printed, not asserted: the journal run-up's torque, the
-    /// reversals'. The torque difference follows the re-assemblies of the speed-dependent
-    /// bearings: each quasi-static transfer kicks the torsion, and the two models re-assemble
-    /// at other instants.
+    /// and an engine reversal, with journal bearings (lossless and with the losses acting) and
+    /// with spring supports. Averaged against resolved, the contracts of the speed issue: the
+    /// step-mean output-shaft speed within 1e-4, the mean mesh forces over the last 100 ms
+    /// within 0.2 % (the resolved forces carry the mesh-frequency ripple, which the window
+    /// averages out) and the step-mean output torque within 0.2 % of its peak. Through the
+    /// reversal the teeth leave their flank, cross the backlash and strike the other (docs/
+    /// model.md §15.3), and the averaged model runs resolved there (here from the start: at 9 %
+    /// torque the steady state's dip already reaches the backlash). Both models then rattle, and
+    /// impacts are chaotic: the same integrator from states that differ by round-off strikes at
+    /// other instants after about 0.1 s, so there only the shaft line's time scale is compared —
+    /// the speed to 2e-3, the output torque over 50 ms windows to 1 % of its peak, the mean
+    /// mesh forces to 0.5 % (measured: 6.8e-4, 0.26 %, 0.12 %; with the losses 1.1e-3, 0.49 %,
+    /// 0.40 %); its 1 ms means are printed (7.8 % and 8.9 %). The springs' reversal both models
+    /// run identically.
     #[test]
     fn averaged_agrees_with_resolved_in_the_loop() {
         let gb = Gearbox::reference();
         let op = rated(&gb, 3000.0);
         let ratio = edgt::model::kinematics::Ratios::new(&gb).overall;
         let k = op.load_torque / (op.input_speed / ratio).powi(2);
-        for (support, carrier) in [
-            (PlanetSupport::Journal, CarrierSupport::Journal),
-            (PlanetSupport::Spring, CarrierSupport::Spring),
+        for (support, carrier, losses) in [
+            (PlanetSupport::Journal, CarrierSupport::Journal, false),
+            (PlanetSupport::Journal, CarrierSupport::Journal, true),
+            (PlanetSupport::Spring, CarrierSupport::Spring, false),
         ] {
             let config = ModelConfig {
                 input_inertia: 20.0,
                 output_inertia: 400.0,
                 planet_support: support,
                 carrier_support: carrier,
+                losses,
                 ..ModelConfig::default()
             };
-            let springs = support == PlanetSupport::Spring;
-            check_scenarios(&gb, &op, k, &config, springs);
+            check_scenarios(&gb, &op, k, &config);
         }
     }
 
-    fn check_scenarios(
-        gb: &Gearbox,
-        op: &OperatingPoint,
-        k: f64,
-        config: &ModelConfig,
-        springs: bool,
-    ) {
+    fn check_scenarios(gb: &Gearbox, op: &OperatingPoint, k: f64, config: &ModelConfig) {
         let op = *op;
         let rated_torque = op.input_torque;
         // Start in propeller equilibrium at a share of the rated speed.
@@ -244,7 +264,7 @@ mod resolved {
             input_torque: share * share * op.input_torque,
             load_torque: share * share * op.load_torque,
         };
-        // (name, start, engine torque, coupling steps, output torque asserted)
+        // (name, start, engine torque, coupling steps, whether the teeth rattle)
         type Scenario<'a> = (
             &'a str,
             OperatingPoint,
@@ -264,7 +284,7 @@ mod resolved {
                     }
                 }),
                 700,
-                true,
+                false,
             ),
             (
                 "run-up",
@@ -284,10 +304,10 @@ mod resolved {
                     }
                 }),
                 600,
-                false,
+                true,
             ),
         ];
-        for (name, start, engine, steps, torque_asserted) in scenarios {
+        for (name, start, engine, steps, rattles) in scenarios {
             let run = |mesh_model: MeshModel| {
                 let settings = Settings {
                     speed_mode: SpeedMode::Free,
@@ -301,7 +321,14 @@ mod resolved {
             };
             let (a, wall_a, re_a) = run(MeshModel::Averaged);
             let (r, wall_r, re_r) = run(MeshModel::Resolved);
-            let name = format!("{name}, {}", if springs { "springs" } else { "journals" });
+            let name = format!(
+                "{name}, {}{}",
+                match config.planet_support {
+                    PlanetSupport::Spring => "springs",
+                    PlanetSupport::Journal => "journals",
+                },
+                if config.losses { ", losses" } else { "" }
+            );
             eprintln!(
                 "{name}: averaged {wall_a:.3} s wall ({re_a} re-assemblies), resolved {wall_r:.3} s ({re_r})"
             );
@@ -330,18 +357,37 @@ mod resolved {
                 .zip(&fr)
                 .map(|(x, y)| (x - y).abs() / scale_force)
                 .fold(0.0, f64::max);
+            // The output torque over 50 ms windows: the shaft line's time scale.
+            let windowed = |o: &[StepMeans]| -> Vec<f64> {
+                o.chunks(50)
+                    .map(|w| w.iter().map(|s| s.1).sum::<f64>() / w.len() as f64)
+                    .collect()
+            };
+            let worst_windowed = windowed(&a)
+                .iter()
+                .zip(windowed(&r))
+                .map(|(x, y)| (x - y).abs() / scale_torque)
+                .fold(0.0, f64::max);
             eprintln!(
-                "{name}: speed {worst_speed:.2e}, output torque {worst_torque:.2e}, mean mesh forces {worst_force:.2e} (of the largest)"
+                "{name}: speed {worst_speed:.2e}, output torque {worst_torque:.2e} (50 ms windows \
+                 {worst_windowed:.2e}), mean mesh forces {worst_force:.2e} (of the largest)"
             );
-            // Through the reversal the teeth separate, cross the backlash and strike the
-            // other flank (docs/model.md §15.3): the averaged model runs resolved there.
-            let (speed_tol, force_tol) = (2e-3, 5e-3);
-            assert!(worst_speed < speed_tol, "{name}: speed {worst_speed}");
-            assert!(
-                worst_force < force_tol,
-                "{name}: mean mesh forces {worst_force}"
-            );
-            if torque_asserted {
+            if rattles {
+                assert!(worst_speed < 2e-3, "{name}: speed {worst_speed}");
+                assert!(
+                    worst_force < 5e-3,
+                    "{name}: mean mesh forces {worst_force}"
+                );
+                assert!(
+                    worst_windowed < 1e-2,
+                    "{name}: output torque over 50 ms {worst_windowed}"
+                );
+            } else {
+                assert!(worst_speed < 1e-4, "{name}: speed {worst_speed}");
+                assert!(
+                    worst_force < 2e-3,
+                    "{name}: mean mesh forces {worst_force}"
+                );
                 assert!(worst_torque < 2e-3, "{name}: output torque {worst_torque}");
             }
         }

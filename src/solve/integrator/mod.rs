@@ -51,10 +51,12 @@ pub enum MeshModel {
     /// Mean mesh stiffness without mesh-frequency excitation: the model is linear apart from
     /// its films and is advanced exactly (matrix exponential, `AveragedStep`) in steps of at
     /// most `AVERAGED_MAX_STEP`, for system-level simulation (`edgt simulate --mesh-model
-    /// averaged`, the FMU's `mesh_model = 1`). Shaft speeds and mean mesh forces agree with
-    /// `Resolved` in the drivetrain scenarios of tests/model/averaged.rs, the output torque in a
-    /// torque step too (0.04 %), but not in a run-up (0.27 %) or through a reversal (9.8 % of
-    /// the peak, where both rattle); the statistics of the mesh dynamics are not part of the run
+    /// averaged`, the FMU's `mesh_model = 1`). In the drivetrain scenarios of
+    /// tests/model/averaged.rs (a torque step and a run-up, with and without losses) the shaft
+    /// speeds agree with `Resolved` within 1e-4, the mean mesh forces and the step-mean output
+    /// torque within 0.2 % (the run-up's torque 0.07 % of its peak); through a reversal both
+    /// rattle, chaotically, and agree on the shaft line's time scale only (speed 1e-3, output
+    /// torque over 50 ms 0.5 %). The statistics of the mesh dynamics are not part of the run
     /// (the CLI and the FMU take them from the harmonic balance, `solve::envelope`).
     Averaged,
 }
@@ -305,6 +307,11 @@ pub struct State {
     pub assembled_input_speed: f64,
     pub assembled_input_torque: f64,
     pub assembled_load_torque: f64,
+    /// Carrier speed and input torque of the loss model (`System::losses`): the assembly's,
+    /// or where the averaged model steps in the axisymmetric subspace, the point at which it
+    /// last renewed the losses (`reassembly.rs`).
+    pub loss_speed: f64,
+    pub loss_input_torque: f64,
     /// Undamped natural frequencies used by the step rule [Hz] and the carrier speed they were
     /// computed at (they are refreshed less often than the assembly).
     pub natural_frequencies: Vec<f64>,
@@ -549,6 +556,8 @@ impl Simulator {
             assembled_input_speed: op.input_speed,
             assembled_input_torque: op.input_torque,
             assembled_load_torque: op.load_torque,
+            loss_speed: sys.speeds.carrier,
+            loss_input_torque: op.input_torque,
             natural_frequencies,
             modal_speed: sys.speeds.carrier,
             steps: 0,
@@ -600,6 +609,8 @@ impl Simulator {
             state.assembled_input_speed,
             state.assembled_input_torque,
             state.assembled_load_torque,
+            state.loss_speed,
+            state.loss_input_torque,
             state.modal_speed,
             state.transfer_angles[0],
             state.transfer_angles[1],
@@ -630,6 +641,9 @@ impl Simulator {
             });
         }
         let mut sim = Simulator::with_system(gearbox, config, settings, sys, state);
+        // The losses as they were renewed since the assembly (the force basis above keeps the
+        // assembly's split, as in the run).
+        sim.renew_losses_at_state_point();
         let contact = sim.relative_contact(&sim.state.contact);
         let impacts = sim.state.impacts.clone();
         sim.core.set_contact_states(&contact, &impacts);

@@ -41,11 +41,13 @@ use std::f64::consts::PI;
 /// Relative speed change after which the step rule's natural frequencies are recomputed.
 const MODAL_REFRESH: f64 = 0.1;
 /// Relative change of a planet film (stiffness or damping, Frobenius norm), or with losses of
-/// the speed, after which the averaged model in the axisymmetric subspace renews its reference
-/// assembly (the films follow the moment in between; measured in a run-up from 60 % speed: the
-/// same output torque to 1e-6 of its peak with 0.05 and 0.5; with the losses, whose split
-/// between the members is the reference's, 0.05 and 0.25 differ by 0.13 % of the peak in a run-up
-/// from rest, a third of either's difference from the resolved model).
+/// the speed or the input torque, after which the averaged model in the axisymmetric subspace
+/// renews its reference assembly (the films follow the moment in between, and the losses'
+/// friction coefficients and eccentricities too, `maybe_renew_losses`; their split between the
+/// members is the reference's). Measured in a run-up from 60 % speed: the same output torque to
+/// 1e-6 of its peak with 0.05 and 0.5 without losses; with the losses, from 36 % to full torque,
+/// the reference renewed for the torque keeps the output torque within 0.07 % of the resolved
+/// model's (0.12 % with the split of the 36 % reference).
 const REFERENCE_TOLERANCE: f64 = 0.25;
 
 /// Undamped natural frequencies for the step rule (empty if the eigenvalue problem fails: the
@@ -120,14 +122,20 @@ impl Simulator {
             // have moved far from it, or, with losses, for the losses' split between the
             // members (their total follows the moment).
             let s = &self.state;
+            let torque_floor = 1e-2 * self.rated_input_torque();
             return Ok(deviation > REFERENCE_TOLERANCE
                 || (self.config.losses
-                    && moved(
+                    && (moved(
                         s.carrier_speed,
                         s.assembled_speed,
                         REFERENCE_TOLERANCE,
                         floor,
-                    )));
+                    ) || moved(
+                        td.abs(),
+                        s.assembled_input_torque.abs(),
+                        REFERENCE_TOLERANCE,
+                        torque_floor,
+                    ))));
         }
         Ok(self.assembly_outdated(td, floor))
     }
@@ -172,6 +180,7 @@ impl Simulator {
     /// Re-assembles if the speed or a bearing load has moved enough; true if it did.
     pub(super) fn maybe_reassemble(&mut self) -> Result<bool, SimError> {
         if !self.needs_reassembly()? {
+            self.maybe_renew_losses();
             return Ok(false);
         }
         // In the subspace the films have followed the moment: the state is already the new
@@ -257,6 +266,8 @@ impl Simulator {
         s.assembled_input_speed = point.input_speed;
         s.assembled_input_torque = input_torque;
         s.assembled_load_torque = load_torque;
+        s.loss_speed = omega;
+        s.loss_input_torque = input_torque;
         s.reassemblies += 1;
         if let Some(f) = frequencies {
             s.natural_frequencies = f;
@@ -279,5 +290,62 @@ impl Simulator {
         self.apply_force(t, omega);
         self.core.set_state(&d, &v, phi, omega);
         Ok(())
+    }
+
+    /// The averaged model in the axisymmetric subspace keeps its reference assembly while the
+    /// films follow the moment (`film_deviation`); the losses follow it too: their friction
+    /// coefficients and film eccentricities are renewed at the present speed and input torque
+    /// when these have moved from the loss model's point by the tolerances of a re-assembly
+    /// (`Settings::speed_tolerance`, and `load_tolerance` relative to |T_D|), as the whole
+    /// system's re-assembly renews them. Their split between the members stays the
+    /// reference's. (Held at the reference's, the mesh friction coefficient of a run-up from
+    /// 36 % to full torque — μ ∝ F^0.2 — was 20 % low: the speed 7e-4 and the output torque
+    /// 0.2 % off the resolved model after 0.7 s.)
+    fn maybe_renew_losses(&mut self) {
+        if !self.config.losses || !self.subspace_step_applies() {
+            return;
+        }
+        let (td, _) = self.torques_at(self.state.time);
+        let s = &self.state;
+        let torque_floor = 1e-2 * self.rated_input_torque();
+        let outdated = moved(
+            s.carrier_speed,
+            s.loss_speed,
+            self.settings.speed_tolerance,
+            self.speed_floor(),
+        ) || moved(
+            td.abs(),
+            s.loss_input_torque.abs(),
+            self.settings.load_tolerance,
+            torque_floor,
+        );
+        if outdated {
+            self.state.loss_speed = self.state.carrier_speed;
+            self.state.loss_input_torque = td;
+            self.renew_losses_at_state_point();
+        }
+    }
+
+    /// The loss model at the state's loss point (the assembly's own where they coincide).
+    pub(super) fn renew_losses_at_state_point(&mut self) {
+        let s = &self.state;
+        if !self.config.losses
+            || (s.loss_speed == s.assembled_speed && s.loss_input_torque == s.assembled_input_torque)
+        {
+            return;
+        }
+        self.sys.losses = Some(crate::model::assembly::loss_model_at(
+            &self.gearbox,
+            &self.sys,
+            s.loss_speed,
+            s.loss_input_torque,
+        ));
+    }
+
+    /// The rated input torque of the gearbox's rating [N·m].
+    fn rated_input_torque(&self) -> f64 {
+        let rating = self.gearbox.rating();
+        let speed = kinematics::rpm_to_rad_s(rating.input_speed_rpm);
+        kinematics::input_torque(rating.power, speed).abs()
     }
 }
