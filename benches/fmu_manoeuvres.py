@@ -7,7 +7,8 @@ and restoring an FMU state. Prints figures, asserts nothing.
         [--baseline OTHER.fmu]
 
 The master: a proportional-integral governor on the input speed (full torque at 5 % error, the
-integral's time constant 2 s, limited to +-rated, the integral held while the limit acts) and a
+integral's time constant 2 s, limited to +-1.1 x rated (so that it holds rated speed against the
+losses), the integral held while the limit acts) and a
 propeller Q = k w|w| on the step-mean output speed, with the README's shaft line (20 / 5000
 kg m^2). Each averaged manoeuvre runs SECONDS (default 10) simulated seconds, the resolved one
 a tenth of that (its rate per simulated second is the baseline). "master" is the same loop's
@@ -29,6 +30,7 @@ from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 RATED_SPEED = 314.159  # input [rad/s], 3000 r/min
 RATED_TORQUE = 3183.0  # input [N m], 1 MW
+LIMIT = 1.1 * RATED_TORQUE  # the engine's torque limit
 PROPELLER = 30.95  # k [N m s^2/rad^2] on the output: rated load at rated speed
 H = 1e-3
 
@@ -75,7 +77,7 @@ def run(path, md, directory, mesh_model, manoeuvre, duration):
         w_in, w_out = fmu.getReal(speeds)
         error = set_point(t) * RATED_SPEED - w_in
         demand = integral + gain * error
-        engine = max(-RATED_TORQUE, min(RATED_TORQUE, demand))
+        engine = max(-LIMIT, min(LIMIT, demand))
         if demand == engine:
             integral += gain / 2.0 * error * H
         fmu.setReal(inputs, [engine, load(t) * PROPELLER * w_out * abs(w_out)])

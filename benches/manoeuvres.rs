@@ -6,8 +6,8 @@
 //!
 //! The shaft line of the README's run-up (20 kg·m² on the input, 5000 kg·m² on the output), a
 //! propeller law Q = k ω|ω| through the rated point, an engine governed by a proportional-
-//! integral speed controller with its torque limited to ±rated (the integral held while the
-//! limit acts), all driven at a 1 ms control interval as a co-simulation master does. Manoeuvres: steady running at rated; a run-up from rest to
+//! integral speed controller with its torque limited to ±1.1 × rated (the integral held while
+//! the limit acts), all driven at a 1 ms control interval as a co-simulation master does. Manoeuvres: steady running at rated; a run-up from rest to
 //! rated; a +30 % load step; a propeller emergence (load to 30 % for 0.5 s and back); a crash
 //! stop from rated through zero to rated astern. The same-run baseline of each averaged figure
 //! is the resolved model through the same manoeuvre (over a shorter stretch of it where the
@@ -19,55 +19,9 @@ use edgt::model::{Gearbox, ModelConfig, OperatingPoint};
 use edgt::solve::integrator::{AveragedStep, MeshModel, Settings, Simulator, SpeedMode};
 use std::time::Instant;
 
-const CONTROL: f64 = 1e-3;
-
-/// A manoeuvre: its name, duration [s], the governor's set-point [fraction of rated speed] and
-/// the propeller's load factor over time, and where it starts.
-struct Manoeuvre {
-    name: &'static str,
-    duration: f64,
-    set_point: fn(f64) -> f64,
-    load: fn(f64) -> f64,
-    from_rest: bool,
-}
-
-const MANOEUVRES: [Manoeuvre; 5] = [
-    Manoeuvre {
-        name: "steady",
-        duration: 20.0,
-        set_point: |_| 1.0,
-        load: |_| 1.0,
-        from_rest: false,
-    },
-    Manoeuvre {
-        name: "run-up",
-        duration: 60.0,
-        set_point: |_| 1.0,
-        load: |_| 1.0,
-        from_rest: true,
-    },
-    Manoeuvre {
-        name: "load-step",
-        duration: 20.0,
-        set_point: |_| 1.0,
-        load: |t| if t < 1.0 { 1.0 } else { 1.3 },
-        from_rest: false,
-    },
-    Manoeuvre {
-        name: "emergence",
-        duration: 20.0,
-        set_point: |_| 1.0,
-        load: |t| if (1.0..1.5).contains(&t) { 0.3 } else { 1.0 },
-        from_rest: false,
-    },
-    Manoeuvre {
-        name: "crash-stop",
-        duration: 60.0,
-        set_point: |t| if t < 1.0 { 1.0 } else { -1.0 },
-        load: |_| 1.0,
-        from_rest: false,
-    },
-];
+#[path = "shared/manoeuvres.rs"]
+mod shared;
+use shared::{CONTROL, MANOEUVRES, Manoeuvre, TORQUE_LIMIT};
 
 struct Figures {
     simulated: f64,
@@ -93,7 +47,8 @@ fn run(
     let config = ModelConfig {
         input_inertia: 20.0,
         output_inertia: 5000.0,
-        ..ModelConfig::default()
+        // The file's own configuration (losses acting), as `edgt simulate` and the FMU run it.
+        ..ModelConfig::of(gb)
     };
     let start = if m.from_rest {
         OperatingPoint {
@@ -114,10 +69,10 @@ fn run(
     let mut sim = Simulator::new(gb, &config, settings, &start).unwrap();
     let setup = t0.elapsed().as_secs_f64();
     // Proportional-integral governor: full torque at 5 % speed error, the integral's time
-    // constant 2 s, limited to ±rated; the integral starts at the starting torque.
+    // constant 2 s, limited to ±1.1 × rated; the integral starts at the starting torque.
     let gain = rated.input_torque / (0.05 * rated.input_speed);
     let integral_rate = gain / 2.0;
-    let limit = rated.input_torque;
+    let limit = TORQUE_LIMIT * rated.input_torque;
     let mut integral = start.input_torque;
     let t1 = Instant::now();
     let (steps0, re0) = (sim.steps(), sim.reassemblies());

@@ -450,3 +450,84 @@ fn input_derivatives_set_before_the_start_apply_to_the_first_step() {
         "{value} vs {expected}"
     );
 }
+
+/// The film outputs are computed when read, not at every step: read after any number of
+/// steps they are those of the last step, and a state saved before they were read carries
+/// them — a restored instance reads what the uninterrupted one does, bit for bit, in either
+/// mesh model.
+#[test]
+fn film_outputs_read_late_or_after_a_restore_are_the_last_steps() {
+    use edgt::fmi2::gearbox::variables::table;
+    let gb = Gearbox::reference();
+    let t = table(&gb).unwrap();
+    let vr = |n: &str| t.by_name(n).unwrap().value_reference;
+    let films = [
+        vr("bearing_min_film_differential_1"),
+        vr("bearing_min_film_encased_2"),
+        vr("bearing_friction_power_total"),
+    ];
+    for mesh_model in [0, 1] {
+        let c = instantiate(&format!("films {mesh_model}"));
+        let read = |c: &Component| {
+            let mut v = [0.0; 3];
+            unsafe {
+                assert_eq!(
+                    fmi2GetReal(c.0, films.as_ptr(), 3, v.as_mut_ptr()),
+                    fmi2Status::fmi2OK
+                );
+            }
+            v
+        };
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(c.0, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(c.0), fmi2Status::fmi2OK);
+            let mm = [vr("mesh_model"), vr("speed_mode")];
+            assert_eq!(
+                fmi2SetInteger(c.0, mm.as_ptr(), 2, [mesh_model, 1].as_ptr()),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2ExitInitializationMode(c.0), fmi2Status::fmi2OK);
+            // A load step, so that the films change from step to step.
+            let load = [vr("load_torque")];
+            let mut value = 0.0;
+            assert_eq!(
+                fmi2GetReal(c.0, load.as_ptr(), 1, &mut value),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(
+                fmi2SetReal(c.0, load.as_ptr(), 1, [0.9 * value].as_ptr()),
+                fmi2Status::fmi2OK
+            );
+            let mut time = 0.0;
+            for _ in 0..3 {
+                assert_eq!(fmi2DoStep(c.0, time, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
+                time += 1e-3;
+            }
+            let mut saved: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c.0, &mut saved), fmi2Status::fmi2OK);
+            let late = read(&c);
+            assert!(late.iter().all(|x| x.is_finite() && *x > 0.0), "{late:?}");
+            // Another step moves them; the saved state gives back the earlier ones.
+            assert_eq!(fmi2DoStep(c.0, time, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
+            let next = read(&c);
+            assert_ne!(
+                next, late,
+                "mesh model {mesh_model}: the films follow the steps"
+            );
+            assert_eq!(fmi2SetFMUstate(c.0, saved), fmi2Status::fmi2OK);
+            let restored = read(&c);
+            assert_eq!(
+                restored.map(f64::to_bits),
+                late.map(f64::to_bits),
+                "mesh model {mesh_model}"
+            );
+            // Stepping on from the restored state reads what the uninterrupted run read.
+            assert_eq!(fmi2DoStep(c.0, time, 1e-3, FMI2_TRUE), fmi2Status::fmi2OK);
+            assert_eq!(read(&c).map(f64::to_bits), next.map(f64::to_bits));
+            assert_eq!(fmi2FreeFMUstate(c.0, &mut saved), fmi2Status::fmi2OK);
+        }
+    }
+}

@@ -374,20 +374,14 @@ mod resolved {
             );
             if rattles {
                 assert!(worst_speed < 2e-3, "{name}: speed {worst_speed}");
-                assert!(
-                    worst_force < 5e-3,
-                    "{name}: mean mesh forces {worst_force}"
-                );
+                assert!(worst_force < 5e-3, "{name}: mean mesh forces {worst_force}");
                 assert!(
                     worst_windowed < 1e-2,
                     "{name}: output torque over 50 ms {worst_windowed}"
                 );
             } else {
                 assert!(worst_speed < 1e-4, "{name}: speed {worst_speed}");
-                assert!(
-                    worst_force < 2e-3,
-                    "{name}: mean mesh forces {worst_force}"
-                );
+                assert!(worst_force < 2e-3, "{name}: mean mesh forces {worst_force}");
                 assert!(worst_torque < 2e-3, "{name}: output torque {worst_torque}");
             }
         }

@@ -122,6 +122,17 @@ pub enum OutputId {
     Efficiency,
 }
 
+impl OutputId {
+    /// The film outputs, which the FMU computes when they are read (one film solve per
+    /// bearing), not after every step.
+    pub fn is_film(self) -> bool {
+        matches!(
+            self,
+            OutputId::BearingMinFilm(_) | OutputId::BearingFrictionPowerTotal
+        )
+    }
+}
+
 /// What a variable reads or writes: the getter/setter column of the table.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Role {

@@ -330,7 +330,8 @@ impl Simulator {
     pub(super) fn renew_losses_at_state_point(&mut self) {
         let s = &self.state;
         if !self.config.losses
-            || (s.loss_speed == s.assembled_speed && s.loss_input_torque == s.assembled_input_torque)
+            || (s.loss_speed == s.assembled_speed
+                && s.loss_input_torque == s.assembled_input_torque)
         {
             return;
         }

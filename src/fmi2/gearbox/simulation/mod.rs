@@ -20,7 +20,7 @@ use super::variables::{
 };
 pub use crate::fmi2::core::model::SlaveError;
 use crate::fmi2::core::model::{Model, VariableTable, layout_of, variable_of};
-use crate::fmi2::core::variable::{RangeError, VarType};
+use crate::fmi2::core::variable::{Bound, RangeError, VarType};
 use crate::model::declare::{FieldPath, FieldValue};
 use crate::model::kinematics;
 use crate::model::{
@@ -51,6 +51,9 @@ struct Run {
     /// been reported.
     envelope: EnvelopeCache,
     envelope_missing_reported: bool,
+    /// The warning of the envelope solved at the start (fmi2ExitInitializationMode), which
+    /// the first step reports.
+    start_warning: Option<String>,
 }
 
 /// Positions in the table of the variables the model side reads.
@@ -71,6 +74,11 @@ struct Slots {
     max_speed: usize,
     max_internal_steps: usize,
     outputs: Vec<(usize, OutputId)>,
+    /// The outputs a step checks against their ranges, with the bounds (infinite where
+    /// unbounded): every output but the film outputs (`OutputId::is_film`).
+    checked_outputs: Vec<(usize, f64, f64)>,
+    /// Per variable: a film output (computed when read).
+    film_outputs: Vec<bool>,
     gearbox_fields: Vec<(usize, FieldPath)>,
     /// List fields written element by element: (slot, path, index).
     gearbox_list_items: Vec<(usize, (FieldPath, usize))>,
@@ -83,6 +91,10 @@ pub struct Slave {
     /// Current value of every variable, indexed like the table (outputs once computed).
     values: Vec<f64>,
     outputs_fresh: bool,
+    /// The film outputs (`OutputId::is_film`) are computed when read, not at every step: a
+    /// film solve per bearing is the costliest output and most masters never read them.
+    /// `Some(from_last_good)`: they are due, from the simulator's state or the last good step.
+    films_due: Option<bool>,
     run: Option<Run>,
     /// The run was built in initialization mode and is rebuilt if a value changes.
     provisional: bool,
@@ -125,6 +137,29 @@ impl Slave {
                 Role::Output(o) => Some(o),
                 _ => None,
             }),
+            checked_outputs: slots_of(t, |role| match role {
+                Role::Output(o) if !o.is_film() => Some(()),
+                _ => None,
+            })
+            .into_iter()
+            .map(|(i, ())| {
+                let bound = |b: &Bound, open: f64| match b {
+                    Bound::Unbounded => open,
+                    Bound::Inclusive(v) => *v,
+                };
+                let v = &t.variables[i];
+                (
+                    i,
+                    bound(&v.min, f64::NEG_INFINITY),
+                    bound(&v.max, f64::INFINITY),
+                )
+            })
+            .collect(),
+            film_outputs: t
+                .variables
+                .iter()
+                .map(|v| matches!(v.role, Role::Output(o) if o.is_film()))
+                .collect(),
             gearbox_fields: slots_of(t, |role| match role {
                 Role::GearboxField(p) => Some(p),
                 _ => None,
@@ -142,6 +177,7 @@ impl Slave {
             slots,
             values,
             outputs_fresh: false,
+            films_due: None,
             run: None,
             provisional: false,
             start_time: 0.0,
@@ -237,6 +273,9 @@ impl Slave {
             .any(|&vr| self.desc.table.variables[vr as usize].is_output())
         {
             self.ensure_outputs()?;
+            if self.films_due.is_some() && vrs.iter().any(|&vr| self.is_film_slot(vr as usize)) {
+                self.fill_film_outputs();
+            }
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.values[vr as usize];
@@ -382,6 +421,7 @@ impl Slave {
             angle_origin,
             envelope: EnvelopeCache::default(),
             envelope_missing_reported: false,
+            start_warning: None,
         })
     }
 
@@ -418,6 +458,15 @@ impl Slave {
             self.values[self.slots.statistics_start_time],
         );
         self.outputs_fresh = false;
+        // The averaged model's first envelope is part of the initialization, not of the first
+        // step (its warning, if any, comes with that step).
+        let (input_torque, load_torque) = (
+            self.values[self.slots.input_torque],
+            self.values[self.slots.load_torque],
+        );
+        if let Some(run) = self.run.as_mut() {
+            run.start_warning = refresh_envelope(run, input_torque, load_torque, start_time);
+        }
         Ok(())
     }
 
@@ -455,45 +504,11 @@ impl Slave {
         let min_deviation_torque =
             DEVIATION_MIN_LOAD * rated_input_torque(run.stepper.sim().gearbox());
         let averaged = run.stepper.sim().settings().mesh_model == MeshModel::Averaged;
-        // A resolved stretch of the averaged model carries the mesh dynamics itself: no
-        // steady-state envelope then (and none is looked for where the linear state fails).
-        if averaged && !run.stepper.sim().resolving() {
-            let op = OperatingPoint {
-                input_speed: run.stepper.sim().carrier_speed()
-                    * run.stepper.sim().system().ratios.overall,
-                input_torque,
-                load_torque,
-            };
-            let rated_torque = rated_input_torque(run.stepper.sim().gearbox());
-            let rated = Rated {
-                input_speed: rated_input_speed(run.stepper.sim().gearbox()),
-                input_torque: rated_torque,
-                load_torque: run.stepper.sim().system().ratios.overall * rated_torque,
-            };
-            let failed = run.envelope.refresh(
-                run.stepper.sim().gearbox(),
-                run.stepper.sim().config(),
-                &op,
-                run.stepper.sim().time(),
-                rated,
-            );
-            if run.envelope.current().is_some() {
-                run.envelope_missing_reported = false;
-            }
-
-            if let Some(e) = failed
-                && !run.envelope_missing_reported
-            {
-                run.envelope_missing_reported = true;
-                warning = Some(format!(
-                    "mesh_model = 1 (averaged): no harmonic-balance steady state at t = {} s (input \
-                         speed {} rad/s, input torque {} N·m: {e}); the mesh-force envelopes and RMS values \
-                         carry no mesh dynamics until there is one (reported again after the next loss)",
-                    number(t),
-                    number(op.input_speed),
-                    number(input_torque)
-                ));
-            }
+        if let Some(w) = refresh_envelope(run, input_torque, load_torque, t) {
+            warning = Some(w);
+        }
+        if let Some(w) = run.start_warning.take() {
+            warning = Some(w);
         }
         if averaged {
             // The steady state's swings towards zero: a mean force closer to zero than that
@@ -673,6 +688,44 @@ impl Model for Slave {
     fn layout(&self) -> u64 {
         layout_of::<Snapshot>()
     }
+}
+
+/// The averaged model's steady-state envelope at the present speed and the torques (refreshed
+/// by its rule, `EnvelopeCache::refresh`); the warning to give where there is none. A resolved
+/// stretch of the averaged model carries the mesh dynamics itself: no envelope then (and none
+/// is looked for where the linear state fails).
+fn refresh_envelope(run: &mut Run, input_torque: f64, load_torque: f64, t: f64) -> Option<String> {
+    let sim = run.stepper.sim();
+    if sim.settings().mesh_model != MeshModel::Averaged || sim.resolving() {
+        return None;
+    }
+    let op = OperatingPoint {
+        input_speed: sim.carrier_speed() * sim.system().ratios.overall,
+        input_torque,
+        load_torque,
+    };
+    let rated_torque = rated_input_torque(sim.gearbox());
+    let rated = Rated {
+        input_speed: rated_input_speed(sim.gearbox()),
+        input_torque: rated_torque,
+        load_torque: sim.system().ratios.overall * rated_torque,
+    };
+    let failed = run
+        .envelope
+        .refresh(sim.gearbox(), sim.config(), &op, sim.time(), rated);
+    if run.envelope.current().is_some() {
+        run.envelope_missing_reported = false;
+    }
+    let e = failed.filter(|_| !run.envelope_missing_reported)?;
+    run.envelope_missing_reported = true;
+    Some(format!(
+        "mesh_model = 1 (averaged): no harmonic-balance steady state at t = {} s (input \
+         speed {} rad/s, input torque {} N·m: {e}); the mesh-force envelopes and RMS values \
+         carry no mesh dynamics until there is one (reported again after the next loss)",
+        number(t),
+        number(op.input_speed),
+        number(input_torque)
+    ))
 }
 
 /// The stage whose per-mesh backlash list `path` is, if it is one.

@@ -46,10 +46,15 @@ impl Slave {
     /// The first output that is NaN, infinite or outside its declared range, if any (an
     /// output's range is what the FMU promises the variable it feeds).
     pub(super) fn output_outside_range(&self) -> Option<RangeError> {
+        // A flat pass over the bounds; the variable's own check words the error.
         self.slots
-            .outputs
+            .checked_outputs
             .iter()
-            .find_map(|(i, _)| self.desc.table.variables[*i].check(self.values[*i]).err())
+            .find(|&&(i, lo, hi)| {
+                let v = self.values[i];
+                !(v.is_finite() && v >= lo && v <= hi)
+            })
+            .and_then(|&(i, _, _)| self.desc.table.variables[i].check(self.values[i]).err())
     }
 
     /// Fills every output from the simulator (or from the last good step).
@@ -65,33 +70,8 @@ impl Slave {
         };
         let input_torque = self.values[self.slots.input_torque];
         let o = outputs(sys, &view, input_torque);
-        // The film of each planet bearing at its instantaneous force, once per refresh (two kinds
-        // of output read it); bearings of a stage at the same speed and force (the averaged
-        // model's axisymmetric motion) share one solution.
-        let mut solved: Vec<((usize, u64, u64), Option<crate::model::film::FilmData>)> = Vec::new();
-        let films: Vec<Option<crate::model::film::FilmData>> = (0..sys.planet_bearings.len())
-            .map(|b| {
-                let [fr, ft] = bearing_force(sys, &view, b);
-                let force = fr.hypot(ft);
-                let pb = &sys.planet_bearings[b];
-                let key = (
-                    pb.stage.index(),
-                    pb.relative_speed.to_bits(),
-                    force.to_bits(),
-                );
-                if let Some((_, film)) = solved.iter().find(|(k, _)| *k == key) {
-                    return *film;
-                }
-                let film = crate::model::film::instantaneous_film(
-                    run.stepper.sim().gearbox(),
-                    sys,
-                    b,
-                    force,
-                )
-                .map(|(_, f)| f);
-                solved.push((key, film));
-                film
-            })
+        let bearing_forces: Vec<[f64; 2]> = (0..sys.planet_bearings.len())
+            .map(|b| bearing_force(sys, &view, b))
             .collect();
         let contact = if from_last_good {
             run.stepper.last_good.contact.clone()
@@ -151,8 +131,8 @@ impl Slave {
                 OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
                 OutputId::MeshForce(j) => view.forces[j],
                 OutputId::Dte(j) => sys.transmission_error(j, view.deflections[j]),
-                OutputId::BearingRadial(b) => bearing_force(sys, &view, b)[0],
-                OutputId::BearingTangential(b) => bearing_force(sys, &view, b)[1],
+                OutputId::BearingRadial(b) => bearing_forces[b][0],
+                OutputId::BearingTangential(b) => bearing_forces[b][1],
                 OutputId::MeshForceRms(j) => self.stats.rms(j),
                 OutputId::MeshForceMax(j) => run.stepper.record.force_max[j],
                 OutputId::MeshForceMin(j) => run.stepper.record.force_min[j],
@@ -161,25 +141,98 @@ impl Slave {
                 OutputId::PowerLoss(k) => powers.loss_stages[k],
                 OutputId::PowerLossTotal => powers.loss_total,
                 OutputId::Efficiency => powers.efficiency(),
-                OutputId::BearingMinFilm(b) => films[b].map_or(0.0, |f| f.min_film_thickness),
-                // + 0.0: an empty sum is −0.0.
+                // Computed when read (`film_values`).
+                OutputId::BearingMinFilm(_) | OutputId::BearingFrictionPowerTotal => {
+                    continue;
+                }
+            };
+        }
+        self.films_due = Some(from_last_good);
+        self.outputs_fresh = true;
+    }
+
+    /// Whether the variable at `slot` is a film output (computed when read).
+    pub(super) fn is_film_slot(&self, slot: usize) -> bool {
+        self.slots.film_outputs[slot]
+    }
+
+    /// Writes the film outputs that are due (`films_due`).
+    pub(super) fn fill_film_outputs(&mut self) {
+        if let Some(from_last_good) = self.films_due.take() {
+            for (i, value) in self.film_values(from_last_good) {
+                self.values[i] = value;
+            }
+        }
+    }
+
+    /// The film outputs (slot, value) of the simulator's state or the last good step: the film
+    /// of each planet bearing at its instantaneous force, and the friction power of all with
+    /// the carrier bearing's. They are finite and non-negative for every finite state (c(1 − ε)
+    /// with ε capped, the friction of a film), so the step's range check of the forces they
+    /// come from covers them.
+    pub(super) fn film_values(&self, from_last_good: bool) -> Vec<(usize, f64)> {
+        let Some(run) = self.run.as_ref() else {
+            return Vec::new();
+        };
+        let sys = run.stepper.sim().system();
+        let view = if from_last_good {
+            View::of_last_good(&run.stepper.last_good)
+        } else {
+            View::of(run.stepper.sim())
+        };
+        // Bearings of a stage at the same speed and force (the averaged model's axisymmetric
+        // motion) share one solution.
+        let mut solved: Vec<((usize, u64, u64), Option<crate::model::film::FilmData>)> = Vec::new();
+        let films: Vec<Option<crate::model::film::FilmData>> = (0..sys.planet_bearings.len())
+            .map(|b| {
+                let [fr, ft] = bearing_force(sys, &view, b);
+                let force = fr.hypot(ft);
+                let pb = &sys.planet_bearings[b];
+                let key = (
+                    pb.stage.index(),
+                    pb.relative_speed.to_bits(),
+                    force.to_bits(),
+                );
+                if let Some((_, film)) = solved.iter().find(|(k, _)| *k == key) {
+                    return *film;
+                }
+                let film = crate::model::film::instantaneous_film(
+                    run.stepper.sim().gearbox(),
+                    sys,
+                    b,
+                    force,
+                )
+                .map(|(_, f)| f);
+                solved.push((key, film));
+                film
+            })
+            .collect();
+        self.slots
+            .outputs
+            .iter()
+            .filter_map(|&(i, id)| match id {
+                OutputId::BearingMinFilm(b) => {
+                    Some((i, films[b].map_or(0.0, |f| f.min_film_thickness)))
+                }
                 OutputId::BearingFrictionPowerTotal => {
                     let carrier = crate::model::film::carrier_film(
                         run.stepper.sim().gearbox(),
                         sys,
                         crate::model::film::carrier_force(sys, view.d, view.v),
                     );
-                    films
+                    // + 0.0: an empty sum is −0.0.
+                    let total = films
                         .iter()
                         .flatten()
                         .chain(carrier.as_ref().map(|c| &c.film))
                         .map(|f| f.friction_power)
                         .sum::<f64>()
-                        + 0.0
+                        + 0.0;
+                    Some((i, total))
                 }
-            };
-        }
-        self.outputs_fresh = true;
+                _ => None,
+            })
+            .collect()
     }
 }
 

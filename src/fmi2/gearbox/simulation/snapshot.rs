@@ -36,6 +36,8 @@ pub struct EnvelopeRecord {
     pub speed_tolerance: f64,
     pub at_base: Option<Vec<[f64; 3]>>,
     pub anchor: Option<[f64; 2]>,
+    /// The warning of the envelope solved at the start, before the first step reports it.
+    pub start_warning: Option<String>,
 }
 
 fn mesh_rows(meshes: &[MeshEnvelope]) -> Vec<[f64; 3]> {
@@ -69,8 +71,16 @@ fn triple(p: &OperatingPoint) -> [f64; 3] {
 
 impl Slave {
     pub fn snapshot(&self) -> Snapshot {
+        // The film outputs that are due are written into the state as computed values (a
+        // restored state then reads what the uninterrupted run would).
+        let mut values = self.values.clone();
+        if let Some(from_last_good) = self.films_due {
+            for (i, value) in self.film_values(from_last_good) {
+                values[i] = value;
+            }
+        }
         Snapshot {
-            values: self.values.clone(),
+            values,
             outputs_fresh: self.outputs_fresh,
             run: match &self.run {
                 Some(r) if !self.provisional => Some((
@@ -99,6 +109,7 @@ impl Slave {
                         speed_tolerance: rule.speed_tolerance,
                         at_base: rule.at_base.as_deref().map(mesh_rows),
                         anchor: rule.anchor.map(|(speed, time)| [speed, time]),
+                        start_warning: r.start_warning.clone(),
                     })
                 }),
         }
@@ -241,12 +252,14 @@ impl Slave {
                     };
                     run.envelope.restore(point(&record.base), envelope, rule);
                     run.envelope_missing_reported = record.reported;
+                    run.start_warning = record.start_warning.clone();
                 }
                 Some(run)
             }
         };
         self.values = s.values.clone();
         self.outputs_fresh = s.outputs_fresh;
+        self.films_due = None;
         self.run = run;
         self.provisional = false;
         self.stats = s.stats.clone();
