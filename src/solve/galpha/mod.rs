@@ -153,6 +153,9 @@ pub struct GeneralizedAlpha {
     deflections: Vec<f64>,
     /// Contact meshes: their states, the entries into contact so far and the step's work.
     contact: contact::Contacts,
+    /// Counts the changes of d and v from outside (`set_state`, `motion_mut`, `restore`) and
+    /// the steps: a caller that last wrote them itself knows them unchanged while it stays.
+    motion_version: u64,
 }
 
 /// S̄⁻¹ and Z = S̄⁻¹W for one step size, row-major: the hot products are dot products along
@@ -225,7 +228,13 @@ impl GeneralizedAlpha {
             f: DVector::zeros(n),
             forces: vec![0.0; m],
             deflections: vec![0.0; m],
+            motion_version: 0,
         }
+    }
+
+    /// See the field: unchanged while nothing but the caller's own writes touched d and v.
+    pub fn motion_version(&self) -> u64 {
+        self.motion_version
     }
 
     /// Chooses the capacitance solver (the default is `Auto`).
@@ -296,6 +305,7 @@ impl GeneralizedAlpha {
     /// Sets displacement and velocity at driving angle Φ and speed Ω; the acceleration follows
     /// from the equation of motion.
     pub fn set_state(&mut self, d: &DVector<f64>, v: &DVector<f64>, phi: f64, omega: f64) {
+        self.motion_version += 1;
         self.d.copy_from(d);
         self.v.copy_from(v);
         self.reinitialize(phi, omega);
@@ -306,6 +316,7 @@ impl GeneralizedAlpha {
     /// are left as they were: only `step` reads them, and a caller that mixes both calls
     /// `set_state` instead.
     pub fn motion_mut(&mut self) -> (&mut DVector<f64>, &mut DVector<f64>) {
+        self.motion_version += 1;
         (&mut self.d, &mut self.v)
     }
 
@@ -318,6 +329,7 @@ impl GeneralizedAlpha {
 
     /// Restores a full state saved from `displacement`, `velocity`, `acceleration`, `history`.
     pub fn restore(&mut self, d: &[f64], v: &[f64], a: &[f64], f: &[f64], phi: f64, omega: f64) {
+        self.motion_version += 1;
         self.d.copy_from_slice(d);
         self.v.copy_from_slice(v);
         self.a.copy_from_slice(a);
@@ -469,6 +481,7 @@ impl GeneralizedAlpha {
     /// `limit` is the largest admissible mesh deflection [m]. Contact meshes change state inside
     /// the step where they must: the step is split there (`contact`).
     pub fn step(&mut self, h: f64, phi1: f64, omega1: f64, limit: f64) -> Result<(), Divergence> {
+        self.motion_version += 1;
         if self.contact.enabled() {
             self.save_start();
             self.advance(h, phi1, omega1, false);
@@ -736,8 +749,9 @@ fn mat_vec_sub(a: &[f64], x: &[f64], out: &mut [f64]) {
 
 /// out_j = w_jᵀ x.
 fn project(meshes: &[MeshTerm], x: &DVector<f64>, out: &mut DVector<f64>) {
-    for (j, mesh) in meshes.iter().enumerate() {
-        out[j] = mesh.w.iter().map(|&(i, v)| v * x[i]).sum();
+    let x = x.as_slice();
+    for (o, mesh) in out.as_mut_slice().iter_mut().zip(meshes) {
+        *o = mesh.w.iter().map(|&(i, v)| v * x[i]).sum();
     }
 }
 

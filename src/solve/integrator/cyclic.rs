@@ -184,17 +184,28 @@ impl Axisymmetric {
         (mass, damping, stiffness)
     }
 
-    /// ξ = Vᵀ x.
+    /// ξ = Vᵀ x. (On slices: nalgebra's element access checks bounds at every entry, and this
+    /// and `lift` run twice per averaged step.)
     pub(super) fn project(&self, x: &DVector<f64>, xi: &mut DVector<f64>) {
-        for ((col, w), out) in self.columns.iter().zip(&self.weights).zip(xi.iter_mut()) {
+        let x = x.as_slice();
+        for ((col, w), out) in self
+            .columns
+            .iter()
+            .zip(&self.weights)
+            .zip(xi.as_mut_slice())
+        {
             *out = w * col.iter().map(|&i| x[i]).sum::<f64>();
         }
     }
 
     /// x = V ξ (zero outside the subspace).
     pub(super) fn lift(&self, xi: &DVector<f64>, x: &mut DVector<f64>) {
-        for (out, place) in x.iter_mut().zip(&self.placement) {
-            *out = place.map_or(0.0, |(c, w)| w * xi[c]);
+        let xi = xi.as_slice();
+        for (out, place) in x.as_mut_slice().iter_mut().zip(&self.placement) {
+            *out = match *place {
+                Some((c, w)) => w * xi[c],
+                None => 0.0,
+            };
         }
     }
 
@@ -211,11 +222,12 @@ impl Axisymmetric {
     ) -> bool {
         // After a subspace step the state is a lift, exactly: nothing to measure.
         let exact = |x: &DVector<f64>| {
+            let x = x.as_slice();
             self.translations.iter().all(|&i| x[i] == 0.0)
-                && self
-                    .columns
-                    .iter()
-                    .all(|col| col[1..].iter().all(|&i| x[i] == x[col[0]]))
+                && self.columns.iter().all(|col| {
+                    let first = x[col[0]];
+                    col[1..].iter().all(|&i| x[i] == first)
+                })
         };
         if exact(d) && exact(v) {
             return true;

@@ -111,8 +111,9 @@ impl Propagator {
     }
 
     /// The end-of-step response of y = [Y d; Y v/ω0] to the fed-back inputs, the last q of the
-    /// k (row-major 2q × q: Y Γ1_γ over both halves of z): what `advance_with_feedback` needs
-    /// of the rows Y of the feedback's coordinates.
+    /// k (G = Y Γ1_γ over both halves of z, 2q × q, stored by columns: for each input c the
+    /// displacement half's q entries, then the velocity half's): what `advance_with_feedback`
+    /// needs of the rows Y of the feedback's coordinates.
     pub(super) fn feedback_gain(&mut self, y: &[DVector<f64>]) -> Vec<f64> {
         let n = y.first().map_or(0, |r| r.len());
         let q = y.len();
@@ -127,7 +128,7 @@ impl Propagator {
             for (r, row) in y.iter().enumerate() {
                 for c in 0..q {
                     let col = 2 * n + 2 * k - q + c;
-                    gain[(half * q + r) * q + c] = (0..n)
+                    gain[c * 2 * q + half * q + r] = (0..n)
                         .map(|i| row[i] * self.rows[(half * n + i) * width + col])
                         .sum();
                 }
@@ -163,9 +164,9 @@ impl Propagator {
             let mut out = [0.0; 2 * MAX_FEEDBACK];
             for (r, row) in y.iter().enumerate() {
                 let (mut a, mut b) = (0.0, 0.0);
-                for i in 0..n {
-                    a += row[i] * x[i];
-                    b += row[i] * rate[i];
+                for ((w, xi), ri) in row.as_slice()[..n].iter().zip(&x[..n]).zip(&rate[..n]) {
+                    a += w * xi;
+                    b += w * ri;
                 }
                 out[r] = a;
                 out[q + r] = b * scale;
@@ -200,15 +201,20 @@ impl Propagator {
         let lambda1 = lambda[1];
         let mut rhs = force(lambda1, &free, self.omega0);
         let mut system = [[0.0; MAX_FEEDBACK]; MAX_FEEDBACK];
-        for r in 0..q {
-            let row = &lambda1[r * 2 * q..(r + 1) * 2 * q];
-            for c in 0..q {
+        let omega0 = self.omega0;
+        for (r, (out, row)) in system
+            .iter_mut()
+            .zip(lambda1.chunks_exact(2 * q))
+            .enumerate()
+        {
+            let (row_k, row_c) = row.split_at(q);
+            for (c, (x, column)) in out.iter_mut().zip(gain.chunks_exact(2 * q)).enumerate() {
+                let (g_d, g_v) = column.split_at(q);
                 let mut sum = if r == c { 1.0 } else { 0.0 };
-                for j in 0..q {
-                    sum +=
-                        row[j] * gain[j * q + c] + row[q + j] * self.omega0 * gain[(q + j) * q + c];
+                for ((a, b), (gd, gv)) in row_k.iter().zip(row_c).zip(g_d.iter().zip(g_v)) {
+                    sum += a * gd + b * omega0 * gv;
                 }
-                system[r][c] = sum;
+                *x = sum;
             }
         }
         let gamma1 = solve_small(&mut system, &mut rhs, q);

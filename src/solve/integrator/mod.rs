@@ -1265,11 +1265,13 @@ impl Simulator {
             reduced.gain = propagator.feedback_gain(reduced.coupling.inputs());
             reduced.propagator = Some(propagator);
         }
-        let outside = !reduced.basis.outside_negligible(
-            self.core.displacement(),
-            self.core.velocity(),
-            reduced.time_scale,
-        );
+        // Unchanged since this step's own lift at the end of the last one: a lift, exactly.
+        let outside = reduced.lifted_at != Some(self.core.motion_version())
+            && !reduced.basis.outside_negligible(
+                self.core.displacement(),
+                self.core.velocity(),
+                reduced.time_scale,
+            );
         if outside {
             let n = model.mass.len();
             let c = reduced.complement.get_or_insert_with(|| Complement {
@@ -1331,6 +1333,7 @@ impl Simulator {
             *v += &c.v;
             self.complement_steps += 1;
         }
+        reduced.lifted_at = (!outside).then(|| self.core.motion_version());
         self.set_films(&end);
         self.axisymmetric_steps += 1;
         true
@@ -1428,6 +1431,8 @@ struct Reduced {
     feedback: [Vec<f64>; 2],
     /// `Propagator::feedback_gain` of the propagator.
     gain: Vec<f64>,
+    /// The core's `motion_version` right after this step lifted the reduced state into it.
+    lifted_at: Option<u64>,
     xi: DVector<f64>,
     xi_rate: DVector<f64>,
 }
@@ -1484,6 +1489,7 @@ impl Reduced {
             films: [(key, reference_films); 2],
             feedback: [Vec::new(), Vec::new()],
             gain: Vec::new(),
+            lifted_at: None,
             xi: DVector::zeros(r),
             xi_rate: DVector::zeros(r),
         })
