@@ -40,6 +40,8 @@ struct Run {
     time_offset: f64,
     /// Stage index (0 differential, 1 encased) of every mesh.
     mesh_stage: Vec<usize>,
+    /// The meshes of every group of `metrics::GROUPS` (stage and kind), in mesh order.
+    groups: [Vec<usize>; 4],
     /// Static transverse mesh force per unit input torque, per stage [N/(N·m)].
     static_force_per_torque: [f64; 2],
     /// The simulator and the communication step's buffers (the last good internal step, the
@@ -409,6 +411,7 @@ impl Slave {
             ));
         }
         let mesh_stage = sys.meshes.iter().map(|m| m.stage.index()).collect();
+        let groups = GROUPS.map(|(stage, kind)| sys.mesh_group(stage, kind));
         let (fs1, fs2) =
             kinematics::static_mesh_forces(&gearbox, &sys.geometry[0], &sys.geometry[1], 1.0);
         let angle_origin = shaft_angles(sim.system(), &View::of(&sim));
@@ -416,6 +419,7 @@ impl Slave {
         Ok(Run {
             time_offset,
             mesh_stage,
+            groups,
             static_force_per_torque: [fs1, fs2],
             stepper,
             angle_origin,

@@ -2,7 +2,7 @@
 //! divergence) into the value vector.
 
 use super::*;
-use statistics::deviation;
+use statistics::{deviation, load_sharing};
 
 /// A borrowed integrator state the outputs are computed from.
 pub(super) struct View<'a> {
@@ -124,11 +124,13 @@ impl Slave {
                     let _ = k;
                     0.0
                 }
-                OutputId::LoadSharing(k) => sys.load_sharing(view.forces, StageId::ALL[k]),
-                OutputId::LoadSharingFactor(k) => {
-                    self.stats.load_sharing_factor(sys, StageId::ALL[k])
+                OutputId::LoadSharing(k) => {
+                    load_sharing(&run.groups, StageId::ALL[k], |j| view.forces[j])
                 }
-                OutputId::DynamicDeviation(g) => deviation(&self.stats, sys, g),
+                OutputId::LoadSharingFactor(k) => {
+                    self.stats.load_sharing_factor(&run.groups, StageId::ALL[k])
+                }
+                OutputId::DynamicDeviation(g) => deviation(&self.stats, &run.groups, g),
                 OutputId::MeshForce(j) => view.forces[j],
                 OutputId::Dte(j) => sys.transmission_error(j, view.deflections[j]),
                 OutputId::BearingRadial(b) => bearing_forces[b][0],

@@ -87,11 +87,10 @@ impl Statistics {
 
     /// The running load-sharing factor K_γ of a stage (ISO 6336-1 / AGMA 6123): the largest
     /// time-mean mesh force of the stage over the mean of all, over the loaded samples (input
-    /// torque at least 1e-3 of the rated); 0 before any.
-    pub(super) fn load_sharing_factor(&self, sys: &System, stage: StageId) -> f64 {
+    /// torque at least 1e-3 of the rated); 0 before any. `groups` as `Run::groups`.
+    pub(super) fn load_sharing_factor(&self, groups: &[Vec<usize>; 4], stage: StageId) -> f64 {
         if self.deviation_weight > 0.0 {
-            let means: Vec<f64> = self.sum.iter().map(|m| m / self.deviation_weight).collect();
-            sys.load_sharing(&means, stage)
+            load_sharing(groups, stage, |j| self.sum[j] / self.deviation_weight)
         } else {
             0.0
         }
@@ -107,13 +106,38 @@ impl Statistics {
 }
 
 /// rms dynamic deviation of mesh group g (metrics.rs definition), 0 without samples:
-/// sqrt(Σ_j Σ w ((F_j − F_s)/F_s)² / (n Σ w)) over the n meshes of the group.
-pub(super) fn deviation(s: &Statistics, sys: &System, g: usize) -> f64 {
-    let (stage, kind) = GROUPS[g];
+/// sqrt(Σ_j Σ w ((F_j − F_s)/F_s)² / (n Σ w)) over the n meshes of the group (`Run::groups`).
+pub(super) fn deviation(s: &Statistics, groups: &[Vec<usize>; 4], g: usize) -> f64 {
     if s.deviation_weight <= 0.0 {
         return 0.0;
     }
-    let group = sys.mesh_group(stage, kind);
+    let group = &groups[g];
     let sum: f64 = group.iter().map(|&j| s.deviation_sq[j]).sum();
     (sum / (group.len() as f64 * s.deviation_weight)).sqrt()
+}
+
+/// `System::load_sharing` of a stage over the precomputed groups (the same sums in the same
+/// order): the larger over its external and internal meshes of max |F| / |mean F|, 0 where a
+/// mean is zero or not finite. `force(j)` is mesh j's force.
+pub(super) fn load_sharing(
+    groups: &[Vec<usize>; 4],
+    stage: StageId,
+    force: impl Fn(usize) -> f64,
+) -> f64 {
+    let mut worst = 0.0_f64;
+    for (g, _) in GROUPS.iter().enumerate().filter(|(_, (s, _))| *s == stage) {
+        let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
+        for &j in &groups[g] {
+            let f = force(j);
+            sum += f;
+            max = max.max(f.abs());
+            n += 1.0;
+        }
+        let mean = sum / n;
+        if !(mean != 0.0 && mean.is_finite()) {
+            return 0.0;
+        }
+        worst = worst.max(max / mean.abs());
+    }
+    worst
 }
