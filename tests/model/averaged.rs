@@ -229,9 +229,9 @@ mod resolved {
     /// impacts are chaotic: the same integrator from states that differ by round-off strikes at
     /// other instants after about 0.1 s, so there only the shaft line's time scale is compared —
     /// the speed to 2e-3, the output torque over 50 ms windows to 1 % of its peak, the mean
-    /// mesh forces to 0.5 % (measured: 6.8e-4, 0.26 %, 0.12 %; with the losses 1.1e-3, 0.49 %,
-    /// 0.40 %); its 1 ms means are printed (7.8 % and 8.9 %). The springs' reversal both models
-    /// run identically.
+    /// mesh forces to 0.5 % (measured: 8.7e-4, 0.47 %, 0.20 %; with the losses 3.9e-4, 0.14 %,
+    /// 0.15 %; any change of round-off reshuffles the impacts and these figures); its 1 ms
+    /// means are printed (8.5 % and 3.2 %). The springs' reversal both models run identically.
     #[test]
     fn averaged_agrees_with_resolved_in_the_loop() {
         let gb = Gearbox::reference();

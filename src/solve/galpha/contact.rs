@@ -16,8 +16,9 @@
 //! by linear interpolation of its switching function (F, or min(k0 δ, F) for an entry) between
 //! the ends of the trial, the step is retaken to that instant with the old states, the states
 //! change there, the acceleration is made consistent (a restart of the generalized-α
-//! recursion), and the rest of the step is a new trial. The pieces use a scratch
-//! factorization, so the regular step size keeps its own.
+//! recursion), and the rest of the step is a new trial. The split instants are rounded to a
+//! grid of `SPLIT_GRID` per step, so that the pieces' factorizations are made once per length
+//! and kept; the regular step size keeps its own.
 
 use super::*;
 
@@ -35,8 +36,14 @@ pub enum Contact {
 /// Most contact changes one step is split at; beyond, the rest of the step takes the states
 /// its end asks for (a chattering contact).
 const MAX_EVENTS: usize = 32;
-/// A change within this fraction of the step from the start of a piece is taken at its start.
-const MIN_PIECE: f64 = 1e-6;
+/// The instants a step is split at lie on a grid of this many intervals per step (the
+/// interpolated instant rounded to the nearest): the pieces are then whole multiples of
+/// h/SPLIT_GRID, each factorized once per step size instead of once per split (an n × n
+/// inverse: a rattling crash stop splits thousands of steps). The rounding moves a contact
+/// change by at most h/(2·SPLIT_GRID), 0.06 µs at the 3.9 µs step of the reference gearbox: at
+/// a relative flank speed of 0.1 m/s, 6 nm of penetration, against the 10–100 µm deflections
+/// of a loaded mesh.
+pub(super) const SPLIT_GRID: usize = 32;
 
 /// The start of a piece of a step: the motion and the switching functions there.
 struct Start {
@@ -363,7 +370,13 @@ impl GeneralizedAlpha {
 
     /// The generalized-α step with some mesh off its loaded flank: every loaded column in the
     /// Woodbury update, and the other flanks of the meshes on them.
-    pub(super) fn advance_in_contact(&mut self, h: f64, phi1: f64, omega1: f64, scratch: bool) {
+    pub(super) fn advance_in_contact(
+        &mut self,
+        h: f64,
+        phi1: f64,
+        omega1: f64,
+        piece: Option<usize>,
+    ) {
         let Alpha {
             af, gamma, beta, ..
         } = self.alpha;
@@ -414,11 +427,7 @@ impl GeneralizedAlpha {
         }
         expand_add(&model.meshes, &b.gj, &mut b.b);
         weigh(&mut b.b, &self.f, &self.a, &model.mass, self.alpha);
-        let fac = if scratch {
-            &self.scratch
-        } else {
-            &self.primary
-        };
+        let fac = factorization_of(&self.primary, &self.pieces, piece);
         mat_vec(&fac.s_inv, b.b.as_slice(), b.y.as_mut_slice());
         // The active columns: every loaded flank, and the other flanks in contact (m + j).
         let mut active = std::mem::take(&mut c.active);
@@ -540,14 +549,23 @@ impl GeneralizedAlpha {
                 return;
             }
             let piece = 1.0 - elapsed;
-            let at = elapsed + theta * piece;
+            // On the grid of split instants (`SPLIT_GRID`), not before the piece's start.
+            let grid = SPLIT_GRID as f64;
+            let start = (elapsed * grid).round() as usize;
+            let end = ((elapsed + theta * piece) * grid).round() as usize;
+            let end = end.clamp(start, SPLIT_GRID);
+            let at = end as f64 / grid;
             let (phi, omega) = (lerp(phi0, phi1, at), lerp(omega0, omega1, at));
             self.restore_start();
             let c = &self.contact;
             self.model.force.copy_from(&c.force_start);
             self.model.force.axpy(at, &c.force_end, 1.0 - at);
-            if theta * piece > MIN_PIECE {
-                self.advance(theta * piece * h, phi, omega, true);
+            if end > start && end - start < SPLIT_GRID {
+                let k = end - start;
+                self.advance(k as f64 * h / grid, phi, omega, Some(k));
+            } else if end > start {
+                // The whole step: the trial itself, retaken with the regular factorization.
+                self.advance(h, phi, omega, None);
             } else {
                 self.update_forces(phi, omega);
             }
@@ -572,12 +590,13 @@ impl GeneralizedAlpha {
             self.reinitialize(phi, omega);
             elapsed = at;
             self.model.force.copy_from(&self.contact.force_end);
-            if 1.0 - elapsed <= MIN_PIECE {
+            if end == SPLIT_GRID {
                 self.reinitialize(phi1, omega1);
                 return;
             }
             self.save_start();
-            self.advance((1.0 - elapsed) * h, phi1, omega1, true);
+            let rest = SPLIT_GRID - end;
+            self.advance(rest as f64 * h / grid, phi1, omega1, Some(rest));
             if !self.contact.changes_pending(&self.model, &self.deflections) {
                 return;
             }

@@ -131,10 +131,12 @@ pub struct GeneralizedAlpha {
     /// (sin, cos) of 2πγ_j and of φ0_j per mesh.
     phase_rotation: Vec<(f64, f64)>,
     error_rotation: Vec<(f64, f64)>,
-    /// The factorization of the regular step size, and one for the pieces of a step that a
-    /// contact change splits.
+    /// The factorization of the regular step size, and those of the pieces a contact change
+    /// splits a step into: the split instants lie on a grid of `contact::SPLIT_GRID` per step,
+    /// so the pieces are whole multiples of h / SPLIT_GRID and each length is factorized once
+    /// (index k − 1 for k/SPLIT_GRID of the step).
     primary: Factorization,
-    scratch: Factorization,
+    pieces: Vec<Option<Factorization>>,
     capacitance: CapacitanceSolver,
     /// No mesh has a stiffness fluctuation or a transmission error (the averaged model): the
     /// mesh terms are zero at every angle.
@@ -216,7 +218,7 @@ impl GeneralizedAlpha {
             model,
             alpha: Alpha::new(rho_inf),
             primary: Factorization::empty(),
-            scratch: Factorization::empty(),
+            pieces: Vec::new(),
             capacitance: CapacitanceSolver::Auto,
             constant_meshes,
             excited: true,
@@ -388,10 +390,9 @@ impl GeneralizedAlpha {
         }
     }
 
-    /// Inverts the constant part of the effective matrix for step h into the primary or the
-    /// scratch factorization (a split step's pieces each need their own: flat row-major arrays
-    /// and the meshes' sparse gradients, no dense matrix products).
-    fn factorize(&mut self, h: f64, scratch: bool) {
+    /// Inverts the constant part of the effective matrix for step h (flat row-major arrays and
+    /// the meshes' sparse gradients, no dense matrix products).
+    fn factorization(&self, h: f64) -> Factorization {
         let al = self.alpha;
         let model = &self.model;
         let n = model.mass.len();
@@ -458,11 +459,7 @@ impl GeneralizedAlpha {
             }
             (z_other, all)
         });
-        let fac = if scratch {
-            &mut self.scratch
-        } else {
-            &mut self.primary
-        };
+        let mut fac = Factorization::empty();
         fac.g_norm = g_rows
             .chunks_exact(m.max(1))
             .map(|row| row.iter().map(|x| x.abs()).sum::<f64>())
@@ -475,6 +472,7 @@ impl GeneralizedAlpha {
             fac.g_all = all;
         }
         fac.h = h;
+        fac
     }
 
     /// One step of size h to the driving angle Φ1 and speed Ω1 at the end of the step.
@@ -484,12 +482,12 @@ impl GeneralizedAlpha {
         self.motion_version += 1;
         if self.contact.enabled() {
             self.save_start();
-            self.advance(h, phi1, omega1, false);
+            self.advance(h, phi1, omega1, None);
             if self.contact.changes_pending(&self.model, &self.deflections) {
                 self.resolve_contact_changes(h, phi1, omega1);
             }
         } else {
-            self.advance(h, phi1, omega1, false);
+            self.advance(h, phi1, omega1, None);
         }
         self.contact.anchor(phi1, omega1, &self.model.force);
         // Written so that a NaN deflection fails (f64::max would drop it).
@@ -501,27 +499,31 @@ impl GeneralizedAlpha {
     }
 
     /// The generalized-α step with the present contact states, from the factorization of this
-    /// step size (the primary one, or the scratch one for the pieces of a split step).
-    fn advance(&mut self, h: f64, phi1: f64, omega1: f64, scratch: bool) {
-        let current = if scratch {
-            self.scratch.h
-        } else {
-            self.primary.h
-        };
-        if current != h {
-            self.factorize(h, scratch);
+    /// step size: the primary one, or for `piece` = Some(k) the one of the pieces k/SPLIT_GRID
+    /// of the primary step a split step is made of.
+    fn advance(&mut self, h: f64, phi1: f64, omega1: f64, piece: Option<usize>) {
+        match piece {
+            None if self.primary.h != h => self.primary = self.factorization(h),
+            None => {}
+            Some(k) => {
+                if self.pieces.len() != contact::SPLIT_GRID {
+                    self.pieces = (0..contact::SPLIT_GRID).map(|_| None).collect();
+                }
+                // Chunk ends differ from the regular step by round-off (≈ 1e-15 s): a piece
+                // factorized within 1e-9 of its length is that piece's.
+                let fits = |f: &Factorization| (f.h - h).abs() <= 1e-9 * h;
+                if !self.pieces[k - 1].as_ref().is_some_and(fits) {
+                    self.pieces[k - 1] = Some(self.factorization(h));
+                }
+            }
         }
         if !self.contact.all_loaded() {
-            self.advance_in_contact(h, phi1, omega1, scratch);
+            self.advance_in_contact(h, phi1, omega1, piece);
             return;
         }
         let Alpha { af, beta, .. } = self.alpha;
         self.mesh_terms(phi1, omega1);
-        let fac = if scratch {
-            &self.scratch
-        } else {
-            &self.primary
-        };
+        let fac = factorization_of(&self.primary, &self.pieces, piece);
         let model = &self.model;
         let b = &mut self.buf;
         // b = (1−αf)[F − C ṽ − K̄ d̃ + Σ w_j g_j] − αf f − αm M a, g_j holding the mesh terms.
@@ -626,6 +628,18 @@ impl GeneralizedAlpha {
             b.err[j] = mesh.error_amplitude * (s1 * ce0 + c1 * se0);
             b.err_rate[j] = mesh.error_amplitude * rate * (c1 * ce0 - s1 * se0);
         }
+    }
+}
+
+/// The primary factorization, or that of piece k (set up by `GeneralizedAlpha::advance`).
+fn factorization_of<'a>(
+    primary: &'a Factorization,
+    pieces: &'a [Option<Factorization>],
+    piece: Option<usize>,
+) -> &'a Factorization {
+    match piece {
+        None => primary,
+        Some(k) => pieces[k - 1].as_ref().expect("factorized by advance"),
     }
 }
 
