@@ -472,18 +472,18 @@ impl GeneralizedAlpha {
             }
         }
         solve_pivoted(&mut cap, &mut rhs, size);
-        let n = b.y.len();
-        for i in 0..n {
+        for ((y, z), z_other) in
+            b.y.as_mut_slice()
+                .iter_mut()
+                .zip(fac.z.chunks_exact(m))
+                .zip(fac.z_other.chunks_exact(m))
+        {
             let mut s = 0.0;
-            for (k, &col) in active.iter().enumerate() {
-                let z = if col < m {
-                    fac.z[i * m + col]
-                } else {
-                    fac.z_other[i * m + col - m]
-                };
-                s += z * rhs[k];
+            for (&col, r) in active.iter().zip(&rhs) {
+                let z = if col < m { z[col] } else { z_other[col - m] };
+                s += z * r;
             }
-            b.y[i] -= s;
+            *y -= s;
         }
         (c.active, c.sigma_active, c.rhs, c.cap) = (active, sigma, rhs, cap);
         self.finish_step(h);
@@ -627,18 +627,30 @@ fn solve_pivoted(a: &mut [f64], x: &mut [f64], k: usize) {
             x.swap(col, pivot);
         }
         let inv = 1.0 / a[col * k + col];
-        for r in col + 1..k {
-            let f = a[r * k + col] * inv;
+        // On row slices (the elimination is a rattling step's largest cost): the same
+        // operations in the same order as by index.
+        let (upper, lower) = a.split_at_mut((col + 1) * k);
+        let pivot_row = &upper[col * k + col..(col + 1) * k];
+        let (x_upper, x_lower) = x.split_at_mut(col + 1);
+        let x_col = x_upper[col];
+        for (row, x_r) in lower.chunks_exact_mut(k).zip(x_lower.iter_mut()) {
+            let f = row[col] * inv;
             if f != 0.0 {
-                for c in col..k {
-                    a[r * k + c] -= f * a[col * k + c];
+                for (v, p) in row[col..].iter_mut().zip(pivot_row) {
+                    *v -= f * p;
                 }
-                x[r] -= f * x[col];
+                *x_r -= f * x_col;
             }
         }
     }
     for r in (0..k).rev() {
-        let s: f64 = x[r] - (r + 1..k).map(|c| a[r * k + c] * x[c]).sum::<f64>();
-        x[r] = s / a[r * k + r];
+        let row = &a[r * k..(r + 1) * k];
+        let s: f64 = x[r]
+            - row[r + 1..]
+                .iter()
+                .zip(&x[r + 1..k])
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
+        x[r] = s / row[r];
     }
 }
