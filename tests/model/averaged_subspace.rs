@@ -304,4 +304,43 @@ mod regression {
             assert_eq!(rest, forces[step..], "restored at coupling step {step}");
         }
     }
+
+    /// With the losses, whose friction and films the subspace step renews at the moment
+    /// (between re-assemblies, `State::losses_renewed`): a run-up at full torque from 60 %
+    /// speed renews them every 0.5 % of speed, and a state saved after a renewal and restored
+    /// into a new simulator continues bit for bit (the restored simulator renews the same loss
+    /// model, not the assembly's).
+    #[test]
+    fn saved_states_continue_bit_for_bit_with_renewed_losses() {
+        let gb = Gearbox::reference();
+        let config = ModelConfig {
+            input_inertia: 20.0,
+            output_inertia: 400.0,
+            losses: true,
+            ..ModelConfig::default()
+        };
+        let start = at_share(&gb, 0.6);
+        let torque = rated(&gb).input_torque;
+        let s = settings(AveragedStep::Axisymmetric);
+        let mut sim = Simulator::new(&gb, &config, s, &start).unwrap();
+        let k = propeller(&gb);
+        let engine = move |_| torque;
+        let mut saved = Vec::new();
+        let mut forces = Vec::new();
+        let total = 200;
+        for step in 0..total {
+            if [30, 90, 150].contains(&step) {
+                let state = sim.state();
+                assert!(state.losses_renewed, "renewed by coupling step {step}");
+                saved.push((step, state));
+            }
+            forces.push(propeller_run(&mut sim, k, engine, 1).remove(0));
+        }
+        assert!(sim.axisymmetric_steps() > 0);
+        for (step, state) in saved {
+            let mut restored = Simulator::from_state(&gb, &config, s, state).unwrap();
+            let rest = propeller_run(&mut restored, k, engine, total - step);
+            assert_eq!(rest, forces[step..], "restored at coupling step {step}");
+        }
+    }
 }

@@ -509,9 +509,9 @@ impl GeneralizedAlpha {
                 if self.pieces.len() != contact::SPLIT_GRID {
                     self.pieces = (0..contact::SPLIT_GRID).map(|_| None).collect();
                 }
-                // Chunk ends differ from the regular step by round-off (≈ 1e-15 s): a piece
-                // factorized within 1e-9 of its length is that piece's.
-                let fits = |f: &Factorization| (f.h - h).abs() <= 1e-9 * h;
+                // Exactly that length (k·h/SPLIT_GRID of the same h has the same bits): a
+                // restored core, which factorizes afresh, then steps on bit for bit.
+                let fits = |f: &Factorization| f.h == h;
                 if !self.pieces[k - 1].as_ref().is_some_and(fits) {
                     self.pieces[k - 1] = Some(self.factorization(h));
                 }

@@ -312,6 +312,9 @@ pub struct State {
     /// last renewed the losses (`reassembly.rs`).
     pub loss_speed: f64,
     pub loss_input_torque: f64,
+    /// Whether the losses were renewed at that point since the assembly (`assemble`'s own
+    /// model and a renewed one at the same point may differ in the last bits).
+    pub losses_renewed: bool,
     /// Undamped natural frequencies used by the step rule [Hz] and the carrier speed they were
     /// computed at (they are refreshed less often than the assembly).
     pub natural_frequencies: Vec<f64>,
@@ -558,6 +561,7 @@ impl Simulator {
             assembled_load_torque: op.load_torque,
             loss_speed: sys.speeds.carrier,
             loss_input_torque: op.input_torque,
+            losses_renewed: false,
             natural_frequencies,
             modal_speed: sys.speeds.carrier,
             steps: 0,

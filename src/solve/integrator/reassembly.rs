@@ -268,6 +268,7 @@ impl Simulator {
         s.assembled_load_torque = load_torque;
         s.loss_speed = omega;
         s.loss_input_torque = input_torque;
+        s.losses_renewed = false;
         s.reassemblies += 1;
         if let Some(f) = frequencies {
             s.natural_frequencies = f;
@@ -322,17 +323,16 @@ impl Simulator {
         if outdated {
             self.state.loss_speed = self.state.carrier_speed;
             self.state.loss_input_torque = td;
+            self.state.losses_renewed = true;
             self.renew_losses_at_state_point();
         }
     }
 
-    /// The loss model at the state's loss point (the assembly's own where they coincide).
+    /// The loss model at the state's loss point, where the losses were renewed since the
+    /// assembly (else the assembly's own).
     pub(super) fn renew_losses_at_state_point(&mut self) {
         let s = &self.state;
-        if !self.config.losses
-            || (s.loss_speed == s.assembled_speed
-                && s.loss_input_torque == s.assembled_input_torque)
-        {
+        if !self.config.losses || !s.losses_renewed {
             return;
         }
         self.sys.losses = Some(crate::model::assembly::loss_model_at(

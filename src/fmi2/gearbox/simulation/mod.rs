@@ -276,7 +276,7 @@ impl Slave {
         {
             self.ensure_outputs()?;
             if self.films_due.is_some() && vrs.iter().any(|&vr| self.is_film_slot(vr as usize)) {
-                self.fill_film_outputs();
+                self.fill_film_outputs()?;
             }
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
@@ -627,15 +627,22 @@ impl Slave {
                     ),
                 ))
             }
-            // Checked before the step (check_duration): not reached in practice.
-            Err(e) if e.is_rejected_input() => Err(SlaveError::Rejected(format!(
-                "{e} (max_internal_steps = {}): use a shorter communication step or raise max_internal_steps",
-                self.values[self.slots.max_internal_steps]
-            ))),
-            Err(e) => Err(SlaveError::Failed(format!(
-                "the step from t = {} s failed: {e}",
-                number(t)
-            ))),
+            // Checked before the step (check_duration): not reached in practice. The outputs
+            // (the film outputs, computed when read, too) are those of the last good step.
+            Err(e) if e.is_rejected_input() => {
+                self.compute_outputs(true);
+                Err(SlaveError::Rejected(format!(
+                    "{e} (max_internal_steps = {}): use a shorter communication step or raise max_internal_steps",
+                    self.values[self.slots.max_internal_steps]
+                )))
+            }
+            Err(e) => {
+                self.compute_outputs(true);
+                Err(SlaveError::Failed(format!(
+                    "the step from t = {} s failed: {e}",
+                    number(t)
+                )))
+            }
         }
     }
 }

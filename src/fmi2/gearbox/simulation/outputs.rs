@@ -158,13 +158,25 @@ impl Slave {
         self.slots.film_outputs[slot]
     }
 
-    /// Writes the film outputs that are due (`films_due`).
-    pub(super) fn fill_film_outputs(&mut self) {
+    /// Writes the film outputs that are due (`films_due`), checked against their ranges as a
+    /// step checks the others (a film of a finite state is finite and non-negative, so this
+    /// only refuses what the step's check of the forces would have let through).
+    pub(super) fn fill_film_outputs(&mut self) -> Result<(), SlaveError> {
         if let Some(from_last_good) = self.films_due.take() {
             for (i, value) in self.film_values(from_last_good) {
                 self.values[i] = value;
+                if let Err(e) = self.desc.table.variables[i].check(value) {
+                    return Err(SlaveError::Rejected(format!(
+                        "the output {} = {} is not finite or outside its range {} (computed when \
+                         read, from the last step's state)",
+                        e.name,
+                        number(e.value),
+                        e.range
+                    )));
+                }
             }
         }
+        Ok(())
     }
 
     /// The film outputs (slot, value) of the simulator's state or the last good step: the film
