@@ -843,14 +843,25 @@ impl PairedRows {
         out: &mut DVector<f64>,
     ) {
         let (x, y) = (x.as_slice(), y.as_slice());
-        for ((o, &b0), bounds) in out.iter_mut().zip(base.iter()).zip(self.start.windows(2)) {
-            let mut s = [b0, 0.0];
-            for pair in self.entries[bounds[0]..bounds[1]].chunks(2) {
-                for (k, e) in pair.iter().enumerate() {
-                    s[k] -= e.a * x[e.col] + e.b * y[e.col];
-                }
+        // Two partial sums, alternate entries (the step's second-largest cost: written out
+        // so that the loop carries no inner index).
+        for ((o, &b0), bounds) in out
+            .as_mut_slice()
+            .iter_mut()
+            .zip(base.as_slice())
+            .zip(self.start.windows(2))
+        {
+            let (mut s0, mut s1) = (b0, 0.0);
+            let mut pairs = self.entries[bounds[0]..bounds[1]].chunks_exact(2);
+            for p in &mut pairs {
+                let (e0, e1) = (&p[0], &p[1]);
+                s0 -= e0.a * x[e0.col] + e0.b * y[e0.col];
+                s1 -= e1.a * x[e1.col] + e1.b * y[e1.col];
             }
-            *o = s[0] + s[1];
+            if let [e] = pairs.remainder() {
+                s0 -= e.a * x[e.col] + e.b * y[e.col];
+            }
+            *o = s0 + s1;
         }
     }
 }
