@@ -16,7 +16,7 @@ use edgt::fmi2::types::*;
 use edgt::model::params::REFERENCE_TOML;
 use edgt::model::{Gearbox, ModelConfig, OperatingPoint};
 use edgt::solve::integrator::{MeshModel, Settings, Simulator, SpeedMode};
-use shared::{CONTROL, MANOEUVRES, Manoeuvre, TORQUE_LIMIT};
+use shared::{CONTROL, Governor, MANOEUVRES, Manoeuvre};
 use std::ffi::CString;
 use std::time::{Duration, Instant};
 
@@ -123,9 +123,8 @@ fn run_fmu(gb: &Gearbox, m: &Manoeuvre) -> Figures {
     };
     let setup = t0.elapsed();
     // The governor and the propeller of benches/manoeuvres.rs, on the FMU's outputs.
-    let gain = rated.input_torque / (0.05 * rated.input_speed);
-    let limit = TORQUE_LIMIT * rated.input_torque;
-    let mut integral = if m.from_rest { 0.0 } else { rated.input_torque };
+    let start_torque = if m.from_rest { 0.0 } else { rated.input_torque };
+    let mut governor = Governor::new(rated.input_torque, rated.input_speed, start_torque);
     let inputs = [vr("input_torque"), vr("load_torque")];
     let speeds = [vr("input_speed"), vr("output_speed_mean")];
     let (mut stepping, mut exchange) = (Duration::ZERO, Duration::ZERO);
@@ -136,12 +135,7 @@ fn run_fmu(gb: &Gearbox, m: &Manoeuvre) -> Figures {
         let mut w = [0.0; 2];
         // SAFETY: as above.
         unsafe { check(fmi2GetReal(c, speeds.as_ptr(), 2, w.as_mut_ptr()), "speeds") };
-        let error = (m.set_point)(time) * rated.input_speed - w[0];
-        let demand = integral + gain * error;
-        let engine = demand.clamp(-limit, limit);
-        if demand == engine {
-            integral += gain / 2.0 * error * CONTROL;
-        }
+        let engine = governor.torque((m.set_point)(time) * rated.input_speed - w[0]);
         let torques = [engine, (m.load)(time) * k * w[1] * w[1].abs()];
         unsafe {
             check(
@@ -196,19 +190,14 @@ fn run_library(gb: &Gearbox, m: &Manoeuvre) -> Figures {
     let t0 = Instant::now();
     let mut sim = Simulator::new(gb, &config, settings, &start).unwrap();
     let setup = t0.elapsed();
-    let gain = rated.input_torque / (0.05 * rated.input_speed);
-    let limit = TORQUE_LIMIT * rated.input_torque;
-    let mut integral = if m.from_rest { 0.0 } else { rated.input_torque };
+    let start_torque = if m.from_rest { 0.0 } else { rated.input_torque };
+    let mut governor = Governor::new(rated.input_torque, rated.input_speed, start_torque);
     let mut output_speed = sim.carrier_speed();
     let mut stepping = Duration::ZERO;
     let mut steps = 0u64;
     while sim.time() < m.duration - 0.5 * CONTROL {
         let error = (m.set_point)(sim.time()) * rated.input_speed - sim.carrier_speed() * ratio;
-        let demand = integral + gain * error;
-        let engine = demand.clamp(-limit, limit);
-        if demand == engine {
-            integral += gain / 2.0 * error * CONTROL;
-        }
+        let engine = governor.torque(error);
         let load = (m.load)(sim.time()) * k * output_speed * output_speed.abs();
         let s0 = Instant::now();
         sim.set_torques(engine, load).unwrap();

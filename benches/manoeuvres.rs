@@ -21,7 +21,7 @@ use std::time::Instant;
 
 #[path = "shared/manoeuvres.rs"]
 mod shared;
-use shared::{CONTROL, MANOEUVRES, Manoeuvre, TORQUE_LIMIT};
+use shared::{CONTROL, Governor, MANOEUVRES, Manoeuvre};
 
 struct Figures {
     simulated: f64,
@@ -68,12 +68,7 @@ fn run(
     let t0 = Instant::now();
     let mut sim = Simulator::new(gb, &config, settings, &start).unwrap();
     let setup = t0.elapsed().as_secs_f64();
-    // Proportional-integral governor: full torque at 5 % speed error, the integral's time
-    // constant 2 s, limited to ±1.1 × rated; the integral starts at the starting torque.
-    let gain = rated.input_torque / (0.05 * rated.input_speed);
-    let integral_rate = gain / 2.0;
-    let limit = TORQUE_LIMIT * rated.input_torque;
-    let mut integral = start.input_torque;
+    let mut governor = Governor::new(rated.input_torque, rated.input_speed, start.input_torque);
     let t1 = Instant::now();
     let (steps0, re0) = (sim.steps(), sim.reassemblies());
     let mut omega = sim.carrier_speed();
@@ -81,12 +76,7 @@ fn run(
         let t = sim.time();
         let input_speed = omega * ratio;
         let wanted = (m.set_point)(t) * rated.input_speed;
-        let error = wanted - input_speed;
-        let demand = integral + gain * error;
-        let engine = demand.clamp(-limit, limit);
-        if demand == engine {
-            integral += integral_rate * error * CONTROL;
-        }
+        let engine = governor.torque(wanted - input_speed);
         let load = (m.load)(t) * k * omega * omega.abs();
         sim.set_torques(engine, load).unwrap();
         let before = sim.shaft_angles()[1];

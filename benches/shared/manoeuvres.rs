@@ -58,3 +58,33 @@ pub const MANOEUVRES: [Manoeuvre; 5] = [
         from_rest: false,
     },
 ];
+
+/// The engine's proportional-integral speed governor: full torque at 5 % speed error, the
+/// integral's time constant 2 s, the torque limited to ±`TORQUE_LIMIT` × rated, the integral
+/// held while the limit acts; called every `CONTROL`.
+pub struct Governor {
+    gain: f64,
+    limit: f64,
+    integral: f64,
+}
+
+impl Governor {
+    /// For the rated input torque and speed, the integral starting at `start_torque`.
+    pub fn new(rated_torque: f64, rated_speed: f64, start_torque: f64) -> Governor {
+        Governor {
+            gain: rated_torque / (0.05 * rated_speed),
+            limit: TORQUE_LIMIT * rated_torque,
+            integral: start_torque,
+        }
+    }
+
+    /// The engine torque for the input speed error (wanted − actual) [rad/s].
+    pub fn torque(&mut self, error: f64) -> f64 {
+        let demand = self.integral + self.gain * error;
+        let engine = demand.clamp(-self.limit, self.limit);
+        if demand == engine {
+            self.integral += self.gain / 2.0 * error * CONTROL;
+        }
+        engine
+    }
+}

@@ -507,23 +507,9 @@ impl System {
     /// meshes apart, the larger of the two; 0 without load. (Apart: with the losses a planet's
     /// two meshes differ by its loss torque, which is not unequal sharing.)
     pub fn load_sharing(&self, forces: &[f64], stage: StageId) -> f64 {
-        let mut worst = 0.0_f64;
-        for kind in [MeshKind::External, MeshKind::Internal] {
-            let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
-            for (m, f) in self.meshes.iter().zip(forces) {
-                if m.stage == stage && m.kind == kind {
-                    sum += f;
-                    max = max.max(f.abs());
-                    n += 1.0;
-                }
-            }
-            let mean = sum / n;
-            if !(mean != 0.0 && mean.is_finite()) {
-                return 0.0;
-            }
-            worst = worst.max(max / mean.abs());
-        }
-        worst
+        let groups =
+            [MeshKind::External, MeshKind::Internal].map(|kind| self.mesh_group(stage, kind));
+        load_sharing_of(groups.iter().map(|g| g.as_slice()), |j| forces[j])
     }
 
     /// Total rotational inertia of the rigid-body rotation referred to the carrier, J = rᵀMr
@@ -559,3 +545,27 @@ F_e(t) = -sum_j w_j (k_j(t) e_j(t) + damping_j e_j'(t)). F = static generalized 
 torque on H.theta, centrifugal force on each differential planet zeta, and the loss torques: on each planet theta \
 against its carrier, on H.theta and, with a no-load loss, on s1.theta; zero with losses.enabled = false). The rigid-body vector r (K r = 0) is exported; \
 remove it (e.g. project onto the M-orthogonal complement of r) for statics, modes and steady states.";
+
+/// The larger over the given mesh groups of max |F_j| / |mean F_j| (`System::load_sharing`), 0
+/// where a group's mean is zero or not finite; `force(j)` is mesh j's force.
+pub fn load_sharing_of<'a>(
+    groups: impl IntoIterator<Item = &'a [usize]>,
+    force: impl Fn(usize) -> f64,
+) -> f64 {
+    let mut worst = 0.0_f64;
+    for group in groups {
+        let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
+        for &j in group {
+            let f = force(j);
+            sum += f;
+            max = max.max(f.abs());
+            n += 1.0;
+        }
+        let mean = sum / n;
+        if !(mean != 0.0 && mean.is_finite()) {
+            return 0.0;
+        }
+        worst = worst.max(max / mean.abs());
+    }
+    worst
+}

@@ -393,6 +393,8 @@ pub struct Simulator {
     sys: System,
     core: GeneralizedAlpha,
     inertia: f64,
+    /// `reassembly::speed_floor_of` of the gearbox (the same for every assembly).
+    speed_floor: f64,
     forces: ForceBasis,
     state: State,
     /// The exact step of the averaged mesh model, for the current assembly and step size.
@@ -690,6 +692,7 @@ impl Simulator {
             forces,
             margins: fidelity::margins(gearbox, &sys),
             excursions: Vec::new(),
+            speed_floor: reassembly::speed_floor_of(gearbox, config, sys.ratios.overall),
             sys,
             inertia,
             state,

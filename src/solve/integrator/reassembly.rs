@@ -32,7 +32,8 @@ use super::{ForceBasis, SimError, Simulator, linear_model};
 use crate::model::assembly::{loaded_flank, planet_bearing_loads};
 use crate::model::params::BearingMode;
 use crate::model::{
-    CarrierSupport, OperatingPoint, PlanetSupport, System, assemble, kinematics, statics,
+    CarrierSupport, Gearbox, ModelConfig, OperatingPoint, PlanetSupport, System, assemble,
+    kinematics, statics,
 };
 use crate::solve::galpha::GeneralizedAlpha;
 use nalgebra::Vector2;
@@ -56,6 +57,19 @@ pub(super) fn natural_frequencies(sys: &System) -> Result<Vec<f64>, SimError> {
     // A failed eigen-solve is an error, not an empty modal band (which would silently drop
     // the resolved natural frequencies from the step rule).
     Ok(crate::model::modes::natural_frequencies(sys)?)
+}
+
+/// Carrier speed at which the fastest journal bearing of a gearbox reaches the low-speed hold
+/// [rad/s] (`overall_ratio` the input speed per carrier speed).
+pub(super) fn speed_floor_of(gb: &Gearbox, config: &ModelConfig, overall_ratio: f64) -> f64 {
+    let per_carrier = kinematics::speeds(gb, overall_ratio);
+    let mut fastest: f64 = 1.0; // the carrier bearing turns with the carrier
+    if config.planet_support == PlanetSupport::Journal {
+        fastest = fastest
+            .max(per_carrier.planet_relative.abs())
+            .max(per_carrier.star_planet.abs());
+    }
+    gb.model.min_journal_speed / fastest
 }
 
 /// |now − then| beyond `tol` × max(|now|, |then|, floor).
@@ -97,16 +111,10 @@ impl Simulator {
             || self.config.gyroscopic
     }
 
-    /// Carrier speed at which the fastest journal bearing reaches the low-speed hold [rad/s].
+    /// Carrier speed at which the fastest journal bearing reaches the low-speed hold [rad/s]
+    /// (`speed_floor_of`, fixed for a simulator).
     pub(super) fn speed_floor(&self) -> f64 {
-        let per_carrier = kinematics::speeds(&self.gearbox, self.sys.ratios.overall);
-        let mut fastest: f64 = 1.0; // the carrier bearing turns with the carrier
-        if self.config.planet_support == PlanetSupport::Journal {
-            fastest = fastest
-                .max(per_carrier.planet_relative.abs())
-                .max(per_carrier.star_planet.abs());
-        }
-        self.gearbox.model.min_journal_speed / fastest
+        self.speed_floor
     }
 
     fn needs_reassembly(&mut self) -> Result<bool, SimError> {

@@ -116,28 +116,17 @@ pub(super) fn deviation(s: &Statistics, groups: &[Vec<usize>; 4], g: usize) -> f
     (sum / (group.len() as f64 * s.deviation_weight)).sqrt()
 }
 
-/// `System::load_sharing` of a stage over the precomputed groups (the same sums in the same
-/// order): the larger over its external and internal meshes of max |F| / |mean F|, 0 where a
-/// mean is zero or not finite. `force(j)` is mesh j's force.
+/// `System::load_sharing` of a stage over the precomputed groups (`Run::groups`): the same
+/// sums in the same order; `force(j)` is mesh j's force.
 pub(super) fn load_sharing(
     groups: &[Vec<usize>; 4],
     stage: StageId,
     force: impl Fn(usize) -> f64,
 ) -> f64 {
-    let mut worst = 0.0_f64;
-    for (g, _) in GROUPS.iter().enumerate().filter(|(_, (s, _))| *s == stage) {
-        let (mut sum, mut max, mut n) = (0.0, 0.0_f64, 0.0);
-        for &j in &groups[g] {
-            let f = force(j);
-            sum += f;
-            max = max.max(f.abs());
-            n += 1.0;
-        }
-        let mean = sum / n;
-        if !(mean != 0.0 && mean.is_finite()) {
-            return 0.0;
-        }
-        worst = worst.max(max / mean.abs());
-    }
-    worst
+    let of_stage = GROUPS
+        .iter()
+        .zip(groups)
+        .filter(|((s, _), _)| *s == stage)
+        .map(|(_, g)| g.as_slice());
+    crate::model::system::load_sharing_of(of_stage, force)
 }
